@@ -1,0 +1,50 @@
+# Validation case: the dolly rollover test of a 1998 Ford Expedition analysed
+# in Funk, "Trajectory Model of Occupants Ejected in Rollover Crashes".
+# Inputs are the paper's Table 1; rest positions and observed values are its
+# Table 2. Positions are measured from the end of the initial tire marks.
+title: 1998 Ford Expedition dolly rollover test
+analyst: Validation against Funk, Tables 1 to 3
+date: 2007-04-16
+units: us
+gravity: 32.2 ft/s^2          # the paper's value
+
+vehicle:
+  roll_distance: 106 ft
+  rolls: 4                    # 1440 deg
+  drag_factor: [0.3, 0.5]
+
+occupants:
+  - id: 1L
+    side: leading             # portal angle 130 deg (roof rail)
+    launch_radius: [48 in, 54 in]
+    slide_friction: [0.5, 0.7]
+    rest_position: 191 ft
+    observed: {roll: 1.76, throw: 100 ft, max_height: 14 ft, launch: up}
+
+  - id: 3L
+    side: leading
+    launch_radius: [48 in, 54 in]
+    slide_friction: [0.5, 0.7]
+    rest_position: 91 ft
+    observed: {roll: 1.97, throw: 14 ft, max_height: 10 ft, launch: down}
+
+  - id: 1R
+    side: trailing            # portal angle 35 deg (beltline)
+    launch_radius: [41 in, 47 in]
+    slide_friction: [0.5, 0.7]
+    rest_position: 143 ft
+    observed: {roll: 0.91, throw: 117 ft, max_height: 31 ft, launch: up}
+
+  - id: 2R
+    side: trailing
+    launch_radius: [41 in, 47 in]
+    slide_friction: [0.5, 0.7]
+    rest_position: 142 ft
+    observed: {roll: 1.98, throw: 77 ft, max_height: 14 ft, launch: up}
+
+  - id: 3R
+    side: trailing
+    launch_radius: [41 in, 47 in]
+    slide_friction: [0.5, 0.7]
+    rest_position: 66 ft
+    observed: {roll: 1.27, throw: 16 ft, max_height: 12 ft, launch: down}

@@ -1,0 +1,176 @@
+//! `build`: one case file → one output folder, written atomically.
+//!
+//! The folder `OUTDIR/<case-stem>/` holds `report.typ`, `report.pdf`,
+//! `figures/*.svg`, `candidates.csv`, `results.json` and a copy of the case
+//! file. Everything is first written to a temporary folder beside it and
+//! typeset there; only when every step succeeded is the old folder swapped
+//! out for the new one. A failed build leaves the previous result untouched.
+//!
+//! This is the I/O layer over the pure pipeline ([`crate::analysis`],
+//! [`crate::report`], [`crate::output`]) and the typesetter ([`crate::typeset`]).
+
+use std::fs;
+use std::path::{Path, PathBuf};
+
+use crate::analysis::analyse;
+use crate::case::CaseErrors;
+use crate::output;
+use crate::report::{self, Templates};
+use crate::typeset::{self, Engine};
+
+/// Options of one build.
+#[derive(Debug, Clone)]
+pub struct BuildOptions {
+    /// The parent folder of the case's output folder.
+    pub out_dir: PathBuf,
+    pub templates: Templates,
+    /// How to make the PDF; `None` stops at `report.typ` (`--no-pdf`).
+    pub engine: Option<Engine>,
+    /// `SOURCE_DATE_EPOCH`, used as the PDF date when the case has no `date`.
+    pub source_date_epoch: Option<i64>,
+}
+
+/// What a successful build wrote.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Built {
+    /// The output folder.
+    pub dir: PathBuf,
+    /// Files written, relative to `dir`, sorted.
+    pub files: Vec<PathBuf>,
+    pub pdf: bool,
+}
+
+/// Why a build failed.
+#[derive(Debug, thiserror::Error)]
+pub enum BuildError {
+    #[error("cannot read case file {0}: {1}")]
+    ReadCase(PathBuf, std::io::Error),
+    #[error("{0}")]
+    Case(#[from] CaseErrors),
+    #[error("{0}")]
+    Render(#[from] report::RenderError),
+    #[error("writing CSV: {0}")]
+    Csv(#[from] csv::Error),
+    #[error("{path}: {source}")]
+    Io { path: PathBuf, source: std::io::Error },
+    #[error("typesetting the PDF failed; the previous output is unchanged:\n{0}")]
+    Typeset(#[from] typeset::TypesetError),
+}
+
+impl BuildError {
+    /// True when the input (case file or templates) is at fault.
+    pub fn is_bad_input(&self) -> bool {
+        matches!(self, BuildError::Case(_) | BuildError::ReadCase(..) | BuildError::Render(_))
+    }
+}
+
+fn io(path: &Path) -> impl FnOnce(std::io::Error) -> BuildError + '_ {
+    move |source| BuildError::Io {
+        path: path.to_path_buf(),
+        source,
+    }
+}
+
+/// The output folder name of a case file: its stem.
+pub fn output_name(case_path: &Path) -> String {
+    case_path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .filter(|s| !s.is_empty() && !s.starts_with('.'))
+        .unwrap_or_else(|| "case".to_string())
+}
+
+/// Builds one case.
+pub fn build(case_path: &Path, options: &BuildOptions) -> Result<Built, BuildError> {
+    let source = fs::read_to_string(case_path).map_err(|e| BuildError::ReadCase(case_path.to_path_buf(), e))?;
+    let file_name = case_path
+        .file_name()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "case.yaml".to_string());
+    let case = crate::case::parse(&source, &case_path.display().to_string())?;
+    let analysis = analyse(&case);
+    let rendered = report::render(&analysis, &file_name, &source, &options.templates)?;
+    let csv = output::to_csv(&analysis)?;
+    let json = output::to_json(&analysis);
+
+    let target = options.out_dir.join(output_name(case_path));
+    fs::create_dir_all(&options.out_dir).map_err(io(&options.out_dir))?;
+    let staging = tempfile::Builder::new()
+        .prefix(&format!(".{}.building-", output_name(case_path)))
+        .tempdir_in(&options.out_dir)
+        .map_err(io(&options.out_dir))?;
+    let root = staging.path();
+    let mut files = vec![
+        PathBuf::from("report.typ"),
+        PathBuf::from("candidates.csv"),
+        PathBuf::from("results.json"),
+        PathBuf::from(&file_name),
+    ];
+    write(root, "report.typ", &rendered.typst)?;
+    write(root, "candidates.csv", &csv)?;
+    write(root, "results.json", &json)?;
+    write(root, &file_name, &source)?;
+    fs::create_dir_all(root.join("figures")).map_err(io(&root.join("figures")))?;
+    for (name, svg) in &rendered.figures {
+        write(root, name, svg)?;
+        files.push(PathBuf::from(name));
+    }
+    let pdf = match &options.engine {
+        Some(engine) => {
+            let timestamp = case
+                .date
+                .map(|d| d.unix_timestamp())
+                .or(options.source_date_epoch)
+                .unwrap_or(0);
+            let bytes = typeset::compile_pdf(engine, root, "report.typ", timestamp)?;
+            fs::write(root.join("report.pdf"), bytes).map_err(io(&root.join("report.pdf")))?;
+            files.push(PathBuf::from("report.pdf"));
+            true
+        }
+        None => false,
+    };
+    files.sort();
+    replace_dir(staging, &target)?;
+    Ok(Built { dir: target, files, pdf })
+}
+
+fn write(root: &Path, name: &str, text: &str) -> Result<(), BuildError> {
+    let path = root.join(name);
+    fs::write(&path, text).map_err(io(&path))
+}
+
+/// Moves the finished staging folder to `target`, replacing any previous
+/// output only after the new one is complete. If the final rename fails the
+/// previous output is put back.
+fn replace_dir(staging: tempfile::TempDir, target: &Path) -> Result<(), BuildError> {
+    let staged = staging.keep();
+    let parent = target.parent().unwrap_or(Path::new("."));
+    let backup = if target.exists() {
+        let name = target.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        let backup = tempfile::Builder::new()
+            .prefix(&format!(".{name}.previous-"))
+            .tempdir_in(parent)
+            .map_err(io(parent))?
+            .keep();
+        // `rename` onto an empty directory replaces it on Unix; remove it first to be portable.
+        fs::remove_dir(&backup).map_err(io(&backup))?;
+        fs::rename(target, &backup).map_err(io(target))?;
+        Some(backup)
+    } else {
+        None
+    };
+    if let Err(e) = fs::rename(&staged, target) {
+        if let Some(backup) = &backup {
+            let _ = fs::rename(backup, target);
+        }
+        let _ = fs::remove_dir_all(&staged);
+        return Err(BuildError::Io {
+            path: target.to_path_buf(),
+            source: e,
+        });
+    }
+    if let Some(backup) = backup {
+        fs::remove_dir_all(&backup).map_err(io(&backup))?;
+    }
+    Ok(())
+}

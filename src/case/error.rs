@@ -1,0 +1,70 @@
+//! Errors in a case file, each with its field path, line, column and source line.
+
+use std::fmt;
+
+use super::locate::Position;
+
+/// One mistake in a case file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CaseError {
+    /// Field path in the notation `occupants[0].launch_radius[1]` (empty for the whole document).
+    pub path: String,
+    /// Where the offending value (or its enclosing node) was written.
+    pub position: Option<Position>,
+    /// What is wrong and what was expected.
+    pub message: String,
+    /// The text of the source line at `position`, for context.
+    pub source_line: Option<String>,
+}
+
+/// Every mistake found in one case file, in the order of the file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CaseErrors {
+    /// The file name as the user gave it.
+    pub file: String,
+    pub errors: Vec<CaseError>,
+}
+
+impl CaseErrors {
+    /// True when some error's path is `path` (used by tests and callers that
+    /// want to know which field was wrong).
+    pub fn mentions(&self, path: &str) -> bool {
+        self.errors.iter().any(|e| e.path == path)
+    }
+}
+
+impl fmt::Display for CaseError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let Some(p) = self.position {
+            write!(f, "{}:{}: ", p.line, p.column)?;
+        }
+        if !self.path.is_empty() {
+            write!(f, "{}: ", self.path)?;
+        }
+        f.write_str(&self.message)
+    }
+}
+
+impl fmt::Display for CaseErrors {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let count = self.errors.len();
+        for (i, error) in self.errors.iter().enumerate() {
+            if i > 0 {
+                writeln!(f)?;
+            }
+            write!(f, "{}:{error}", self.file)?;
+            if let (Some(line), Some(p)) = (&error.source_line, error.position) {
+                let gutter = p.line.to_string();
+                write!(f, "\n {gutter} | {line}")?;
+                let pad = " ".repeat(gutter.len() + p.column.saturating_sub(1));
+                write!(f, "\n {pad}   ^")?;
+            }
+        }
+        if count > 1 {
+            write!(f, "\n{count} errors in {}", self.file)?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for CaseErrors {}

@@ -1,0 +1,258 @@
+//! The case file's YAML shape, as serde reads it, before any value is checked.
+//!
+//! These types only fix the *structure*: which keys exist (unknown keys are
+//! rejected), which are lists, which are maps. Numbers and units stay raw
+//! ([`Scalar`]) so that [`super::validate`] can check them with their field
+//! path and report the line and column of each mistake.
+
+use std::fmt;
+
+use serde::Deserialize;
+use serde::de::{self, Deserializer, MapAccess, SeqAccess, Visitor};
+
+/// A scalar as written: a plain number, or text such as `106 ft` or `open`.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Scalar {
+    Number(f64),
+    Text(String),
+}
+
+impl fmt::Display for Scalar {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Scalar::Number(n) => write!(f, "{n}"),
+            Scalar::Text(t) => f.write_str(t),
+        }
+    }
+}
+
+struct ScalarVisitor;
+
+impl<'de> Visitor<'de> for ScalarVisitor {
+    type Value = Scalar;
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("a number or a value with its unit (like `106 ft`)")
+    }
+    fn visit_i64<E: de::Error>(self, v: i64) -> Result<Scalar, E> {
+        Ok(Scalar::Number(v as f64))
+    }
+    fn visit_u64<E: de::Error>(self, v: u64) -> Result<Scalar, E> {
+        Ok(Scalar::Number(v as f64))
+    }
+    fn visit_f64<E: de::Error>(self, v: f64) -> Result<Scalar, E> {
+        Ok(Scalar::Number(v))
+    }
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<Scalar, E> {
+        Ok(Scalar::Text(v.to_string()))
+    }
+}
+
+impl<'de> Deserialize<'de> for Scalar {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        deserializer.deserialize_any(ScalarVisitor)
+    }
+}
+
+/// A parameter: one value, or a `[low, high]` list (its length is checked later).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Param {
+    One(Scalar),
+    List(Vec<Scalar>),
+}
+
+struct ParamVisitor;
+
+impl<'de> Visitor<'de> for ParamVisitor {
+    type Value = Param;
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("a value or a `[low, high]` range")
+    }
+    fn visit_i64<E: de::Error>(self, v: i64) -> Result<Param, E> {
+        ScalarVisitor.visit_i64(v).map(Param::One)
+    }
+    fn visit_u64<E: de::Error>(self, v: u64) -> Result<Param, E> {
+        ScalarVisitor.visit_u64(v).map(Param::One)
+    }
+    fn visit_f64<E: de::Error>(self, v: f64) -> Result<Param, E> {
+        ScalarVisitor.visit_f64(v).map(Param::One)
+    }
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<Param, E> {
+        ScalarVisitor.visit_str(v).map(Param::One)
+    }
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Param, A::Error> {
+        let mut items = Vec::new();
+        while let Some(item) = seq.next_element::<Scalar>()? {
+            items.push(item);
+        }
+        Ok(Param::List(items))
+    }
+}
+
+impl<'de> Deserialize<'de> for Param {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        deserializer.deserialize_any(ParamVisitor)
+    }
+}
+
+/// A rest position: a distance along the path, or a plan position `{x, y}`.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RestPosition {
+    Along(Scalar),
+    Plan(PlanPoint),
+}
+
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlanPoint {
+    pub x: Scalar,
+    pub y: Scalar,
+}
+
+struct RestVisitor;
+
+impl<'de> Visitor<'de> for RestVisitor {
+    type Value = RestPosition;
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("a distance like `191 ft`, or a plan position like `{x: 140 ft, y: 12 ft}`")
+    }
+    fn visit_i64<E: de::Error>(self, v: i64) -> Result<RestPosition, E> {
+        ScalarVisitor.visit_i64(v).map(RestPosition::Along)
+    }
+    fn visit_u64<E: de::Error>(self, v: u64) -> Result<RestPosition, E> {
+        ScalarVisitor.visit_u64(v).map(RestPosition::Along)
+    }
+    fn visit_f64<E: de::Error>(self, v: f64) -> Result<RestPosition, E> {
+        ScalarVisitor.visit_f64(v).map(RestPosition::Along)
+    }
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<RestPosition, E> {
+        ScalarVisitor.visit_str(v).map(RestPosition::Along)
+    }
+    fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<RestPosition, A::Error> {
+        PlanPoint::deserialize(de::value::MapAccessDeserializer::new(map)).map(RestPosition::Plan)
+    }
+}
+
+impl<'de> Deserialize<'de> for RestPosition {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        deserializer.deserialize_any(RestVisitor)
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Side {
+    Leading,
+    Trailing,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Launch {
+    Up,
+    Down,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CaseFile {
+    pub title: String,
+    #[serde(default)]
+    pub analyst: Option<String>,
+    #[serde(default)]
+    pub date: Option<String>,
+    #[serde(default)]
+    pub units: crate::units::UnitSystem,
+    #[serde(default)]
+    pub gravity: Option<Scalar>,
+    pub vehicle: Vehicle,
+    #[serde(default)]
+    pub evidence: Option<Evidence>,
+    pub occupants: Vec<Occupant>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Vehicle {
+    pub roll_distance: Scalar,
+    #[serde(default)]
+    pub rolls: Option<Scalar>,
+    #[serde(default)]
+    pub roll_angle: Option<Scalar>,
+    pub drag_factor: Param,
+    #[serde(default)]
+    pub heading_change: Option<Scalar>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Evidence {
+    #[serde(default)]
+    pub min_roll: Option<Scalar>,
+    #[serde(default)]
+    pub glazing: Vec<Glazing>,
+    #[serde(default)]
+    pub obstacles: Vec<Obstacle>,
+    #[serde(default)]
+    pub forward_release_only: bool,
+    #[serde(default)]
+    pub direction_tolerance: Option<Scalar>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Glazing {
+    pub portal: String,
+    pub opened_at: Scalar,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Obstacle {
+    pub name: String,
+    pub from: Scalar,
+    pub to: Scalar,
+    pub height: Scalar,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Occupant {
+    pub id: Scalar,
+    pub side: Side,
+    #[serde(default)]
+    pub portal_angle: Option<Scalar>,
+    #[serde(default)]
+    pub portal: Option<String>,
+    pub launch_radius: Param,
+    pub slide_friction: Param,
+    pub rest_position: RestPosition,
+    #[serde(default)]
+    pub observed: Option<Observed>,
+    #[serde(default)]
+    pub launch: Option<Launch>,
+    #[serde(default)]
+    pub constraints: Vec<Constraint>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Observed {
+    pub roll: Scalar,
+    pub launch: Launch,
+    #[serde(default)]
+    pub throw: Option<Scalar>,
+    #[serde(default)]
+    pub max_height: Option<Scalar>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Constraint {
+    pub quantity: String,
+    #[serde(default)]
+    pub min: Option<Scalar>,
+    #[serde(default)]
+    pub max: Option<Scalar>,
+    #[serde(default)]
+    pub because: Option<String>,
+}

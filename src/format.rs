@@ -1,0 +1,118 @@
+//! Number formatting for people: fixed decimals, units and ranges.
+//!
+//! The one formatting layer of ejreport: terminal tables, verdict reasons and
+//! the report's template filters all format through [`Formatter`], so a value
+//! reads the same everywhere. (CSV and JSON keep full precision and do not
+//! use it.) Rounding is Rust's correctly rounded decimal formatting; a
+//! negative value that rounds to zero prints as `0`, never `-0`.
+
+use crate::quantity::UnitKind;
+use crate::units::UnitSystem;
+
+/// The range separator: an en dash with spaces, as in `77 – 136 ft`.
+pub const RANGE_DASH: &str = " – ";
+
+/// Formats `value` with `decimals` decimals, without a negative zero.
+pub fn fixed(value: f64, decimals: usize) -> String {
+    if !value.is_finite() {
+        // Never reached with validated inputs; printed plainly rather than panicking.
+        return "n/a".to_string();
+    }
+    let text = format!("{value:.decimals$}");
+    match text.strip_prefix('-') {
+        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+        _ => text,
+    }
+}
+
+/// Formats SI values in one unit system.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Formatter {
+    pub units: UnitSystem,
+}
+
+impl Formatter {
+    pub fn new(units: UnitSystem) -> Formatter {
+        Formatter { units }
+    }
+
+    /// A plain number.
+    pub fn plain(&self, value: f64, decimals: usize) -> String {
+        fixed(value, decimals)
+    }
+
+    /// An SI value of the given kind in display units, with its unit symbol.
+    pub fn value(&self, kind: UnitKind, si: f64, decimals: usize) -> String {
+        let number = fixed(kind.display(self.units, si), decimals);
+        match kind.unit(self.units) {
+            Some(unit) => format!("{number} {unit}"),
+            None => number,
+        }
+    }
+
+    /// The number alone, in display units.
+    pub fn number(&self, kind: UnitKind, si: f64, decimals: usize) -> String {
+        fixed(kind.display(self.units, si), decimals)
+    }
+
+    /// A range `low – high unit`; a single value when both ends print the same.
+    pub fn range(&self, kind: UnitKind, low: f64, high: f64, decimals: usize) -> String {
+        let (a, b) = (self.number(kind, low, decimals), self.number(kind, high, decimals));
+        let numbers = if a == b { a } else { format!("{a}{RANGE_DASH}{b}") };
+        match kind.unit(self.units) {
+            Some(unit) => format!("{numbers} {unit}"),
+            None => numbers,
+        }
+    }
+
+    /// A length with the default decimals (whole feet or metres to 0.1).
+    pub fn length(&self, si: f64) -> String {
+        self.value(UnitKind::Length, si, self.length_decimals())
+    }
+
+    /// A length range with the default decimals.
+    pub fn length_range(&self, low: f64, high: f64) -> String {
+        self.range(UnitKind::Length, low, high, self.length_decimals())
+    }
+
+    /// Decimals for lengths: whole feet, or tenths of a metre.
+    pub fn length_decimals(&self) -> usize {
+        match self.units {
+            UnitSystem::Us => 0,
+            UnitSystem::Si => 1,
+        }
+    }
+
+    /// Decimals for a quantity of `kind` in this unit system (SI lengths need
+    /// one more decimal than feet to carry the same information).
+    pub fn decimals(&self, kind: UnitKind, default: usize) -> usize {
+        match (self.units, kind) {
+            (UnitSystem::Si, UnitKind::Length) => default + 1,
+            _ => default,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::units::FOOT;
+
+    #[test]
+    fn no_negative_zero() {
+        assert_eq!(fixed(-0.004, 2), "0.00");
+        assert_eq!(fixed(-0.4, 0), "0");
+        assert_eq!(fixed(-0.6, 0), "-1");
+        assert_eq!(fixed(f64::NAN, 1), "n/a");
+    }
+
+    #[test]
+    fn ranges_with_units() {
+        let f = Formatter::new(UnitSystem::Us);
+        assert_eq!(f.range(UnitKind::Length, 77.0 * FOOT, 136.0 * FOOT, 0), "77 – 136 ft");
+        assert_eq!(f.range(UnitKind::Length, 77.2 * FOOT, 76.9 * FOOT, 0), "77 ft");
+        assert_eq!(f.range(UnitKind::Plain, 1.65, 1.8, 2), "1.65 – 1.80");
+        let si = Formatter::new(UnitSystem::Si);
+        assert_eq!(si.length(10.0 * FOOT), "3.0 m");
+    }
+}

@@ -1,0 +1,44 @@
+//! The `ejreport` command line: parses arguments, reads files, prints. All
+//! the work is in the library; each subcommand lives in `cmd/`.
+
+mod cmd;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// Occupant-ejection trajectory analysis for rollover crashes (Funk's model)
+/// and literate engineering reports.
+#[derive(Parser)]
+#[command(name = "ejreport", version, about, long_about = None, propagate_version = true)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Solve every candidate ejection of a case and print scenarios and ranges.
+    #[command(after_long_help = cmd::solve::GROUPING_HELP)]
+    Solve(cmd::solve::Args),
+    /// Validate a case file without solving it.
+    Check(cmd::check::Args),
+    /// Build the engineering report (Typst and PDF) of a case.
+    Build(cmd::build::Args),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Solve(args) => cmd::solve::run(args),
+        Command::Check(args) => cmd::check::run(args),
+        Command::Build(args) => cmd::build::run(args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(failure) => {
+            eprintln!("{failure}");
+            ExitCode::from(failure.exit_code())
+        }
+    }
+}

@@ -1,0 +1,241 @@
+//! The occupant ejection model: slingshot release, ballistic flight, landing
+//! loss and frictional slide (the paper's eqs. 9 to 21).
+//!
+//! All values are SI (m, s, rad). Coordinates follow the paper's Figure 1:
+//! x along the direction of travel from the roll initiation point, z up from
+//! the ground.
+
+use super::vehicle::VehicleDynamics;
+
+/// The occupant-specific model parameters of one bracketing corner.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OccupantParams {
+    /// Ejection portal angle φ, rad.
+    pub portal_angle: f64,
+    /// Launch radius r, m.
+    pub launch_radius: f64,
+    /// Sliding coefficient of friction μ_slide.
+    pub slide_friction: f64,
+}
+
+/// Everything the model predicts for an ejection at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ejection {
+    /// Time of ejection after roll initiation, s.
+    pub time: f64,
+    /// Roll angle θ, rad (eq. 6).
+    pub roll_angle: f64,
+    /// Release angle θ + φ, rad.
+    pub release_angle: f64,
+    /// Vehicle CG position x_cg, m (eq. 4).
+    pub vehicle_x: f64,
+    /// Vehicle CG speed v_cg, m/s (eq. 3).
+    pub vehicle_speed: f64,
+    /// Roll rate ω, rad/s (eq. 5).
+    pub roll_rate: f64,
+    /// Launch position x_launch, z_launch, m (eqs. 9, 10).
+    pub launch_x: f64,
+    pub launch_z: f64,
+    /// Launch velocity components, m/s (eqs. 11, 12).
+    pub launch_vx: f64,
+    pub launch_vz: f64,
+    /// Equivalent maximum height h_max, m (eq. 13).
+    pub max_height: f64,
+    /// Time in the air, s (eq. 16).
+    pub time_in_air: f64,
+    /// Throw distance d_throw, m (eq. 17); negative when thrown backwards.
+    pub throw: f64,
+    /// Landing position x_land, m (eq. 18).
+    pub landing_x: f64,
+    /// Landing velocity components, m/s (eqs. 14, 15); `landing_vz` is the downward speed.
+    pub landing_vx: f64,
+    pub landing_vz: f64,
+    /// Slide distance d_slide, m (eq. 20), signed along x.
+    pub slide: f64,
+    /// Rest position x_rest, m (eq. 21).
+    pub rest_x: f64,
+}
+
+impl Ejection {
+    /// Roll number at ejection: the roll angle in revolutions.
+    pub fn roll_number(&self) -> f64 {
+        self.roll_angle / std::f64::consts::TAU
+    }
+    /// Launch speed, m/s.
+    pub fn launch_speed(&self) -> f64 {
+        self.launch_vx.hypot(self.launch_vz)
+    }
+    /// Launch angle above the horizontal, rad, in (−π, π]: positive upward,
+    /// beyond ±π/2 when the occupant is thrown backwards.
+    pub fn launch_angle(&self) -> f64 {
+        self.launch_vz.atan2(self.launch_vx)
+    }
+    /// Landing speed, m/s.
+    pub fn landing_speed(&self) -> f64 {
+        self.landing_vx.hypot(self.landing_vz)
+    }
+    /// Landing angle below the horizontal, rad, in [0, π/2].
+    pub fn landing_angle(&self) -> f64 {
+        self.landing_vz.atan2(self.landing_vx.abs())
+    }
+    /// True when the launch velocity points up (v_z_launch > 0).
+    pub fn launched_up(&self) -> bool {
+        self.launch_vz > 0.0
+    }
+}
+
+/// Predicts the ejection of an occupant at time `t` (0 ≤ t ≤ t_roll).
+pub fn eject(vehicle: &VehicleDynamics, occupant: &OccupantParams, t: f64) -> Ejection {
+    let g = vehicle.gravity;
+    let r = occupant.launch_radius;
+    let roll_angle = vehicle.roll_angle(t);
+    let release_angle = roll_angle + occupant.portal_angle;
+    let vehicle_x = vehicle.position(t);
+    let vehicle_speed = vehicle.speed(t);
+    let roll_rate = vehicle.roll_rate(t);
+    let (launch_x, launch_z) = launch_position(vehicle_x, r, release_angle);
+    let (launch_vx, launch_vz) = launch_velocity(vehicle_speed, roll_rate, r, release_angle);
+    let max_height = max_height(launch_z, launch_vz, g);
+    let landing_vz = landing_vertical_speed(max_height, g);
+    let landing_vx = launch_vx; // eq. 15: no air resistance
+    let time_in_air = time_in_air(launch_vz, max_height, g);
+    let throw = throw_distance(launch_vx, time_in_air);
+    let landing_x = launch_x + throw; // eq. 18
+    let slide = slide_distance(landing_vx, landing_vz, occupant.slide_friction, g);
+    Ejection {
+        time: t,
+        roll_angle,
+        release_angle,
+        vehicle_x,
+        vehicle_speed,
+        roll_rate,
+        launch_x,
+        launch_z,
+        launch_vx,
+        launch_vz,
+        max_height,
+        time_in_air,
+        throw,
+        landing_x,
+        landing_vx,
+        landing_vz,
+        slide,
+        rest_x: landing_x + slide, // eq. 21
+    }
+}
+
+/// Eqs. 9 and 10: launch position on the vehicle perimeter,
+/// x = x_cg − r cos(θ+φ), z = r (1 + sin(θ+φ)).
+pub fn launch_position(vehicle_x: f64, launch_radius: f64, release_angle: f64) -> (f64, f64) {
+    (
+        vehicle_x - launch_radius * release_angle.cos(),
+        launch_radius * (1.0 + release_angle.sin()),
+    )
+}
+
+/// Eqs. 11 and 12: slingshot launch velocity, the CG velocity plus the
+/// perimeter's tangential velocity: v_x = v_cg + ω r sin(θ+φ), v_z = ω r cos(θ+φ).
+pub fn launch_velocity(vehicle_speed: f64, roll_rate: f64, launch_radius: f64, release_angle: f64) -> (f64, f64) {
+    let tangential = roll_rate * launch_radius;
+    (
+        vehicle_speed + tangential * release_angle.sin(),
+        tangential * release_angle.cos(),
+    )
+}
+
+/// Eq. 13: equivalent maximum height h_max = z_launch + v_z²/(2g). For a
+/// downward launch this is the equivalent fall height.
+pub fn max_height(launch_z: f64, launch_vz: f64, gravity: f64) -> f64 {
+    launch_z + launch_vz * launch_vz / (2.0 * gravity)
+}
+
+/// Eq. 14: vertical landing speed v_z_land = √(2 g h_max) (downward).
+pub fn landing_vertical_speed(max_height: f64, gravity: f64) -> f64 {
+    (2.0 * gravity * max_height).sqrt()
+}
+
+/// Eq. 16: time in the air t_air = v_z/g + √(2 h_max/g); valid for downward
+/// launches too, since √(2 h_max/g) ≥ |v_z|/g.
+pub fn time_in_air(launch_vz: f64, max_height: f64, gravity: f64) -> f64 {
+    launch_vz / gravity + (2.0 * max_height / gravity).sqrt()
+}
+
+/// Eq. 17: throw distance d_throw = v_x t_air.
+pub fn throw_distance(launch_vx: f64, time_in_air: f64) -> f64 {
+    launch_vx * time_in_air
+}
+
+/// Eq. 19: horizontal speed lost in the landing impact, Δv = μ v_z_land,
+/// limited to the horizontal speed there is to lose.
+pub fn landing_speed_loss(landing_vx: f64, landing_vz: f64, slide_friction: f64) -> f64 {
+    (slide_friction * landing_vz).min(landing_vx.abs())
+}
+
+/// Eq. 20: slide distance d_slide = (|v_x_land| − μ v_z_land)² / (2 μ g),
+/// signed in the direction of v_x_land (friction opposes the motion, whatever
+/// its sign), and zero when the landing loss of eq. 19 takes all the
+/// horizontal speed.
+pub fn slide_distance(landing_vx: f64, landing_vz: f64, slide_friction: f64, gravity: f64) -> f64 {
+    let residual = landing_vx.abs() - landing_speed_loss(landing_vx, landing_vz, slide_friction);
+    landing_vx.signum() * residual * residual / (2.0 * slide_friction * gravity)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::units::{FOOT, PAPER_GRAVITY};
+
+    const G: f64 = PAPER_GRAVITY;
+
+    #[test]
+    fn downward_launch_time_in_air_matches_the_quadratic() {
+        // z(t) = z0 + vz t − g t²/2 = 0 with vz < 0.
+        let (z0, vz) = (1.5, -4.0);
+        let h = max_height(z0, vz, G);
+        let t = time_in_air(vz, h, G);
+        assert!((z0 + vz * t - G * t * t / 2.0).abs() < 1e-12);
+        assert!(t > 0.0);
+    }
+
+    #[test]
+    fn landing_vertical_speed_is_the_free_fall_speed() {
+        let (z0, vz) = (2.0, 3.0);
+        let h = max_height(z0, vz, G);
+        let t = time_in_air(vz, h, G);
+        let v_land = landing_vertical_speed(h, G);
+        assert!((v_land - (G * t - vz)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn slide_is_zero_when_the_landing_loss_takes_all_speed() {
+        assert_eq!(slide_distance(3.0, 10.0, 0.5, G), 0.0);
+        assert_eq!(landing_speed_loss(3.0, 10.0, 0.5), 3.0);
+        // Just above the threshold the slide is tiny and positive.
+        assert!(slide_distance(5.0 + 1e-6, 10.0, 0.5, G) > 0.0);
+    }
+
+    #[test]
+    fn backward_slide_opposes_backward_motion() {
+        let forward = slide_distance(20.0, 5.0, 0.6, G);
+        let backward = slide_distance(-20.0, 5.0, 0.6, G);
+        assert!(forward > 0.0);
+        assert_eq!(backward, -forward);
+    }
+
+    #[test]
+    fn slide_matches_eq_20_by_hand() {
+        // v_x = 60 ft/s, v_z = 20 ft/s, μ = 0.6: (60 − 12)² / (2 · 0.6 · 32.2) ft.
+        let d = slide_distance(60.0 * FOOT, 20.0 * FOOT, 0.6, G) / FOOT;
+        assert!((d - 48.0 * 48.0 / (2.0 * 0.6 * 32.2)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn launch_is_tangent_to_the_perimeter() {
+        // The tangential velocity (v − v_cg) is perpendicular to the radius vector.
+        let (x_cg, r, a) = (10.0, 1.2, 2.0);
+        let (x, z) = launch_position(x_cg, r, a);
+        let (vx, vz) = launch_velocity(5.0, 8.0, r, a);
+        let (rx, rz) = (x - x_cg, z - r);
+        assert!((rx * (vx - 5.0) + rz * vz).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,329 @@
+//! The outputs of `solve`: a terminal table, CSV (one row per candidate) and
+//! JSON (nested by occupant, corner and scenario).
+//!
+//! CSV and JSON keep full precision (shortest round-trip decimal of each
+//! f64, so identical inputs give identical bytes); only the table rounds.
+//! Column names carry their display unit (`throw_ft`, `launch_speed_kmh`).
+
+use serde_json::{Map, Value, json};
+
+use crate::analysis::{Analysis, Assessed, OccupantAnalysis};
+use crate::case::{Launch, RestPosition, Side};
+use crate::format::Formatter;
+use crate::quantity::{CANDIDATE_FIELDS, SUMMARY_KEYS, UnitKind, field};
+use crate::scenario::Span;
+use crate::solver::Corner;
+
+/// The tool's name and version as written into outputs.
+pub const TOOL: &str = concat!("ejreport ", env!("CARGO_PKG_VERSION"));
+
+fn launch_name(l: Launch) -> &'static str {
+    match l {
+        Launch::Up => "up",
+        Launch::Down => "down",
+    }
+}
+
+fn side_name(s: Side) -> &'static str {
+    match s {
+        Side::Leading => "leading",
+        Side::Trailing => "trailing",
+    }
+}
+
+/// The CSV header for an analysis in its display units.
+pub fn csv_header(analysis: &Analysis) -> Vec<String> {
+    let units = analysis.case.units;
+    let mut header = vec![
+        "occupant".to_string(),
+        "corner".to_string(),
+        "drag_factor".to_string(),
+        UnitKind::Radius.column("launch_radius", units),
+        "slide_friction".to_string(),
+        "scenario".to_string(),
+    ];
+    header.extend(CANDIDATE_FIELDS.iter().map(|f| f.unit.column(f.key, units)));
+    header.extend(["verdict".to_string(), "reasons".to_string()]);
+    header
+}
+
+/// One CSV record per candidate, full precision.
+pub fn csv_records(analysis: &Analysis) -> Vec<Vec<String>> {
+    let units = analysis.case.units;
+    let mut rows = Vec::new();
+    for occupant in &analysis.occupants {
+        for a in &occupant.candidates {
+            let corner = &occupant.corners[a.candidate.corner];
+            let mut row = vec![
+                occupant.occupant.id.clone(),
+                corner.code(),
+                corner.drag_factor.to_string(),
+                UnitKind::Radius.display(units, corner.launch_radius).to_string(),
+                corner.slide_friction.to_string(),
+                a.scenario.clone(),
+            ];
+            row.extend(CANDIDATE_FIELDS.iter().map(|f| f.display(&a.candidate, units).to_string()));
+            row.push(a.verdict.label().to_string());
+            row.push(a.verdict.joined());
+            rows.push(row);
+        }
+    }
+    rows
+}
+
+/// The whole CSV document.
+pub fn to_csv(analysis: &Analysis) -> Result<String, csv::Error> {
+    let mut writer = csv::WriterBuilder::new().terminator(csv::Terminator::Any(b'\n')).from_writer(Vec::new());
+    writer.write_record(csv_header(analysis))?;
+    for row in csv_records(analysis) {
+        writer.write_record(row)?;
+    }
+    let bytes = writer.into_inner().map_err(|e| csv::Error::from(e.into_error()))?;
+    // Every field is built from Strings, so the bytes are UTF-8.
+    Ok(String::from_utf8_lossy(&bytes).into_owned())
+}
+
+fn spans_json(spans: &[Span], units: crate::units::UnitSystem) -> Value {
+    let mut map = Map::new();
+    for (f, s) in CANDIDATE_FIELDS.iter().zip(spans) {
+        map.insert(
+            f.unit.column(f.key, units),
+            json!({"min": f.unit.display(units, s.min), "max": f.unit.display(units, s.max)}),
+        );
+    }
+    Value::Object(map)
+}
+
+fn candidate_json(a: &Assessed, units: crate::units::UnitSystem) -> Value {
+    let mut map = Map::new();
+    map.insert("scenario".into(), json!(a.scenario));
+    map.insert("verdict".into(), json!(a.verdict.label()));
+    map.insert("reasons".into(), json!(a.verdict.reasons));
+    for f in CANDIDATE_FIELDS {
+        map.insert(f.unit.column(f.key, units), json!(f.display(&a.candidate, units)));
+    }
+    Value::Object(map)
+}
+
+fn corner_json(corner: &Corner, units: crate::units::UnitSystem) -> Map<String, Value> {
+    let mut map = Map::new();
+    map.insert("corner".into(), json!(corner.code()));
+    map.insert("drag_factor".into(), json!(corner.drag_factor));
+    map.insert(
+        UnitKind::Radius.column("launch_radius", units),
+        json!(UnitKind::Radius.display(units, corner.launch_radius)),
+    );
+    map.insert("slide_friction".into(), json!(corner.slide_friction));
+    map
+}
+
+fn occupant_json(o: &OccupantAnalysis, units: crate::units::UnitSystem) -> Value {
+    let corners: Vec<Value> = o
+        .corners
+        .iter()
+        .map(|corner| {
+            let mut map = corner_json(corner, units);
+            let candidates: Vec<Value> = o
+                .candidates
+                .iter()
+                .filter(|a| a.candidate.corner == corner.index)
+                .map(|a| candidate_json(a, units))
+                .collect();
+            map.insert("candidates".into(), Value::Array(candidates));
+            Value::Object(map)
+        })
+        .collect();
+    let scenarios: Vec<Value> = o
+        .scenarios
+        .iter()
+        .map(|s| {
+            json!({
+                "scenario": s.scenario.name,
+                "launch": s.scenario.direction.map_or("up or down", launch_name),
+                "corners": s.scenario.corners.iter().map(|&c| o.corners[c].code()).collect::<Vec<_>>(),
+                "complete": s.scenario.complete,
+                "survives": s.survives,
+                "kept_corners": s.kept_members.iter().map(|&i| o.corners[o.candidates[i].candidate.corner].code()).collect::<Vec<_>>(),
+                "ranges": spans_json(&s.scenario.spans, units),
+                "kept_ranges": s.kept_spans.as_ref().map(|k| spans_json(k, units)),
+            })
+        })
+        .collect();
+    let length = UnitKind::Length;
+    let validation = o.validation.as_ref().map(|v| {
+        let span = |s: &Option<Span>, kind: UnitKind| {
+            s.map(|s| json!({"min": kind.display(units, s.min), "max": kind.display(units, s.max)}))
+        };
+        json!({
+            "observed": {
+                "roll": v.observed.roll,
+                "launch": launch_name(v.observed.launch),
+                length.column("throw", units): v.observed.throw.map(|t| length.display(units, t)),
+                length.column("max_height", units): v.observed.max_height.map(|h| length.display(units, h)),
+            },
+            "picked": v.picks.iter().map(|&i| json!({
+                "corner": o.corners[o.candidates[i].candidate.corner].code(),
+                "scenario": o.candidates[i].scenario,
+            })).collect::<Vec<_>>(),
+            "predicted": {
+                "roll": span(&v.roll, UnitKind::Plain),
+                length.column("throw", units): span(&v.throw, length),
+                length.column("max_height", units): span(&v.max_height, length),
+            },
+        })
+    });
+    let rest = match o.occupant.rest_position {
+        RestPosition::Along(x) => json!(length.display(units, x)),
+        RestPosition::Plan { x, y } => json!({"x": length.display(units, x), "y": length.display(units, y)}),
+    };
+    json!({
+        "id": o.occupant.id,
+        "side": side_name(o.occupant.side),
+        "portal_angle_deg": UnitKind::Angle.display(units, o.occupant.portal_angle),
+        length.column("rest_position", units): rest,
+        "notes": o.notes,
+        "corners": corners,
+        "scenarios": scenarios,
+        "validation": validation,
+    })
+}
+
+/// The JSON document: tool, case summary, and occupants nested by corner and scenario.
+pub fn to_json(analysis: &Analysis) -> String {
+    let units = analysis.case.units;
+    let doc = json!({
+        "tool": TOOL,
+        "title": analysis.case.title,
+        "units": units.name(),
+        "occupants": analysis.occupants.iter().map(|o| occupant_json(o, units)).collect::<Vec<_>>(),
+    });
+    // Serialising a Value cannot fail.
+    let mut text = serde_json::to_string_pretty(&doc).unwrap_or_default();
+    text.push('\n');
+    text
+}
+
+/// Aligns rows of cells into columns separated by two spaces.
+fn aligned(rows: &[Vec<String>]) -> String {
+    let columns = rows.iter().map(Vec::len).max().unwrap_or(0);
+    let width = |c: usize| rows.iter().filter_map(|r| r.get(c)).map(|s| s.chars().count()).max().unwrap_or(0);
+    let widths: Vec<usize> = (0..columns).map(width).collect();
+    let mut out = String::new();
+    for row in rows {
+        let line: Vec<String> = row
+            .iter()
+            .enumerate()
+            .map(|(c, cell)| {
+                let pad = widths[c].saturating_sub(cell.chars().count());
+                if c + 1 == row.len() { cell.clone() } else { format!("{cell}{}", " ".repeat(pad)) }
+            })
+            .collect();
+        out.push_str("  ");
+        out.push_str(line.join("  ").trim_end());
+        out.push('\n');
+    }
+    out
+}
+
+/// The readable terminal table: per occupant, its scenarios with ranges,
+/// then every candidate with its verdict.
+pub fn to_table(analysis: &Analysis) -> String {
+    let f = Formatter::new(analysis.case.units);
+    let mut out = format!("{}\n", analysis.case.title);
+    for o in &analysis.occupants {
+        let occ = &o.occupant;
+        let rest = match occ.rest_position {
+            RestPosition::Along(x) => f.length(x),
+            RestPosition::Plan { x, y } => format!("({}, {})", f.length(x), f.length(y)),
+        };
+        out.push_str(&format!(
+            "\n{} ({} side, portal angle {}, rest position {}): {} candidates in {} corners, {} scenarios\n",
+            occ.id,
+            side_name(occ.side),
+            f.value(UnitKind::Angle, occ.portal_angle, 0),
+            rest,
+            o.candidates.len(),
+            o.corners.len(),
+            o.scenarios.len()
+        ));
+        for note in &o.notes {
+            out.push_str(&format!("  note: {note}\n"));
+        }
+        let summary: Vec<_> = SUMMARY_KEYS.iter().filter_map(|k| field(k)).collect();
+        let mut rows = vec![{
+            let mut h = vec!["scenario".to_string(), "corners".to_string(), "status".to_string()];
+            h.extend(summary.iter().map(|s| match s.unit.unit(f.units) {
+                Some(u) => format!("{} ({u})", s.label.to_lowercase()),
+                None => s.label.to_lowercase(),
+            }));
+            h
+        }];
+        for s in &o.scenarios {
+            let mut row = vec![
+                s.scenario.name.clone(),
+                format!("{}/{}", s.scenario.corners.len(), o.corners.len()),
+                if s.survives { "kept".to_string() } else { "excluded".to_string() },
+            ];
+            for field in &summary {
+                let i = CANDIDATE_FIELDS.iter().position(|c| c.key == field.key).unwrap_or(0);
+                let span = s.scenario.spans[i];
+                let d = f.decimals(field.unit, field.decimals());
+                let a = f.number(field.unit, span.min, d);
+                let b = f.number(field.unit, span.max, d);
+                row.push(if a == b { a } else { format!("{a}–{b}") });
+            }
+            rows.push(row);
+        }
+        out.push_str(&aligned(&rows));
+        if let Some(v) = &o.validation {
+            let range = |s: &Option<Span>, kind: UnitKind, d: usize| {
+                s.map_or("no candidate".to_string(), |s| f.range(kind, s.min, s.max, d))
+            };
+            let actual = |x: Option<f64>| x.map_or("–".to_string(), |x| f.length(x));
+            out.push_str(&format!(
+                "  validation (observed launch {}, roll {}): roll {} predicted {}; throw {} predicted {}; max height {} predicted {}\n",
+                launch_name(v.observed.launch),
+                f.plain(v.observed.roll, 2),
+                f.plain(v.observed.roll, 2),
+                range(&v.roll, UnitKind::Plain, 2),
+                actual(v.observed.throw),
+                range(&v.throw, UnitKind::Length, f.length_decimals()),
+                actual(v.observed.max_height),
+                range(&v.max_height, UnitKind::Length, f.length_decimals()),
+            ));
+        }
+        let mut rows = vec![vec![
+            "".to_string(),
+            "corner".to_string(),
+            "scenario".to_string(),
+            "t (s)".to_string(),
+            "roll".to_string(),
+            format!("throw ({})", f.units.length()),
+            format!("max height ({})", f.units.length()),
+            format!("slide ({})", f.units.length()),
+            "verdict".to_string(),
+        ]];
+        for a in &o.candidates {
+            let c = &a.candidate;
+            let d = f.length_decimals();
+            rows.push(vec![
+                if a.verdict.kept() { " ".to_string() } else { "x".to_string() },
+                o.corners[c.corner].code(),
+                a.scenario.clone(),
+                f.plain(c.ejection.time, 3),
+                f.plain(c.ejection.roll_number(), 2),
+                f.number(UnitKind::Length, c.ejection.throw, d),
+                f.number(UnitKind::Length, c.ejection.max_height, d),
+                f.number(UnitKind::Length, c.ejection.slide, d),
+                if a.verdict.reasons.is_empty() {
+                    a.verdict.label().to_string()
+                } else {
+                    format!("{}: {}", a.verdict.label(), a.verdict.joined())
+                },
+            ]);
+        }
+        out.push_str("  candidates (x = excluded; corner letters: drag factor, launch radius, friction, L low, H high):\n");
+        out.push_str(&aligned(&rows));
+    }
+    out
+}

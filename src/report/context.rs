@@ -1,0 +1,505 @@
+//! The report context: everything a template may show, as plain data.
+//!
+//! Numbers stay SI; templates format them with the unit filters of
+//! [`super::filters`], so a firm's own template shows the same numbers in the
+//! same units. Strings are raw; the template environment escapes them. The
+//! shape of this context is the documented template interface (README,
+//! "Templates").
+
+use serde::Serialize;
+
+use crate::analysis::{Analysis, OccupantAnalysis};
+use crate::case::{Bracket, Launch, OpenedAt, RestPosition, Side};
+use crate::model::VehicleDynamics;
+use crate::quantity::{CANDIDATE_FIELDS, SUMMARY_KEYS};
+use crate::scenario::Span;
+use crate::verdict::{Effect, release_angle_mod_360};
+
+/// The whole template context.
+#[derive(Debug, Serialize)]
+pub struct ReportContext {
+    pub tool: Tool,
+    pub case: CaseInfo,
+    pub units: Units,
+    /// Gravity, m/s².
+    pub gravity: f64,
+    pub vehicle: VehicleInfo,
+    pub evidence: EvidenceInfo,
+    pub occupants: Vec<OccupantInfo>,
+    /// True when some occupant has observed values (a validation case).
+    pub has_validation: bool,
+    /// The quantities of the summary tables: key, label.
+    pub summary_fields: Vec<FieldInfo>,
+    pub figures: VehicleFigures,
+    pub solver: SolverInfo,
+}
+
+/// Numerical settings of the solver, for the method section.
+#[derive(Debug, Serialize)]
+pub struct SolverInfo {
+    pub samples_per_roll: usize,
+}
+
+#[derive(Debug, Serialize)]
+pub struct Tool {
+    pub name: &'static str,
+    pub version: &'static str,
+}
+
+#[derive(Debug, Serialize)]
+pub struct CaseInfo {
+    pub title: String,
+    pub analyst: Option<String>,
+    pub date: Option<String>,
+    /// The case file name as given (e.g. `expedition-dolly.yaml`).
+    pub file: String,
+    /// The case file's text, verbatim.
+    pub source: String,
+}
+
+/// Display unit symbols.
+#[derive(Debug, Serialize)]
+pub struct Units {
+    pub system: &'static str,
+    pub length: &'static str,
+    pub radius: &'static str,
+    pub speed: &'static str,
+    pub acceleration: &'static str,
+    /// Typst page size for this unit system.
+    pub paper: &'static str,
+}
+
+#[derive(Debug, Serialize)]
+pub struct FieldInfo {
+    pub key: &'static str,
+    pub label: &'static str,
+    /// Filter name for this field's unit (`dist`, `speed`, …).
+    pub filter: &'static str,
+    pub decimals: usize,
+}
+
+#[derive(Debug, Serialize)]
+pub struct VehicleInfo {
+    /// m.
+    pub roll_distance: f64,
+    /// Revolutions.
+    pub rolls: f64,
+    /// Degrees (for the inputs table).
+    pub roll_angle_deg: f64,
+    pub drag_factor: Bracket,
+    /// rad.
+    pub heading_change: f64,
+    /// The dynamics at each distinct drag factor.
+    pub dynamics: Vec<DynamicsInfo>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct DynamicsInfo {
+    pub drag_factor: f64,
+    /// m/s (eq. 1).
+    pub initial_speed: f64,
+    /// s (eq. 2).
+    pub roll_duration: f64,
+    /// rad/s (eq. 7).
+    pub peak_roll_rate: f64,
+}
+
+#[derive(Debug, Serialize)]
+pub struct EvidenceInfo {
+    pub min_roll: f64,
+    pub forward_release_only: bool,
+    /// rad.
+    pub direction_tolerance: f64,
+    pub glazing: Vec<GlazingInfo>,
+    pub obstacles: Vec<ObstacleInfo>,
+    /// True when any rule beyond the default quarter-turn cutoff is in use.
+    pub any: bool,
+}
+
+#[derive(Debug, Serialize)]
+pub struct GlazingInfo {
+    pub portal: String,
+    /// `open`, or a roll number / time as text for the reader.
+    pub opened: String,
+}
+
+#[derive(Debug, Serialize)]
+pub struct ObstacleInfo {
+    pub name: String,
+    pub from: f64,
+    pub to: f64,
+    pub height: f64,
+}
+
+#[derive(Debug, Serialize)]
+pub struct VehicleFigures {
+    pub speed: String,
+    pub roll_rate: String,
+}
+
+#[derive(Debug, Serialize)]
+pub struct OccupantInfo {
+    pub id: String,
+    pub side: &'static str,
+    /// rad.
+    pub portal_angle: f64,
+    pub portal: Option<String>,
+    pub launch_radius: Bracket,
+    pub slide_friction: Bracket,
+    /// m along the path.
+    pub rest_x: f64,
+    /// m, for plan positions.
+    pub rest_y: Option<f64>,
+    pub launch: Option<&'static str>,
+    pub constraints: Vec<ConstraintInfo>,
+    pub notes: Vec<String>,
+    pub corner_count: usize,
+    pub corners: Vec<CornerInfo>,
+    pub candidates: Vec<CandidateInfo>,
+    pub kept_count: usize,
+    pub scenarios: Vec<ScenarioInfo>,
+    pub surviving_count: usize,
+    pub validation: Option<ValidationInfo>,
+    pub figures: OccupantFigures,
+}
+
+#[derive(Debug, Serialize)]
+pub struct ConstraintInfo {
+    pub quantity: &'static str,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub filter: &'static str,
+    pub because: Option<String>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct CornerInfo {
+    pub code: String,
+    pub drag_factor: f64,
+    pub launch_radius: f64,
+    pub slide_friction: f64,
+}
+
+#[derive(Debug, Serialize)]
+pub struct CandidateInfo {
+    pub corner: String,
+    pub scenario: String,
+    pub kept: bool,
+    pub verdict: &'static str,
+    /// Reasons that exclude.
+    pub exclusions: Vec<String>,
+    /// Warnings that do not exclude.
+    pub flags: Vec<String>,
+    /// Release angle modulo 360°, rad.
+    pub release_angle_mod: f64,
+    /// Every field of [`CANDIDATE_FIELDS`] by key, SI.
+    pub values: std::collections::BTreeMap<&'static str, f64>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct ScenarioInfo {
+    pub name: String,
+    pub launch: &'static str,
+    pub corners: Vec<String>,
+    pub complete: bool,
+    pub survives: bool,
+    pub kept_corners: Vec<String>,
+    /// Span of every field by key over all members, SI.
+    pub all: std::collections::BTreeMap<&'static str, Span>,
+    /// Span over kept members only (absent when none is kept).
+    pub kept: Option<std::collections::BTreeMap<&'static str, Span>>,
+    /// Reasons excluding members, deduplicated, in order.
+    pub exclusions: Vec<String>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct ValidationInfo {
+    pub observed_roll: f64,
+    pub observed_launch: &'static str,
+    pub observed_throw: Option<f64>,
+    pub observed_max_height: Option<f64>,
+    pub roll: Option<Span>,
+    pub throw: Option<Span>,
+    pub max_height: Option<Span>,
+    pub picks: Vec<String>,
+    pub corners_without_pick: Vec<String>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct OccupantFigures {
+    pub rest: String,
+    pub trajectory: String,
+}
+
+fn launch_name(l: Launch) -> &'static str {
+    match l {
+        Launch::Up => "up",
+        Launch::Down => "down",
+    }
+}
+
+/// The filter name that formats a unit kind.
+pub fn filter_for(kind: crate::quantity::UnitKind) -> &'static str {
+    use crate::quantity::UnitKind::*;
+    match kind {
+        Length => "dist",
+        Radius => "radius",
+        Speed => "speed",
+        Angle => "angle",
+        RollRate => "rate",
+        Time => "secs",
+        Plain => "num",
+    }
+}
+
+/// A safe file-name stem for an occupant id (figures are named after it).
+pub fn file_stem(id: &str) -> String {
+    let stem: String = id
+        .chars()
+        .map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' })
+        .collect();
+    if stem.is_empty() { "occupant".to_string() } else { stem }
+}
+
+/// Figure file names of occupant `index` (unique even when ids map to the same stem).
+pub fn occupant_figure_names(index: usize, id: &str) -> OccupantFigures {
+    let stem = format!("{:02}-{}", index + 1, file_stem(id));
+    OccupantFigures {
+        rest: format!("figures/{stem}-rest.svg"),
+        trajectory: format!("figures/{stem}-trajectory.svg"),
+    }
+}
+
+/// File names of the vehicle figures.
+pub fn vehicle_figure_names() -> VehicleFigures {
+    VehicleFigures {
+        speed: "figures/vehicle-speed.svg".to_string(),
+        roll_rate: "figures/vehicle-roll-rate.svg".to_string(),
+    }
+}
+
+/// Builds the context of an analysis. `file` and `source` are the case file's name and text.
+pub fn build(analysis: &Analysis, file: &str, source: &str) -> ReportContext {
+    let case = &analysis.case;
+    let units = case.units;
+    let dynamics = case
+        .vehicle
+        .drag_factor
+        .ends()
+        .into_iter()
+        .map(|f| {
+            let v = VehicleDynamics::new(case.vehicle.roll_distance, case.vehicle.total_roll, f, case.gravity);
+            DynamicsInfo {
+                drag_factor: f,
+                initial_speed: v.initial_speed,
+                roll_duration: v.roll_duration,
+                peak_roll_rate: v.peak_roll_rate,
+            }
+        })
+        .collect();
+    let e = &case.evidence;
+    let evidence = EvidenceInfo {
+        min_roll: e.min_roll,
+        forward_release_only: e.forward_release_only,
+        direction_tolerance: e.direction_tolerance,
+        glazing: e
+            .glazing
+            .iter()
+            .map(|g| GlazingInfo {
+                portal: g.portal.clone(),
+                opened: match g.opened_at {
+                    OpenedAt::Open => "open from the start".to_string(),
+                    OpenedAt::Roll(r) => format!("at {} rolls", crate::format::fixed(r, 2)),
+                    OpenedAt::Time(t) => format!("at {} s", crate::format::fixed(t, 3)),
+                },
+            })
+            .collect(),
+        obstacles: e
+            .obstacles
+            .iter()
+            .map(|o| ObstacleInfo {
+                name: o.name.clone(),
+                from: o.from,
+                to: o.to,
+                height: o.height,
+            })
+            .collect(),
+        any: !e.glazing.is_empty()
+            || !e.obstacles.is_empty()
+            || e.forward_release_only
+            || case.vehicle.heading_change != 0.0
+            || case.occupants.iter().any(|o| !o.constraints.is_empty() || o.launch.is_some()),
+    };
+    let occupants: Vec<OccupantInfo> =
+        analysis.occupants.iter().enumerate().map(|(i, o)| occupant(i, o)).collect();
+    ReportContext {
+        tool: Tool {
+            name: "ejreport",
+            version: env!("CARGO_PKG_VERSION"),
+        },
+        case: CaseInfo {
+            title: case.title.clone(),
+            analyst: case.analyst.clone(),
+            date: case.date.map(|d| d.to_string()),
+            file: file.to_string(),
+            source: source.to_string(),
+        },
+        units: Units {
+            system: units.name(),
+            length: units.length().symbol,
+            radius: units.radius().symbol,
+            speed: units.speed().symbol,
+            acceleration: units.acceleration().symbol,
+            paper: match units {
+                crate::units::UnitSystem::Us => "us-letter",
+                crate::units::UnitSystem::Si => "a4",
+            },
+        },
+        gravity: case.gravity,
+        vehicle: VehicleInfo {
+            roll_distance: case.vehicle.roll_distance,
+            rolls: case.vehicle.total_roll / std::f64::consts::TAU,
+            roll_angle_deg: case.vehicle.total_roll / crate::units::DEGREE,
+            drag_factor: case.vehicle.drag_factor,
+            heading_change: case.vehicle.heading_change,
+            dynamics,
+        },
+        evidence,
+        has_validation: occupants.iter().any(|o| o.validation.is_some()),
+        occupants,
+        summary_fields: SUMMARY_KEYS
+            .iter()
+            .filter_map(|k| crate::quantity::field(k))
+            .map(|f| FieldInfo {
+                key: f.key,
+                label: f.label,
+                filter: filter_for(f.unit),
+                decimals: f.decimals(),
+            })
+            .collect(),
+        figures: vehicle_figure_names(),
+        solver: SolverInfo {
+            samples_per_roll: crate::solver::SAMPLES_PER_ROLL,
+        },
+    }
+}
+
+fn spans_by_key(spans: &[Span]) -> std::collections::BTreeMap<&'static str, Span> {
+    CANDIDATE_FIELDS.iter().zip(spans).map(|(f, s)| (f.key, *s)).collect()
+}
+
+fn occupant(index: usize, o: &OccupantAnalysis) -> OccupantInfo {
+    let occ = &o.occupant;
+    let code = |corner: usize| o.corners[corner].code();
+    let candidates: Vec<CandidateInfo> = o
+        .candidates
+        .iter()
+        .map(|a| {
+            let texts = |effect: Effect| {
+                a.verdict
+                    .reasons
+                    .iter()
+                    .filter(|r| r.effect == effect)
+                    .map(|r| r.text.clone())
+                    .collect()
+            };
+            CandidateInfo {
+                corner: code(a.candidate.corner),
+                scenario: a.scenario.clone(),
+                kept: a.verdict.kept(),
+                verdict: a.verdict.label(),
+                exclusions: texts(Effect::Exclude),
+                flags: texts(Effect::Flag),
+                release_angle_mod: release_angle_mod_360(&a.candidate.ejection),
+                values: CANDIDATE_FIELDS.iter().map(|f| (f.key, (f.get)(&a.candidate))).collect(),
+            }
+        })
+        .collect();
+    let scenarios: Vec<ScenarioInfo> = o
+        .scenarios
+        .iter()
+        .map(|s| {
+            let mut exclusions: Vec<String> = Vec::new();
+            for &m in &s.scenario.members {
+                for r in &o.candidates[m].verdict.reasons {
+                    if r.effect == Effect::Exclude && !exclusions.contains(&r.text) {
+                        exclusions.push(r.text.clone());
+                    }
+                }
+            }
+            ScenarioInfo {
+                name: s.scenario.name.clone(),
+                launch: s.scenario.direction.map_or("up or down", launch_name),
+                corners: s.scenario.corners.iter().map(|&c| code(c)).collect(),
+                complete: s.scenario.complete,
+                survives: s.survives,
+                kept_corners: s.kept_members.iter().map(|&m| code(o.candidates[m].candidate.corner)).collect(),
+                all: spans_by_key(&s.scenario.spans),
+                kept: s.kept_spans.as_deref().map(spans_by_key),
+                exclusions,
+            }
+        })
+        .collect();
+    let (rest_x, rest_y) = match occ.rest_position {
+        RestPosition::Along(x) => (x, None),
+        RestPosition::Plan { x, y } => (x, Some(y)),
+    };
+    OccupantInfo {
+        id: occ.id.clone(),
+        side: match occ.side {
+            Side::Leading => "leading",
+            Side::Trailing => "trailing",
+        },
+        portal_angle: occ.portal_angle,
+        portal: occ.portal.clone(),
+        launch_radius: occ.launch_radius,
+        slide_friction: occ.slide_friction,
+        rest_x,
+        rest_y,
+        launch: occ.launch.map(launch_name),
+        constraints: occ
+            .constraints
+            .iter()
+            .map(|c| ConstraintInfo {
+                quantity: c.quantity.name(),
+                min: c.min,
+                max: c.max,
+                filter: match c.quantity.dimension() {
+                    Some(crate::units::Dimension::Length) => "dist",
+                    Some(crate::units::Dimension::Speed) => "speed",
+                    Some(crate::units::Dimension::Time) => "secs",
+                    _ => "num",
+                },
+                because: c.because.clone(),
+            })
+            .collect(),
+        notes: o.notes.clone(),
+        corner_count: o.corners.len(),
+        corners: o
+            .corners
+            .iter()
+            .map(|c| CornerInfo {
+                code: c.code(),
+                drag_factor: c.drag_factor,
+                launch_radius: c.launch_radius,
+                slide_friction: c.slide_friction,
+            })
+            .collect(),
+        kept_count: candidates.iter().filter(|c| c.kept).count(),
+        candidates,
+        surviving_count: scenarios.iter().filter(|s| s.survives).count(),
+        scenarios,
+        validation: o.validation.as_ref().map(|v| ValidationInfo {
+            observed_roll: v.observed.roll,
+            observed_launch: launch_name(v.observed.launch),
+            observed_throw: v.observed.throw,
+            observed_max_height: v.observed.max_height,
+            roll: v.roll,
+            throw: v.throw,
+            max_height: v.max_height,
+            picks: v.picks.iter().map(|&i| format!("{} {}", code(o.candidates[i].candidate.corner), o.candidates[i].scenario)).collect(),
+            corners_without_pick: v.corners_without_pick.iter().map(|&c| code(c)).collect(),
+        }),
+        figures: occupant_figure_names(index, &occ.id),
+    }
+}

@@ -1,0 +1,142 @@
+//! Bracketed one-dimensional numerics: Brent's root finder and a
+//! golden-section extremum search.
+//!
+//! These are generic over any continuous function; they know nothing of the
+//! model. The candidate solver ([`crate::solver`]) decides where to look.
+
+/// Finds a root of `f` in `[a, b]`, given `f(a)` and `f(b)` of opposite signs
+/// (or one of them zero), by Brent's method (Brent 1973, ch. 4): inverse
+/// quadratic interpolation with a bisection safeguard, so it converges
+/// whenever `f` is continuous. Stops when the bracket is narrower than
+/// `tolerance` or `f` is exactly zero.
+pub fn brent(f: &mut impl FnMut(f64) -> f64, mut a: f64, mut b: f64, mut fa: f64, mut fb: f64, tolerance: f64) -> f64 {
+    if fa == 0.0 {
+        return a;
+    }
+    if fb == 0.0 {
+        return b;
+    }
+    let (mut c, mut fc) = (a, fa);
+    let mut d = b - a;
+    let mut e = d;
+    for _ in 0..200 {
+        if (fb > 0.0) == (fc > 0.0) {
+            // Keep the root between b and c.
+            c = a;
+            fc = fa;
+            d = b - a;
+            e = d;
+        }
+        if fc.abs() < fb.abs() {
+            a = b;
+            b = c;
+            c = a;
+            fa = fb;
+            fb = fc;
+            fc = fa;
+        }
+        let tol = 2.0 * f64::EPSILON * b.abs() + 0.5 * tolerance;
+        let m = 0.5 * (c - b);
+        if m.abs() <= tol || fb == 0.0 {
+            return b;
+        }
+        if e.abs() >= tol && fa.abs() > fb.abs() {
+            // Try interpolation (secant if a == c, else inverse quadratic).
+            let s = fb / fa;
+            let (mut p, mut q);
+            if a == c {
+                p = 2.0 * m * s;
+                q = 1.0 - s;
+            } else {
+                let qa = fa / fc;
+                let r = fb / fc;
+                p = s * (2.0 * m * qa * (qa - r) - (b - a) * (r - 1.0));
+                q = (qa - 1.0) * (r - 1.0) * (s - 1.0);
+            }
+            if p > 0.0 {
+                q = -q;
+            } else {
+                p = -p;
+            }
+            if 2.0 * p < (3.0 * m * q - (tol * q).abs()).min((e * q).abs()) {
+                e = d;
+                d = p / q;
+            } else {
+                d = m;
+                e = m;
+            }
+        } else {
+            d = m;
+            e = m;
+        }
+        a = b;
+        fa = fb;
+        b += if d.abs() > tol { d } else { tol.copysign(m) };
+        fb = f(b);
+    }
+    b
+}
+
+/// Finds the minimiser of `f` on `[a, b]` by golden-section search, assuming
+/// `f` is unimodal there; returns `(x, f(x))`. Runs until the bracket is
+/// narrower than `tolerance`.
+pub fn golden_minimum(f: &mut impl FnMut(f64) -> f64, mut a: f64, mut b: f64, tolerance: f64) -> (f64, f64) {
+    const INV_PHI: f64 = 0.618_033_988_749_894_9; // (√5 − 1)/2
+    let mut x1 = b - INV_PHI * (b - a);
+    let mut x2 = a + INV_PHI * (b - a);
+    let (mut f1, mut f2) = (f(x1), f(x2));
+    while (b - a).abs() > tolerance {
+        if f1 <= f2 {
+            b = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = b - INV_PHI * (b - a);
+            f1 = f(x1);
+        } else {
+            a = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = a + INV_PHI * (b - a);
+            f2 = f(x2);
+        }
+    }
+    if f1 <= f2 { (x1, f1) } else { (x2, f2) }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn brent_finds_a_simple_root_to_full_precision() {
+        let mut f = |x: f64| x * x - 2.0;
+        let r = brent(&mut f, 0.0, 2.0, -2.0, 2.0, 1e-15);
+        assert!((r - 2f64.sqrt()).abs() < 1e-15);
+    }
+
+    #[test]
+    fn brent_handles_steep_and_flat_functions() {
+        let mut f = |x: f64| (x - 0.3).powi(3);
+        let (f0, f1) = (f(0.0), f(1.0));
+        let r = brent(&mut f, 0.0, 1.0, f0, f1, 1e-14);
+        assert!((r - 0.3).abs() < 1e-9);
+        let mut g = |x: f64| if x < 0.7 { -1.0 } else { 1.0 };
+        let r = brent(&mut g, 0.0, 1.0, -1.0, 1.0, 1e-14);
+        assert!((r - 0.7).abs() < 1e-13);
+    }
+
+    #[test]
+    fn golden_section_finds_the_minimum() {
+        let mut f = |x: f64| (x - 0.4).powi(2);
+        let (x, fx) = golden_minimum(&mut f, 0.0, 1.0, 1e-10);
+        assert!((x - 0.4).abs() < 1e-9);
+        assert!(fx < 1e-18);
+        // With an offset the minimiser is only located to √ε (values tie in
+        // floating point), but the minimum value, which is what the solver
+        // uses, is still exact to rounding.
+        let mut g = |x: f64| (x - 0.4).powi(2) + 1.0;
+        let (x, gx) = golden_minimum(&mut g, 0.0, 1.0, 1e-10);
+        assert!((x - 0.4).abs() < 1e-7);
+        assert_eq!(gx, 1.0);
+    }
+}

@@ -1,0 +1,246 @@
+//! Physical quantities and their units: the one unit system of ejreport.
+//!
+//! Everything inside the library is SI (metres, seconds, radians). This module
+//! owns the two boundaries where other units appear: *parsing* a case-file
+//! value such as `106 ft` or `467 deg/s` into an SI number, and the *display
+//! system* (`us` or `si`) that says which unit each kind of quantity is shown
+//! in. Every conversion factor is exact by definition (1 ft = 0.3048 m,
+//! 1 in = 0.0254 m, 1 mph = 0.44704 m/s, 1 g = 9.80665 m/s²).
+//!
+//! Number formatting (decimals, range dashes) is not here: see [`crate::format`].
+
+use std::f64::consts::PI;
+use std::fmt;
+
+/// One foot in metres (exact, international foot).
+pub const FOOT: f64 = 0.3048;
+/// One inch in metres (exact).
+pub const INCH: f64 = 0.0254;
+/// One mile per hour in metres per second (exact: 1609.344 m / 3600 s).
+pub const MPH: f64 = 0.44704;
+/// One kilometre per hour in metres per second (exact).
+pub const KMH: f64 = 1000.0 / 3600.0;
+/// One degree in radians.
+pub const DEGREE: f64 = PI / 180.0;
+/// Standard gravity in m/s² (exact, CGPM 1901): the meaning of the unit `g`.
+pub const STANDARD_GRAVITY: f64 = 9.80665;
+/// The paper's value of g, 32.2 ft/s², in m/s²: the default gravity of a case.
+pub const PAPER_GRAVITY: f64 = 32.2 * FOOT;
+
+/// The kind of a dimensional quantity, which fixes the units it may be written in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Dimension {
+    Length,
+    Speed,
+    Angle,
+    AngularRate,
+    Time,
+    Acceleration,
+}
+
+impl Dimension {
+    /// The units accepted for this dimension and their factor to SI.
+    fn units(self) -> &'static [(&'static str, f64)] {
+        match self {
+            Dimension::Length => &[
+                ("ft", FOOT),
+                ("in", INCH),
+                ("m", 1.0),
+                ("cm", 0.01),
+                ("mm", 0.001),
+            ],
+            Dimension::Speed => &[
+                ("mph", MPH),
+                ("km/h", KMH),
+                ("ft/s", FOOT),
+                ("m/s", 1.0),
+            ],
+            Dimension::Angle => &[("deg", DEGREE), ("rad", 1.0)],
+            Dimension::AngularRate => &[("deg/s", DEGREE), ("rad/s", 1.0)],
+            Dimension::Time => &[("s", 1.0), ("ms", 0.001)],
+            Dimension::Acceleration => &[
+                ("ft/s^2", FOOT),
+                ("ft/s²", FOOT),
+                ("m/s^2", 1.0),
+                ("m/s²", 1.0),
+                ("g", STANDARD_GRAVITY),
+            ],
+        }
+    }
+
+    /// What the user should have written, e.g. "a length with its unit, like `106 ft` (units: ft, in, m, cm, mm)".
+    pub fn expected(self) -> String {
+        let (noun, example) = match self {
+            Dimension::Length => ("a length", "106 ft"),
+            Dimension::Speed => ("a speed", "43 mph"),
+            Dimension::Angle => ("an angle", "130 deg"),
+            Dimension::AngularRate => ("a roll rate", "467 deg/s"),
+            Dimension::Time => ("a time", "0.9 s"),
+            Dimension::Acceleration => ("an acceleration", "32.2 ft/s^2"),
+        };
+        let names: Vec<&str> = self
+            .units()
+            .iter()
+            .map(|(name, _)| *name)
+            .filter(|name| !name.contains('²'))
+            .collect();
+        format!(
+            "{noun} with its unit, like `{example}` (units: {})",
+            names.join(", ")
+        )
+    }
+
+    /// Parses `"<number> <unit>"` into an SI value.
+    pub fn parse(self, text: &str) -> Result<f64, String> {
+        let text = text.trim();
+        let split = text
+            .find(|c: char| c.is_whitespace() || (c.is_alphabetic() && c != 'e' && c != 'E'))
+            .unwrap_or(text.len());
+        let (number, unit) = text.split_at(split);
+        let unit = unit.trim();
+        let value: f64 = number
+            .trim()
+            .parse()
+            .map_err(|_| format!("`{text}` is not {}", self.expected()))?;
+        if !value.is_finite() {
+            return Err(format!("`{text}` is not a finite number"));
+        }
+        if unit.is_empty() {
+            return Err(format!("`{text}` has no unit: expected {}", self.expected()));
+        }
+        match self.units().iter().find(|(name, _)| *name == unit) {
+            Some((_, factor)) => Ok(value * factor),
+            None => Err(format!(
+                "unknown unit `{unit}` in `{text}`: expected {}",
+                self.expected()
+            )),
+        }
+    }
+}
+
+/// The units a report or table shows its numbers in (`units:` in the case file).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum UnitSystem {
+    /// Feet, inches (launch radius), mph, degrees.
+    #[default]
+    Us,
+    /// Metres, centimetres (launch radius), km/h, degrees.
+    Si,
+}
+
+/// A display unit: its symbol as printed, the suffix used in column names, and its size in SI.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DisplayUnit {
+    /// Printed symbol, e.g. `ft`, `km/h`.
+    pub symbol: &'static str,
+    /// Column-name suffix, e.g. `ft`, `kmh`.
+    pub column: &'static str,
+    /// One display unit in SI units.
+    pub si: f64,
+}
+
+impl DisplayUnit {
+    /// Converts an SI value into this unit.
+    pub fn from_si(self, si_value: f64) -> f64 {
+        si_value / self.si
+    }
+}
+
+impl fmt::Display for DisplayUnit {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.symbol)
+    }
+}
+
+const FT: DisplayUnit = DisplayUnit { symbol: "ft", column: "ft", si: FOOT };
+const IN: DisplayUnit = DisplayUnit { symbol: "in", column: "in", si: INCH };
+const M: DisplayUnit = DisplayUnit { symbol: "m", column: "m", si: 1.0 };
+const CM: DisplayUnit = DisplayUnit { symbol: "cm", column: "cm", si: 0.01 };
+const MPH_UNIT: DisplayUnit = DisplayUnit { symbol: "mph", column: "mph", si: MPH };
+const KMH_UNIT: DisplayUnit = DisplayUnit { symbol: "km/h", column: "kmh", si: KMH };
+/// Degrees, the display unit of every angle in both systems.
+pub const DEG: DisplayUnit = DisplayUnit { symbol: "deg", column: "deg", si: DEGREE };
+/// Degrees per second, the display unit of roll rates in both systems.
+pub const DEG_PER_S: DisplayUnit = DisplayUnit { symbol: "deg/s", column: "dps", si: DEGREE };
+/// Seconds, the display unit of times in both systems.
+pub const SECOND: DisplayUnit = DisplayUnit { symbol: "s", column: "s", si: 1.0 };
+
+impl UnitSystem {
+    /// Unit of distances and positions (ft or m).
+    pub fn length(self) -> DisplayUnit {
+        match self {
+            UnitSystem::Us => FT,
+            UnitSystem::Si => M,
+        }
+    }
+    /// Unit of launch radii (in or cm).
+    pub fn radius(self) -> DisplayUnit {
+        match self {
+            UnitSystem::Us => IN,
+            UnitSystem::Si => CM,
+        }
+    }
+    /// Unit of speeds (mph or km/h).
+    pub fn speed(self) -> DisplayUnit {
+        match self {
+            UnitSystem::Us => MPH_UNIT,
+            UnitSystem::Si => KMH_UNIT,
+        }
+    }
+    /// Unit of accelerations (ft/s² or m/s²).
+    pub fn acceleration(self) -> DisplayUnit {
+        match self {
+            UnitSystem::Us => DisplayUnit { symbol: "ft/s²", column: "ftps2", si: FOOT },
+            UnitSystem::Si => DisplayUnit { symbol: "m/s²", column: "mps2", si: 1.0 },
+        }
+    }
+    /// The name used in the case file.
+    pub fn name(self) -> &'static str {
+        match self {
+            UnitSystem::Us => "us",
+            UnitSystem::Si => "si",
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_every_unit_exactly() {
+        assert_eq!(Dimension::Length.parse("106 ft"), Ok(106.0 * 0.3048));
+        assert_eq!(Dimension::Length.parse("48 in"), Ok(48.0 * 0.0254));
+        assert_eq!(Dimension::Length.parse("122 cm"), Ok(1.22));
+        assert_eq!(Dimension::Speed.parse("43 mph"), Ok(43.0 * 0.44704));
+        assert_eq!(Dimension::Speed.parse("36 km/h"), Ok(10.0));
+        assert_eq!(Dimension::Speed.parse("10 ft/s"), Ok(3.048));
+        assert_eq!(Dimension::Angle.parse("180 deg"), Ok(PI));
+        assert_eq!(Dimension::AngularRate.parse("8.2 rad/s"), Ok(8.2));
+        assert_eq!(Dimension::Time.parse("250 ms"), Ok(0.25));
+        assert_eq!(Dimension::Acceleration.parse("1 g"), Ok(9.80665));
+        assert_eq!(Dimension::Acceleration.parse("32.2 ft/s^2"), Ok(PAPER_GRAVITY));
+        assert_eq!(Dimension::Length.parse("1e2 m"), Ok(100.0));
+        assert_eq!(Dimension::Length.parse("-3 ft"), Ok(-3.0 * FOOT));
+    }
+
+    #[test]
+    fn rejects_missing_wrong_or_unknown_units() {
+        let err = Dimension::Length.parse("106").unwrap_err();
+        assert!(err.contains("has no unit") && err.contains("106 ft"), "{err}");
+        let err = Dimension::Length.parse("106 mph").unwrap_err();
+        assert!(err.contains("unknown unit `mph`"), "{err}");
+        let err = Dimension::Speed.parse("fast mph").unwrap_err();
+        assert!(err.contains("is not a speed"), "{err}");
+        assert!(Dimension::Length.parse("NaN ft").is_err());
+        assert!(Dimension::Length.parse("inf ft").is_err());
+    }
+
+    #[test]
+    fn display_units_follow_the_system() {
+        assert_eq!(UnitSystem::Us.length().from_si(FOOT * 3.0), 3.0);
+        assert_eq!(UnitSystem::Si.speed().column, "kmh");
+        assert_eq!(UnitSystem::Us.radius().symbol, "in");
+    }
+}
