@@ -19,32 +19,77 @@ occupants:
     launch_radius: [48 in, 54 in]
     slide_friction: [0.5, 0.7]
     rest_position: 191 ft
-    observed: {roll: 1.76, throw: 100 ft, max_height: 14 ft, launch: up}
+    observed:                 # Table 2
+      roll: 1.76
+      throw: 100 ft
+      max_height: 14 ft
+      launch: up
+      published:              # the paper's predicted range (Table 3), for comparison
+        throw: [77 ft, 136 ft]
+        max_height: [12 ft, 38 ft]
+        roll: [1.65, 1.80]
+        source: "Funk, Table 3"
 
   - id: 3L
     side: leading
     launch_radius: [48 in, 54 in]
     slide_friction: [0.5, 0.7]
     rest_position: 91 ft
-    observed: {roll: 1.97, throw: 14 ft, max_height: 10 ft, launch: down}
+    observed:                 # Table 2
+      roll: 1.97
+      throw: 14 ft
+      max_height: 10 ft
+      launch: down
+      published:              # the paper's predicted range (Table 3), for comparison
+        throw: [5 ft, 10 ft]
+        max_height: [16 ft, 34 ft]
+        roll: [2.04, 2.11]
+        source: "Funk, Table 3"
 
   - id: 1R
     side: trailing            # portal angle 35 deg (beltline)
     launch_radius: [41 in, 47 in]
     slide_friction: [0.5, 0.7]
     rest_position: 143 ft
-    observed: {roll: 0.91, throw: 117 ft, max_height: 31 ft, launch: up}
+    observed:                 # Table 2
+      roll: 0.91
+      throw: 117 ft
+      max_height: 31 ft
+      launch: up
+      published:              # the paper's predicted range (Table 3), for comparison
+        throw: [80 ft, 108 ft]
+        max_height: [13 ft, 28 ft]
+        roll: [0.87, 1.01]
+        source: "Funk, Table 3"
 
   - id: 2R
     side: trailing
     launch_radius: [41 in, 47 in]
     slide_friction: [0.5, 0.7]
     rest_position: 142 ft
-    observed: {roll: 1.98, throw: 77 ft, max_height: 14 ft, launch: up}
+    observed:                 # Table 2
+      roll: 1.98
+      throw: 77 ft
+      max_height: 14 ft
+      launch: up
+      published:              # the paper's predicted range (Table 3), for comparison
+        throw: [64 ft, 84 ft]
+        max_height: [12 ft, 27 ft]
+        roll: [1.88, 2.01]
+        source: "Funk, Table 3"
 
   - id: 3R
     side: trailing
     launch_radius: [41 in, 47 in]
     slide_friction: [0.5, 0.7]
     rest_position: 66 ft
-    observed: {roll: 1.27, throw: 16 ft, max_height: 12 ft, launch: down}
+    observed:                 # Table 2
+      roll: 1.27
+      throw: 16 ft
+      max_height: 12 ft
+      launch: down
+      published:              # the paper's predicted range (Table 3), for comparison
+        throw: [3 ft, 6 ft]
+        max_height: [15 ft, 30 ft]
+        roll: [1.36, 1.43]
+        source: "Funk, Table 3"

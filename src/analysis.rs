@@ -54,7 +54,11 @@ pub struct Analysis {
 
 /// Runs the full pipeline on a validated case.
 pub fn analyse(case: &Case) -> Analysis {
-    let occupants = case.occupants.iter().map(|o| analyse_occupant(case, o)).collect();
+    let occupants = case
+        .occupants
+        .iter()
+        .map(|o| analyse_occupant(case, o))
+        .collect();
     Analysis {
         case: case.clone(),
         occupants,
@@ -72,7 +76,9 @@ fn analyse_occupant(case: &Case, occupant: &Occupant) -> OccupantAnalysis {
         .and_then(|p| case.evidence.glazing.iter().find(|g| &g.portal == p));
     let mut notes = Vec::new();
     if let (Some(portal), None) = (&occupant.portal, glazing) {
-        notes.push(format!("portal `{portal}` has no glazing evidence: treated as open from the start"));
+        notes.push(format!(
+            "portal `{portal}` has no glazing evidence: treated as open from the start"
+        ));
     }
     let context = verdict::Context {
         evidence: &case.evidence,
@@ -111,7 +117,9 @@ fn analyse_occupant(case: &Case, occupant: &Occupant) -> OccupantAnalysis {
             let kept_spans = (!kept_members.is_empty()).then(|| {
                 CANDIDATE_FIELDS
                     .iter()
-                    .filter_map(|f| Span::of(f, kept_members.iter().map(|&i| &assessed[i].candidate)))
+                    .filter_map(|f| {
+                        Span::of(f, kept_members.iter().map(|&i| &assessed[i].candidate))
+                    })
                     .collect()
             });
             AssessedScenario {

@@ -52,7 +52,10 @@ pub enum BuildError {
     #[error("writing CSV: {0}")]
     Csv(#[from] csv::Error),
     #[error("{path}: {source}")]
-    Io { path: PathBuf, source: std::io::Error },
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
     #[error("typesetting the PDF failed; the previous output is unchanged:\n{0}")]
     Typeset(#[from] typeset::TypesetError),
 }
@@ -60,7 +63,10 @@ pub enum BuildError {
 impl BuildError {
     /// True when the input (case file or templates) is at fault.
     pub fn is_bad_input(&self) -> bool {
-        matches!(self, BuildError::Case(_) | BuildError::ReadCase(..) | BuildError::Render(_))
+        matches!(
+            self,
+            BuildError::Case(_) | BuildError::ReadCase(..) | BuildError::Render(_)
+        )
     }
 }
 
@@ -82,7 +88,8 @@ pub fn output_name(case_path: &Path) -> String {
 
 /// Builds one case.
 pub fn build(case_path: &Path, options: &BuildOptions) -> Result<Built, BuildError> {
-    let source = fs::read_to_string(case_path).map_err(|e| BuildError::ReadCase(case_path.to_path_buf(), e))?;
+    let source = fs::read_to_string(case_path)
+        .map_err(|e| BuildError::ReadCase(case_path.to_path_buf(), e))?;
     let file_name = case_path
         .file_name()
         .map(|s| s.to_string_lossy().into_owned())
@@ -131,7 +138,11 @@ pub fn build(case_path: &Path, options: &BuildOptions) -> Result<Built, BuildErr
     };
     files.sort();
     replace_dir(staging, &target)?;
-    Ok(Built { dir: target, files, pdf })
+    Ok(Built {
+        dir: target,
+        files,
+        pdf,
+    })
 }
 
 fn write(root: &Path, name: &str, text: &str) -> Result<(), BuildError> {
@@ -146,7 +157,10 @@ fn replace_dir(staging: tempfile::TempDir, target: &Path) -> Result<(), BuildErr
     let staged = staging.keep();
     let parent = target.parent().unwrap_or(Path::new("."));
     let backup = if target.exists() {
-        let name = target.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        let name = target
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
         let backup = tempfile::Builder::new()
             .prefix(&format!(".{name}.previous-"))
             .tempdir_in(parent)

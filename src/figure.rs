@@ -15,10 +15,20 @@
 //!   breaks its line into separate pieces (nothing is interpolated across
 //!   it); non-finite markers and reference lines are left out. Lines are
 //!   clipped to the axis ranges, so explicit ranges never spill data into the
-//!   margins. A chart without data still draws its axes (unit ranges).
+//!   margins; markers and reference lines outside them are left out (with
+//!   their legend entries). A chart without data still draws its axes (unit
+//!   ranges).
+//! * **Legend**: labelled series, then reference lines, then "kept
+//!   candidate" / "excluded candidate" for the marker kinds present, in a
+//!   white 85 %-opaque box inside the plot. It goes in the first corner
+//!   (upper right, upper left, lower right, lower left) that covers no data;
+//!   if none is free and the y range is automatic (and not equal-aspect),
+//!   the top of the y range is raised so the legend sits above the data,
+//!   as long as that costs at most half the plot height; otherwise the
+//!   least-covered corner is used.
 //! * **Text**: plotters is built without a font backend (no `ttf` feature),
 //!   so it uses its "naive" font module: text *sizes* are estimated from the
-//!   character count (≈0.57 × font size per character), and the SVG backend
+//!   UTF-8 length (≈0.56 × font size per byte), and the SVG backend
 //!   writes every label as a `<text>` element without ever rasterising a
 //!   glyph. Nothing reads system fonts, nothing can fail for lack of them.
 //!   The glyphs are chosen by whoever renders the SVG: the family is the
@@ -27,8 +37,9 @@
 //!   sans-serif. Label boxes are sized from the estimate, which is on the
 //!   generous side for proportional fonts.
 //! * **Sizes** are set for a 640 px wide chart shown ~16 cm wide (tick and
-//!   legend text 14 px, axis titles 16 px) and scale with `width / 640`, so
-//!   the printed size stays the same for other pixel widths.
+//!   legend text 14 px, axis titles 16 px) and scale with `width / 640`
+//!   (clamped to 0.5–4), so the printed size stays the same for other pixel
+//!   widths.
 
 use std::fmt;
 

@@ -57,8 +57,15 @@ impl Formatter {
 
     /// A range `low – high unit`; a single value when both ends print the same.
     pub fn range(&self, kind: UnitKind, low: f64, high: f64, decimals: usize) -> String {
-        let (a, b) = (self.number(kind, low, decimals), self.number(kind, high, decimals));
-        let numbers = if a == b { a } else { format!("{a}{RANGE_DASH}{b}") };
+        let (a, b) = (
+            self.number(kind, low, decimals),
+            self.number(kind, high, decimals),
+        );
+        let numbers = if a == b {
+            a
+        } else {
+            format!("{a}{RANGE_DASH}{b}")
+        };
         match kind.unit(self.units) {
             Some(unit) => format!("{numbers} {unit}"),
             None => numbers,
@@ -109,8 +116,14 @@ mod tests {
     #[test]
     fn ranges_with_units() {
         let f = Formatter::new(UnitSystem::Us);
-        assert_eq!(f.range(UnitKind::Length, 77.0 * FOOT, 136.0 * FOOT, 0), "77 – 136 ft");
-        assert_eq!(f.range(UnitKind::Length, 77.2 * FOOT, 76.9 * FOOT, 0), "77 ft");
+        assert_eq!(
+            f.range(UnitKind::Length, 77.0 * FOOT, 136.0 * FOOT, 0),
+            "77 – 136 ft"
+        );
+        assert_eq!(
+            f.range(UnitKind::Length, 77.2 * FOOT, 76.9 * FOOT, 0),
+            "77 ft"
+        );
         assert_eq!(f.range(UnitKind::Plain, 1.65, 1.8, 2), "1.65 – 1.80");
         let si = Formatter::new(UnitSystem::Si);
         assert_eq!(si.length(10.0 * FOOT), "3.0 m");

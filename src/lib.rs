@@ -21,6 +21,7 @@
 
 pub mod analysis;
 pub mod build;
+pub mod calibrate;
 pub mod case;
 pub mod figure;
 pub mod format;

@@ -25,6 +25,8 @@ enum Command {
     Check(cmd::check::Args),
     /// Build the engineering report (Typst and PDF) of a case.
     Build(cmd::build::Args),
+    /// Fit sliding friction and launch radius to measured trajectories (eqs. 22 to 25, Table 2).
+    Calibrate(cmd::calibrate::Args),
 }
 
 fn main() -> ExitCode {
@@ -33,6 +35,7 @@ fn main() -> ExitCode {
         Command::Solve(args) => cmd::solve::run(args),
         Command::Check(args) => cmd::check::run(args),
         Command::Build(args) => cmd::build::run(args),
+        Command::Calibrate(args) => cmd::calibrate::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -58,11 +58,17 @@ pub fn csv_records(analysis: &Analysis) -> Vec<Vec<String>> {
                 occupant.occupant.id.clone(),
                 corner.code(),
                 corner.drag_factor.to_string(),
-                UnitKind::Radius.display(units, corner.launch_radius).to_string(),
+                UnitKind::Radius
+                    .display(units, corner.launch_radius)
+                    .to_string(),
                 corner.slide_friction.to_string(),
                 a.scenario.clone(),
             ];
-            row.extend(CANDIDATE_FIELDS.iter().map(|f| f.display(&a.candidate, units).to_string()));
+            row.extend(
+                CANDIDATE_FIELDS
+                    .iter()
+                    .map(|f| f.display(&a.candidate, units).to_string()),
+            );
             row.push(a.verdict.label().to_string());
             row.push(a.verdict.joined());
             rows.push(row);
@@ -73,12 +79,16 @@ pub fn csv_records(analysis: &Analysis) -> Vec<Vec<String>> {
 
 /// The whole CSV document.
 pub fn to_csv(analysis: &Analysis) -> Result<String, csv::Error> {
-    let mut writer = csv::WriterBuilder::new().terminator(csv::Terminator::Any(b'\n')).from_writer(Vec::new());
+    let mut writer = csv::WriterBuilder::new()
+        .terminator(csv::Terminator::Any(b'\n'))
+        .from_writer(Vec::new());
     writer.write_record(csv_header(analysis))?;
     for row in csv_records(analysis) {
         writer.write_record(row)?;
     }
-    let bytes = writer.into_inner().map_err(|e| csv::Error::from(e.into_error()))?;
+    let bytes = writer
+        .into_inner()
+        .map_err(|e| csv::Error::from(e.into_error()))?;
     // Every field is built from Strings, so the bytes are UTF-8.
     Ok(String::from_utf8_lossy(&bytes).into_owned())
 }
@@ -100,7 +110,10 @@ fn candidate_json(a: &Assessed, units: crate::units::UnitSystem) -> Value {
     map.insert("verdict".into(), json!(a.verdict.label()));
     map.insert("reasons".into(), json!(a.verdict.reasons));
     for f in CANDIDATE_FIELDS {
-        map.insert(f.unit.column(f.key, units), json!(f.display(&a.candidate, units)));
+        map.insert(
+            f.unit.column(f.key, units),
+            json!(f.display(&a.candidate, units)),
+        );
     }
     Value::Object(map)
 }
@@ -174,7 +187,9 @@ fn occupant_json(o: &OccupantAnalysis, units: crate::units::UnitSystem) -> Value
     });
     let rest = match o.occupant.rest_position {
         RestPosition::Along(x) => json!(length.display(units, x)),
-        RestPosition::Plan { x, y } => json!({"x": length.display(units, x), "y": length.display(units, y)}),
+        RestPosition::Plan { x, y } => {
+            json!({"x": length.display(units, x), "y": length.display(units, y)})
+        }
     };
     json!({
         "id": o.occupant.id,
@@ -206,7 +221,13 @@ pub fn to_json(analysis: &Analysis) -> String {
 /// Aligns rows of cells into columns separated by two spaces.
 fn aligned(rows: &[Vec<String>]) -> String {
     let columns = rows.iter().map(Vec::len).max().unwrap_or(0);
-    let width = |c: usize| rows.iter().filter_map(|r| r.get(c)).map(|s| s.chars().count()).max().unwrap_or(0);
+    let width = |c: usize| {
+        rows.iter()
+            .filter_map(|r| r.get(c))
+            .map(|s| s.chars().count())
+            .max()
+            .unwrap_or(0)
+    };
     let widths: Vec<usize> = (0..columns).map(width).collect();
     let mut out = String::new();
     for row in rows {
@@ -215,7 +236,11 @@ fn aligned(rows: &[Vec<String>]) -> String {
             .enumerate()
             .map(|(c, cell)| {
                 let pad = widths[c].saturating_sub(cell.chars().count());
-                if c + 1 == row.len() { cell.clone() } else { format!("{cell}{}", " ".repeat(pad)) }
+                if c + 1 == row.len() {
+                    cell.clone()
+                } else {
+                    format!("{cell}{}", " ".repeat(pad))
+                }
             })
             .collect();
         out.push_str("  ");
@@ -251,7 +276,11 @@ pub fn to_table(analysis: &Analysis) -> String {
         }
         let summary: Vec<_> = SUMMARY_KEYS.iter().filter_map(|k| field(k)).collect();
         let mut rows = vec![{
-            let mut h = vec!["scenario".to_string(), "corners".to_string(), "status".to_string()];
+            let mut h = vec![
+                "scenario".to_string(),
+                "corners".to_string(),
+                "status".to_string(),
+            ];
             h.extend(summary.iter().map(|s| match s.unit.unit(f.units) {
                 Some(u) => format!("{} ({u})", s.label.to_lowercase()),
                 None => s.label.to_lowercase(),
@@ -262,10 +291,17 @@ pub fn to_table(analysis: &Analysis) -> String {
             let mut row = vec![
                 s.scenario.name.clone(),
                 format!("{}/{}", s.scenario.corners.len(), o.corners.len()),
-                if s.survives { "kept".to_string() } else { "excluded".to_string() },
+                if s.survives {
+                    "kept".to_string()
+                } else {
+                    "excluded".to_string()
+                },
             ];
             for field in &summary {
-                let i = CANDIDATE_FIELDS.iter().position(|c| c.key == field.key).unwrap_or(0);
+                let i = CANDIDATE_FIELDS
+                    .iter()
+                    .position(|c| c.key == field.key)
+                    .unwrap_or(0);
                 let span = s.scenario.spans[i];
                 let d = f.decimals(field.unit, field.decimals());
                 let a = f.number(field.unit, span.min, d);
@@ -277,7 +313,9 @@ pub fn to_table(analysis: &Analysis) -> String {
         out.push_str(&aligned(&rows));
         if let Some(v) = &o.validation {
             let range = |s: &Option<Span>, kind: UnitKind, d: usize| {
-                s.map_or("no candidate".to_string(), |s| f.range(kind, s.min, s.max, d))
+                s.map_or("no candidate".to_string(), |s| {
+                    f.range(kind, s.min, s.max, d)
+                })
             };
             let actual = |x: Option<f64>| x.map_or("–".to_string(), |x| f.length(x));
             out.push_str(&format!(
@@ -307,7 +345,11 @@ pub fn to_table(analysis: &Analysis) -> String {
             let c = &a.candidate;
             let d = f.length_decimals();
             rows.push(vec![
-                if a.verdict.kept() { " ".to_string() } else { "x".to_string() },
+                if a.verdict.kept() {
+                    " ".to_string()
+                } else {
+                    "x".to_string()
+                },
                 o.corners[c.corner].code(),
                 a.scenario.clone(),
                 f.plain(c.ejection.time, 3),

@@ -22,6 +22,8 @@ pub enum UnitKind {
     RollRate,
     /// Times (s).
     Time,
+    /// Accelerations (ft/s² or m/s²).
+    Acceleration,
     /// Dimensionless numbers (roll number, friction, drag factor).
     Plain,
 }
@@ -36,6 +38,7 @@ impl UnitKind {
             UnitKind::Angle => Some(DEG),
             UnitKind::RollRate => Some(DEG_PER_S),
             UnitKind::Time => Some(SECOND),
+            UnitKind::Acceleration => Some(units.acceleration()),
             UnitKind::Plain => None,
         }
     }
@@ -56,9 +59,12 @@ impl UnitKind {
     /// Decimals shown in tables and reports (CSV and JSON keep full precision).
     pub fn decimals(self) -> usize {
         match self {
-            UnitKind::Length | UnitKind::Radius | UnitKind::Speed | UnitKind::Angle | UnitKind::RollRate => 0,
-            UnitKind::Time => 2,
-            UnitKind::Plain => 2,
+            UnitKind::Length
+            | UnitKind::Radius
+            | UnitKind::Speed
+            | UnitKind::Angle
+            | UnitKind::RollRate => 0,
+            UnitKind::Time | UnitKind::Acceleration | UnitKind::Plain => 2,
         }
     }
 }
@@ -105,29 +111,145 @@ macro_rules! field {
 
 /// Every quantity of a candidate, in CSV column order.
 pub const CANDIDATE_FIELDS: &[Field] = &[
-    field!("time", "Time of ejection", "t", Time, Some(3), |c| c.ejection.time),
-    field!("roll", "Roll number at ejection", "theta / 360 degree", Plain, Some(2), |c| c.ejection.roll_number()),
-    field!("release_angle", "Release angle", "theta + phi", Angle, None, |c| c.ejection.release_angle),
-    field!("vehicle_x", "Vehicle position", "x_\"cg\"", Length, None, |c| c.ejection.vehicle_x),
-    field!("vehicle_speed", "Vehicle speed", "v_\"cg\"", Speed, None, |c| c.ejection.vehicle_speed),
-    field!("roll_rate", "Roll rate", "omega", RollRate, None, |c| c.ejection.roll_rate),
-    field!("launch_x", "Launch position x", "x_\"launch\"", Length, Some(1), |c| c.ejection.launch_x),
-    field!("launch_z", "Launch height", "z_\"launch\"", Length, Some(1), |c| c.ejection.launch_z),
-    field!("launch_speed", "Launch speed", "v_\"launch\"", Speed, None, |c| c.ejection.launch_speed()),
-    field!("launch_angle", "Launch angle", "alpha_\"launch\"", Angle, None, |c| c.ejection.launch_angle()),
-    field!("max_height", "Equivalent max height", "h_\"max\"", Length, None, |c| c.ejection.max_height),
-    field!("time_in_air", "Time in air", "t_\"air\"", Time, None, |c| c.ejection.time_in_air),
-    field!("throw", "Throw distance", "d_\"throw\"", Length, None, |c| c.ejection.throw),
-    field!("landing_x", "Landing position", "x_\"land\"", Length, None, |c| c.ejection.landing_x),
-    field!("landing_speed", "Landing speed", "v_\"land\"", Speed, None, |c| c.ejection.landing_speed()),
-    field!("landing_angle", "Landing angle", "alpha_\"land\"", Angle, None, |c| c.ejection.landing_angle()),
-    field!("slide", "Slide distance", "d_\"slide\"", Length, None, |c| c.ejection.slide),
-    field!("rest_x", "Rest position", "x_\"rest\"", Length, None, |c| c.ejection.rest_x),
+    field!("time", "Time of ejection", "t", Time, Some(3), |c| c
+        .ejection
+        .time),
+    field!(
+        "roll",
+        "Roll number at ejection",
+        "theta / 360 degree",
+        Plain,
+        Some(2),
+        |c| c.ejection.roll_number()
+    ),
+    field!(
+        "release_angle",
+        "Release angle",
+        "theta + phi",
+        Angle,
+        None,
+        |c| c.ejection.release_angle
+    ),
+    field!(
+        "vehicle_x",
+        "Vehicle position",
+        "x_\"cg\"",
+        Length,
+        None,
+        |c| c.ejection.vehicle_x
+    ),
+    field!(
+        "vehicle_speed",
+        "Vehicle speed",
+        "v_\"cg\"",
+        Speed,
+        None,
+        |c| c.ejection.vehicle_speed
+    ),
+    field!("roll_rate", "Roll rate", "omega", RollRate, None, |c| c
+        .ejection
+        .roll_rate),
+    field!(
+        "launch_x",
+        "Launch position x",
+        "x_\"launch\"",
+        Length,
+        Some(1),
+        |c| c.ejection.launch_x
+    ),
+    field!(
+        "launch_z",
+        "Launch height",
+        "z_\"launch\"",
+        Length,
+        Some(1),
+        |c| c.ejection.launch_z
+    ),
+    field!(
+        "launch_speed",
+        "Launch speed",
+        "v_\"launch\"",
+        Speed,
+        None,
+        |c| c.ejection.launch_speed()
+    ),
+    field!(
+        "launch_angle",
+        "Launch angle",
+        "alpha_\"launch\"",
+        Angle,
+        None,
+        |c| c.ejection.launch_angle()
+    ),
+    field!(
+        "max_height",
+        "Equivalent max height",
+        "h_\"max\"",
+        Length,
+        None,
+        |c| c.ejection.max_height
+    ),
+    field!("time_in_air", "Time in air", "t_\"air\"", Time, None, |c| c
+        .ejection
+        .time_in_air),
+    field!(
+        "throw",
+        "Throw distance",
+        "d_\"throw\"",
+        Length,
+        None,
+        |c| c.ejection.throw
+    ),
+    field!(
+        "landing_x",
+        "Landing position",
+        "x_\"land\"",
+        Length,
+        None,
+        |c| c.ejection.landing_x
+    ),
+    field!(
+        "landing_speed",
+        "Landing speed",
+        "v_\"land\"",
+        Speed,
+        None,
+        |c| c.ejection.landing_speed()
+    ),
+    field!(
+        "landing_angle",
+        "Landing angle",
+        "alpha_\"land\"",
+        Angle,
+        None,
+        |c| c.ejection.landing_angle()
+    ),
+    field!(
+        "slide",
+        "Slide distance",
+        "d_\"slide\"",
+        Length,
+        None,
+        |c| c.ejection.slide
+    ),
+    field!("rest_x", "Rest position", "x_\"rest\"", Length, None, |c| c
+        .ejection
+        .rest_x),
 ];
 
 /// The field called `key`.
 pub fn field(key: &str) -> Option<&'static Field> {
     CANDIDATE_FIELDS.iter().find(|f| f.key == key)
+}
+
+/// The unit kind of a constrained quantity's bounds.
+pub fn constraint_kind(quantity: crate::case::ConstrainedQuantity) -> UnitKind {
+    match quantity.dimension() {
+        Some(crate::units::Dimension::Length) => UnitKind::Length,
+        Some(crate::units::Dimension::Speed) => UnitKind::Speed,
+        Some(crate::units::Dimension::Time) => UnitKind::Time,
+        _ => UnitKind::Plain,
+    }
 }
 
 /// The quantities of the paper's summary of findings (bracketed ranges).

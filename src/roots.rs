@@ -9,7 +9,14 @@
 /// quadratic interpolation with a bisection safeguard, so it converges
 /// whenever `f` is continuous. Stops when the bracket is narrower than
 /// `tolerance` or `f` is exactly zero.
-pub fn brent(f: &mut impl FnMut(f64) -> f64, mut a: f64, mut b: f64, mut fa: f64, mut fb: f64, tolerance: f64) -> f64 {
+pub fn brent(
+    f: &mut impl FnMut(f64) -> f64,
+    mut a: f64,
+    mut b: f64,
+    mut fa: f64,
+    mut fb: f64,
+    tolerance: f64,
+) -> f64 {
     if fa == 0.0 {
         return a;
     }
@@ -80,7 +87,12 @@ pub fn brent(f: &mut impl FnMut(f64) -> f64, mut a: f64, mut b: f64, mut fa: f64
 /// Finds the minimiser of `f` on `[a, b]` by golden-section search, assuming
 /// `f` is unimodal there; returns `(x, f(x))`. Runs until the bracket is
 /// narrower than `tolerance`.
-pub fn golden_minimum(f: &mut impl FnMut(f64) -> f64, mut a: f64, mut b: f64, tolerance: f64) -> (f64, f64) {
+pub fn golden_minimum(
+    f: &mut impl FnMut(f64) -> f64,
+    mut a: f64,
+    mut b: f64,
+    tolerance: f64,
+) -> (f64, f64) {
     const INV_PHI: f64 = 0.618_033_988_749_894_9; // (√5 − 1)/2
     let mut x1 = b - INV_PHI * (b - a);
     let mut x2 = a + INV_PHI * (b - a);

@@ -71,7 +71,11 @@ pub fn scenario_names(candidates: &[Candidate], portal_angle: f64) -> Vec<String
             let base = format!("R{}{flank}", revolution(c.peak_release_angle, portal_angle));
             let count = taken.entry((c.corner, base.clone())).or_insert(0);
             *count += 1;
-            if *count == 1 { base } else { format!("{base}#{count}") }
+            if *count == 1 {
+                base
+            } else {
+                format!("{base}#{count}")
+            }
         })
         .collect()
 }
@@ -85,7 +89,10 @@ pub struct Span {
 
 impl Span {
     /// The span of `field` over `candidates`; `None` when there are none.
-    pub fn of<'a>(field: &Field, candidates: impl IntoIterator<Item = &'a Candidate>) -> Option<Span> {
+    pub fn of<'a>(
+        field: &Field,
+        candidates: impl IntoIterator<Item = &'a Candidate>,
+    ) -> Option<Span> {
         candidates.into_iter().map(field.get).fold(None, |acc, v| {
             Some(match acc {
                 None => Span { min: v, max: v },
@@ -115,7 +122,12 @@ pub struct Scenario {
 }
 
 /// Groups candidates into scenarios, ordered by their earliest roll number.
-pub fn group(candidates: &[Candidate], names: &[String], corner_count: usize, portal_angle: f64) -> Vec<Scenario> {
+pub fn group(
+    candidates: &[Candidate],
+    names: &[String],
+    corner_count: usize,
+    portal_angle: f64,
+) -> Vec<Scenario> {
     let mut by_name: BTreeMap<&str, Vec<usize>> = BTreeMap::new();
     for (i, name) in names.iter().enumerate() {
         by_name.entry(name.as_str()).or_default().push(i);
@@ -127,7 +139,10 @@ pub fn group(candidates: &[Candidate], names: &[String], corner_count: usize, po
             let corners: Vec<usize> = members.iter().map(|&i| candidates[i].corner).collect();
             let spans = CANDIDATE_FIELDS
                 .iter()
-                .map(|f| Span::of(f, members.iter().map(|&i| &candidates[i])).unwrap_or(Span { min: 0.0, max: 0.0 }))
+                .map(|f| {
+                    Span::of(f, members.iter().map(|&i| &candidates[i]))
+                        .unwrap_or(Span { min: 0.0, max: 0.0 })
+                })
                 .collect();
             Scenario {
                 name: name.to_string(),
@@ -146,8 +161,15 @@ pub fn group(candidates: &[Candidate], names: &[String], corner_count: usize, po
         })
         .collect();
     scenarios.sort_by(|a, b| {
-        let first = |s: &Scenario| s.members.iter().map(|&i| candidates[i].ejection.time).fold(f64::INFINITY, f64::min);
-        first(a).total_cmp(&first(b)).then_with(|| a.name.cmp(&b.name))
+        let first = |s: &Scenario| {
+            s.members
+                .iter()
+                .map(|&i| candidates[i].ejection.time)
+                .fold(f64::INFINITY, f64::min)
+        };
+        first(a)
+            .total_cmp(&first(b))
+            .then_with(|| a.name.cmp(&b.name))
     });
     scenarios
 }

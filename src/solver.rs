@@ -77,7 +77,11 @@ impl Corner {
 
 /// Every corner of an occupant, in the order drag factor, launch radius,
 /// slide friction (low before high).
-pub fn corners(drag_factor: &Bracket, launch_radius: &Bracket, slide_friction: &Bracket) -> Vec<Corner> {
+pub fn corners(
+    drag_factor: &Bracket,
+    launch_radius: &Bracket,
+    slide_friction: &Bracket,
+) -> Vec<Corner> {
     let ends = |b: &Bracket| -> Vec<(End, f64)> {
         if b.is_range() {
             vec![(End::Low, b.low), (End::High, b.high)]
@@ -165,7 +169,8 @@ impl Residual<'_> {
     /// Builds the candidate for a root at s.
     fn candidate(&self, corner: usize, root: Root) -> Candidate {
         let ejection = eject(&self.vehicle, &self.params, self.time(root.s));
-        let peak_release_angle = self.vehicle.roll_angle(self.time(root.peak_s)) + self.params.portal_angle;
+        let peak_release_angle =
+            self.vehicle.roll_angle(self.time(root.peak_s)) + self.params.portal_angle;
         let travelled = ejection.rest_x - ejection.vehicle_x;
         let (px, py) = self.path.position(ejection.vehicle_x);
         let (ux, uy) = self.path.direction(ejection.vehicle_x);
@@ -212,15 +217,21 @@ fn adjacent_peak(values: &[f64], s: f64, slope: i8) -> f64 {
     let at = ((s * n as f64).floor() as usize).min(n);
     let index = match slope {
         0 => return s,
-        1 => (at + 1..=n).find(|&j| j == n || values[j + 1] < values[j]).unwrap_or(n),
-        _ => (0..=at).rev().find(|&j| j == 0 || values[j - 1] < values[j]).unwrap_or(0),
+        1 => (at + 1..=n)
+            .find(|&j| j == n || values[j + 1] < values[j])
+            .unwrap_or(n),
+        _ => (0..=at)
+            .rev()
+            .find(|&j| j == 0 || values[j - 1] < values[j])
+            .unwrap_or(0),
     };
     index as f64 / n as f64
 }
 
 /// Every root of `residual` in s ∈ [0, 1], sorted by s.
 pub fn find_roots(residual: &Residual, total_roll_revolutions: f64) -> Vec<Root> {
-    let n = ((total_roll_revolutions * SAMPLES_PER_ROLL as f64).ceil() as usize).max(SAMPLES_PER_ROLL);
+    let n =
+        ((total_roll_revolutions * SAMPLES_PER_ROLL as f64).ceil() as usize).max(SAMPLES_PER_ROLL);
     let s_at = |i: usize| i as f64 / n as f64;
     let f = |s: f64| residual.at(s);
     let values: Vec<f64> = (0..=n).map(|i| f(s_at(i))).collect();
@@ -234,8 +245,19 @@ pub fn find_roots(residual: &Residual, total_roll_revolutions: f64) -> Vec<Root>
             let after = if i < n { values[i + 1] } else { values[i] };
             roots.push((s_at(i), slope_sign(before, after)));
         }
-        if i < n && values[i] != 0.0 && values[i + 1] != 0.0 && (values[i] > 0.0) != (values[i + 1] > 0.0) {
-            let s = crate::roots::brent(&mut f_mut, s_at(i), s_at(i + 1), values[i], values[i + 1], S_TOLERANCE);
+        if i < n
+            && values[i] != 0.0
+            && values[i + 1] != 0.0
+            && (values[i] > 0.0) != (values[i + 1] > 0.0)
+        {
+            let s = crate::roots::brent(
+                &mut f_mut,
+                s_at(i),
+                s_at(i + 1),
+                values[i],
+                values[i + 1],
+                S_TOLERANCE,
+            );
             roots.push((s, slope_sign(values[i], values[i + 1])));
         }
     }
@@ -244,13 +266,28 @@ pub fn find_roots(residual: &Residual, total_roll_revolutions: f64) -> Vec<Root>
     let probe = |lo: usize, hi: usize, sign: f64, roots: &mut Vec<(f64, i8)>| {
         // Minimise sign·F: towards zero from the side of the samples.
         let mut towards_zero = |s: f64| sign * f(s);
-        let (s_ext, g_ext) = crate::roots::golden_minimum(&mut towards_zero, s_at(lo), s_at(hi), 1e-12);
+        let (s_ext, g_ext) =
+            crate::roots::golden_minimum(&mut towards_zero, s_at(lo), s_at(hi), 1e-12);
         let f_ext = sign * g_ext;
         if f_ext == 0.0 {
             roots.push((s_ext, 0));
         } else if (f_ext > 0.0) != (sign > 0.0) {
-            let left = crate::roots::brent(&mut f_mut_clone(residual), s_at(lo), s_ext, values[lo], f_ext, S_TOLERANCE);
-            let right = crate::roots::brent(&mut f_mut_clone(residual), s_ext, s_at(hi), f_ext, values[hi], S_TOLERANCE);
+            let left = crate::roots::brent(
+                &mut f_mut_clone(residual),
+                s_at(lo),
+                s_ext,
+                values[lo],
+                f_ext,
+                S_TOLERANCE,
+            );
+            let right = crate::roots::brent(
+                &mut f_mut_clone(residual),
+                s_ext,
+                s_at(hi),
+                f_ext,
+                values[hi],
+                S_TOLERANCE,
+            );
             roots.push((left, slope_sign(values[lo], f_ext)));
             roots.push((right, slope_sign(f_ext, values[hi])));
         }
@@ -306,7 +343,11 @@ fn slope_sign(before: f64, after: f64) -> i8 {
 
 /// All candidates of one occupant over all corners, sorted by corner then time.
 pub fn solve_occupant(case: &Case, occupant: &Occupant) -> (Vec<Corner>, Vec<Candidate>) {
-    let corners = corners(&case.vehicle.drag_factor, &occupant.launch_radius, &occupant.slide_friction);
+    let corners = corners(
+        &case.vehicle.drag_factor,
+        &occupant.launch_radius,
+        &occupant.slide_friction,
+    );
     let path = PlanPath::new(case.vehicle.heading_change, case.vehicle.roll_distance);
     let revolutions = case.vehicle.total_roll / std::f64::consts::TAU;
     let mut candidates = Vec::new();

@@ -49,12 +49,7 @@ impl Dimension {
                 ("cm", 0.01),
                 ("mm", 0.001),
             ],
-            Dimension::Speed => &[
-                ("mph", MPH),
-                ("km/h", KMH),
-                ("ft/s", FOOT),
-                ("m/s", 1.0),
-            ],
+            Dimension::Speed => &[("mph", MPH), ("km/h", KMH), ("ft/s", FOOT), ("m/s", 1.0)],
             Dimension::Angle => &[("deg", DEGREE), ("rad", 1.0)],
             Dimension::AngularRate => &[("deg/s", DEGREE), ("rad/s", 1.0)],
             Dimension::Time => &[("s", 1.0), ("ms", 0.001)],
@@ -106,7 +101,10 @@ impl Dimension {
             return Err(format!("`{text}` is not a finite number"));
         }
         if unit.is_empty() {
-            return Err(format!("`{text}` has no unit: expected {}", self.expected()));
+            return Err(format!(
+                "`{text}` has no unit: expected {}",
+                self.expected()
+            ));
         }
         match self.units().iter().find(|(name, _)| *name == unit) {
             Some((_, factor)) => Ok(value * factor),
@@ -153,18 +151,54 @@ impl fmt::Display for DisplayUnit {
     }
 }
 
-const FT: DisplayUnit = DisplayUnit { symbol: "ft", column: "ft", si: FOOT };
-const IN: DisplayUnit = DisplayUnit { symbol: "in", column: "in", si: INCH };
-const M: DisplayUnit = DisplayUnit { symbol: "m", column: "m", si: 1.0 };
-const CM: DisplayUnit = DisplayUnit { symbol: "cm", column: "cm", si: 0.01 };
-const MPH_UNIT: DisplayUnit = DisplayUnit { symbol: "mph", column: "mph", si: MPH };
-const KMH_UNIT: DisplayUnit = DisplayUnit { symbol: "km/h", column: "kmh", si: KMH };
+const FT: DisplayUnit = DisplayUnit {
+    symbol: "ft",
+    column: "ft",
+    si: FOOT,
+};
+const IN: DisplayUnit = DisplayUnit {
+    symbol: "in",
+    column: "in",
+    si: INCH,
+};
+const M: DisplayUnit = DisplayUnit {
+    symbol: "m",
+    column: "m",
+    si: 1.0,
+};
+const CM: DisplayUnit = DisplayUnit {
+    symbol: "cm",
+    column: "cm",
+    si: 0.01,
+};
+const MPH_UNIT: DisplayUnit = DisplayUnit {
+    symbol: "mph",
+    column: "mph",
+    si: MPH,
+};
+const KMH_UNIT: DisplayUnit = DisplayUnit {
+    symbol: "km/h",
+    column: "kmh",
+    si: KMH,
+};
 /// Degrees, the display unit of every angle in both systems.
-pub const DEG: DisplayUnit = DisplayUnit { symbol: "deg", column: "deg", si: DEGREE };
+pub const DEG: DisplayUnit = DisplayUnit {
+    symbol: "deg",
+    column: "deg",
+    si: DEGREE,
+};
 /// Degrees per second, the display unit of roll rates in both systems.
-pub const DEG_PER_S: DisplayUnit = DisplayUnit { symbol: "deg/s", column: "dps", si: DEGREE };
+pub const DEG_PER_S: DisplayUnit = DisplayUnit {
+    symbol: "deg/s",
+    column: "dps",
+    si: DEGREE,
+};
 /// Seconds, the display unit of times in both systems.
-pub const SECOND: DisplayUnit = DisplayUnit { symbol: "s", column: "s", si: 1.0 };
+pub const SECOND: DisplayUnit = DisplayUnit {
+    symbol: "s",
+    column: "s",
+    si: 1.0,
+};
 
 impl UnitSystem {
     /// Unit of distances and positions (ft or m).
@@ -191,8 +225,16 @@ impl UnitSystem {
     /// Unit of accelerations (ft/s² or m/s²).
     pub fn acceleration(self) -> DisplayUnit {
         match self {
-            UnitSystem::Us => DisplayUnit { symbol: "ft/s²", column: "ftps2", si: FOOT },
-            UnitSystem::Si => DisplayUnit { symbol: "m/s²", column: "mps2", si: 1.0 },
+            UnitSystem::Us => DisplayUnit {
+                symbol: "ft/s²",
+                column: "ftps2",
+                si: FOOT,
+            },
+            UnitSystem::Si => DisplayUnit {
+                symbol: "m/s²",
+                column: "mps2",
+                si: 1.0,
+            },
         }
     }
     /// The name used in the case file.
@@ -220,7 +262,10 @@ mod tests {
         assert_eq!(Dimension::AngularRate.parse("8.2 rad/s"), Ok(8.2));
         assert_eq!(Dimension::Time.parse("250 ms"), Ok(0.25));
         assert_eq!(Dimension::Acceleration.parse("1 g"), Ok(9.80665));
-        assert_eq!(Dimension::Acceleration.parse("32.2 ft/s^2"), Ok(PAPER_GRAVITY));
+        assert_eq!(
+            Dimension::Acceleration.parse("32.2 ft/s^2"),
+            Ok(PAPER_GRAVITY)
+        );
         assert_eq!(Dimension::Length.parse("1e2 m"), Ok(100.0));
         assert_eq!(Dimension::Length.parse("-3 ft"), Ok(-3.0 * FOOT));
     }
@@ -228,7 +273,10 @@ mod tests {
     #[test]
     fn rejects_missing_wrong_or_unknown_units() {
         let err = Dimension::Length.parse("106").unwrap_err();
-        assert!(err.contains("has no unit") && err.contains("106 ft"), "{err}");
+        assert!(
+            err.contains("has no unit") && err.contains("106 ft"),
+            "{err}"
+        );
         let err = Dimension::Length.parse("106 mph").unwrap_err();
         assert!(err.contains("unknown unit `mph`"), "{err}");
         let err = Dimension::Speed.parse("fast mph").unwrap_err();

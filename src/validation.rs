@@ -28,14 +28,21 @@ pub struct Validation {
 }
 
 /// Picks per corner and builds the comparison.
-pub fn compare(observed: &Observed, candidates: &[Candidate], corner_count: usize, portal_angle: f64) -> Validation {
+pub fn compare(
+    observed: &Observed,
+    candidates: &[Candidate],
+    corner_count: usize,
+    portal_angle: f64,
+) -> Validation {
     let mut picks = Vec::new();
     let mut corners_without_pick = Vec::new();
     for corner in 0..corner_count {
         let best = candidates
             .iter()
             .enumerate()
-            .filter(|(_, c)| c.corner == corner && launch_direction(c, portal_angle) == observed.launch)
+            .filter(|(_, c)| {
+                c.corner == corner && launch_direction(c, portal_angle) == observed.launch
+            })
             .min_by(|(_, a), (_, b)| {
                 let da = (a.ejection.roll_number() - observed.roll).abs();
                 let db = (b.ejection.roll_number() - observed.roll).abs();
@@ -46,7 +53,8 @@ pub fn compare(observed: &Observed, candidates: &[Candidate], corner_count: usiz
             None => corners_without_pick.push(corner),
         }
     }
-    let span = |key: &str| field(key).and_then(|f| Span::of(f, picks.iter().map(|&i| &candidates[i])));
+    let span =
+        |key: &str| field(key).and_then(|f| Span::of(f, picks.iter().map(|&i| &candidates[i])));
     Validation {
         observed: observed.clone(),
         throw: span("throw"),

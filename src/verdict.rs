@@ -10,7 +10,9 @@
 
 use std::f64::consts::TAU;
 
-use crate::case::{ConstrainedQuantity, Evidence, Glazing, Launch, Obstacle, Occupant, OpenedAt, RestPosition};
+use crate::case::{
+    ConstrainedQuantity, Evidence, Glazing, Launch, Obstacle, Occupant, OpenedAt, RestPosition,
+};
 use crate::format::Formatter;
 use crate::model::ejection::Ejection;
 use crate::quantity::UnitKind;
@@ -122,7 +124,11 @@ pub fn quarter_turn(e: &Ejection, ctx: &Context) -> Option<Reason> {
     if min > 0.0 && roll < min {
         return exclude(
             Rule::QuarterTurn,
-            format!("before the quarter-turn cutoff ({} < {} rolls)", ctx.format.plain(roll, 2), ctx.format.plain(min, 2)),
+            format!(
+                "before the quarter-turn cutoff ({} < {} rolls)",
+                ctx.format.plain(roll, 2),
+                ctx.format.plain(min, 2)
+            ),
         );
     }
     None
@@ -145,7 +151,12 @@ pub fn glazing(e: &Ejection, ctx: &Context) -> Option<Reason> {
         ),
         OpenedAt::Time(opened) if e.time < opened => exclude(
             Rule::Glazing,
-            format!("before glass break of {} ({} < {} s)", g.portal, f.plain(e.time, 3), f.plain(opened, 3)),
+            format!(
+                "before glass break of {} ({} < {} s)",
+                g.portal,
+                f.plain(e.time, 3),
+                f.plain(opened, 3)
+            ),
         ),
         _ => None,
     }
@@ -234,7 +245,11 @@ pub fn launch_direction(candidate: &Candidate, ctx: &Context) -> Option<Reason> 
         let name = |l: Launch| if l == Launch::Up { "up" } else { "down" };
         return exclude(
             Rule::LaunchDirection,
-            format!("launched {}, evidence requires {}", name(actual), name(required)),
+            format!(
+                "launched {}, evidence requires {}",
+                name(actual),
+                name(required)
+            ),
         );
     }
     None
@@ -254,23 +269,35 @@ fn constrained_value(candidate: &Candidate, quantity: ConstrainedQuantity) -> f6
 }
 
 /// Injury and scene constraints: the quantity must lie within its bounds.
-pub fn constraint_check(candidate: &Candidate, c: &crate::case::Constraint, ctx: &Context) -> Option<Reason> {
+pub fn constraint_check(
+    candidate: &Candidate,
+    c: &crate::case::Constraint,
+    ctx: &Context,
+) -> Option<Reason> {
     let value = constrained_value(candidate, c.quantity);
-    let kind = match c.quantity.dimension() {
-        Some(crate::units::Dimension::Length) => UnitKind::Length,
-        Some(crate::units::Dimension::Speed) => UnitKind::Speed,
-        Some(crate::units::Dimension::Time) => UnitKind::Time,
-        _ => UnitKind::Plain,
+    let kind = crate::quantity::constraint_kind(c.quantity);
+    let decimals = if kind == UnitKind::Plain {
+        2
+    } else {
+        kind.decimals().max(1)
     };
-    let decimals = if kind == UnitKind::Plain { 2 } else { kind.decimals().max(1) };
     let show = |v: f64| ctx.format.value(kind, v, decimals);
-    let because = c.because.as_ref().map(|b| format!(": {b}")).unwrap_or_default();
+    let because = c
+        .because
+        .as_ref()
+        .map(|b| format!(": {b}"))
+        .unwrap_or_default();
     if let Some(max) = c.max
         && value > max
     {
         return exclude(
             Rule::Constraint,
-            format!("{} {} > {} max{because}", c.quantity.name(), show(value), show(max)),
+            format!(
+                "{} {} > {} max{because}",
+                c.quantity.name(),
+                show(value),
+                show(max)
+            ),
         );
     }
     if let Some(min) = c.min
@@ -278,7 +305,12 @@ pub fn constraint_check(candidate: &Candidate, c: &crate::case::Constraint, ctx:
     {
         return exclude(
             Rule::Constraint,
-            format!("{} {} < {} min{because}", c.quantity.name(), show(value), show(min)),
+            format!(
+                "{} {} < {} min{because}",
+                c.quantity.name(),
+                show(value),
+                show(min)
+            ),
         );
     }
     None

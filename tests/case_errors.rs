@@ -35,10 +35,21 @@ fn assert_error(errors: &CaseErrors, path: &str, line: usize, column: usize, nee
         .find(|e| e.path == path)
         .unwrap_or_else(|| panic!("no error at {path}: {errors}"));
     let p = e.position.expect("error has a position");
-    assert_eq!((p.line, p.column), (line, column), "position of {path}: {errors}");
-    assert!(e.message.contains(needle), "message for {path} lacks {needle:?}: {}", e.message);
+    assert_eq!(
+        (p.line, p.column),
+        (line, column),
+        "position of {path}: {errors}"
+    );
+    assert!(
+        e.message.contains(needle),
+        "message for {path} lacks {needle:?}: {}",
+        e.message
+    );
     let shown = errors.to_string();
-    assert!(shown.contains(&format!("case.yaml:{line}:{column}: {path}: ")), "{shown}");
+    assert!(
+        shown.contains(&format!("case.yaml:{line}:{column}: {path}: ")),
+        "{shown}"
+    );
 }
 
 #[test]
@@ -59,7 +70,13 @@ fn bare_number_for_a_dimensional_field_shows_the_expected_form() {
 #[test]
 fn unknown_units_and_wrong_dimensions_are_rejected() {
     let e = fails("rest_position: 191 ft", "rest_position: 191 mph");
-    assert_error(&e, "occupants[0].rest_position", 11, 20, "unknown unit `mph`");
+    assert_error(
+        &e,
+        "occupants[0].rest_position",
+        11,
+        20,
+        "unknown unit `mph`",
+    );
     let e = fails("drag_factor: [0.3, 0.5]", "drag_factor: [0.3 ft, 0.5]");
     assert_error(&e, "vehicle.drag_factor[0]", 5, 17, "plain number");
 }
@@ -68,7 +85,10 @@ fn unknown_units_and_wrong_dimensions_are_rejected() {
 fn unknown_keys_are_errors() {
     let e = fails("  rolls: 4\n", "  rolls: 4\n  roll_distnace: 3 ft\n");
     let error = &e.errors[0];
-    assert!(error.message.contains("unknown field `roll_distnace`"), "{e}");
+    assert!(
+        error.message.contains("unknown field `roll_distnace`"),
+        "{e}"
+    );
     assert_eq!(error.position.map(|p| p.line), Some(5));
     assert!(error.path.starts_with("vehicle"), "{e}");
 }
@@ -76,45 +96,131 @@ fn unknown_keys_are_errors() {
 #[test]
 fn missing_required_fields_are_named() {
     let e = fails("    rest_position: 191 ft\n", "");
-    assert!(e.errors[0].message.contains("missing field `rest_position`"), "{e}");
+    assert!(
+        e.errors[0]
+            .message
+            .contains("missing field `rest_position`"),
+        "{e}"
+    );
     assert_eq!(e.errors[0].path, "occupants[0]");
 }
 
 #[test]
 fn non_positive_values_are_errors_not_clamps() {
-    assert_error(&fails("roll_distance: 106 ft", "roll_distance: -106 ft"), "vehicle.roll_distance", 3, 18, "greater than zero");
-    assert_error(&fails("roll_distance: 106 ft", "roll_distance: 0 ft"), "vehicle.roll_distance", 3, 18, "greater than zero");
-    assert_error(&fails("rolls: 4", "rolls: 0"), "vehicle.rolls", 4, 10, "greater than zero");
-    assert_error(&fails("[0.3, 0.5]", "[-0.3, 0.5]"), "vehicle.drag_factor[0]", 5, 17, "greater than zero");
-    assert_error(&fails("[0.5, 0.7]", "[0.5, 0]"), "occupants[0].slide_friction[1]", 10, 27, "greater than zero");
-    assert_error(&fails("[48 in, 54 in]", "[-48 in, 54 in]"), "occupants[0].launch_radius[0]", 9, 21, "greater than zero");
+    assert_error(
+        &fails("roll_distance: 106 ft", "roll_distance: -106 ft"),
+        "vehicle.roll_distance",
+        3,
+        18,
+        "greater than zero",
+    );
+    assert_error(
+        &fails("roll_distance: 106 ft", "roll_distance: 0 ft"),
+        "vehicle.roll_distance",
+        3,
+        18,
+        "greater than zero",
+    );
+    assert_error(
+        &fails("rolls: 4", "rolls: 0"),
+        "vehicle.rolls",
+        4,
+        10,
+        "greater than zero",
+    );
+    assert_error(
+        &fails("[0.3, 0.5]", "[-0.3, 0.5]"),
+        "vehicle.drag_factor[0]",
+        5,
+        17,
+        "greater than zero",
+    );
+    assert_error(
+        &fails("[0.5, 0.7]", "[0.5, 0]"),
+        "occupants[0].slide_friction[1]",
+        10,
+        27,
+        "greater than zero",
+    );
+    assert_error(
+        &fails("[48 in, 54 in]", "[-48 in, 54 in]"),
+        "occupants[0].launch_radius[0]",
+        9,
+        21,
+        "greater than zero",
+    );
 }
 
 #[test]
 fn ranges_must_be_ordered_pairs() {
-    assert_error(&fails("[0.3, 0.5]", "[0.5, 0.3]"), "vehicle.drag_factor", 5, 16, "greater than its high end");
-    assert_error(&fails("[0.3, 0.5]", "[0.3, 0.4, 0.5]"), "vehicle.drag_factor", 5, 16, "exactly two values");
+    assert_error(
+        &fails("[0.3, 0.5]", "[0.5, 0.3]"),
+        "vehicle.drag_factor",
+        5,
+        16,
+        "greater than its high end",
+    );
+    assert_error(
+        &fails("[0.3, 0.5]", "[0.3, 0.4, 0.5]"),
+        "vehicle.drag_factor",
+        5,
+        16,
+        "exactly two values",
+    );
 }
 
 #[test]
 fn nan_and_infinity_are_rejected() {
-    assert_error(&fails("[0.3, 0.5]", "[.nan, 0.5]"), "vehicle.drag_factor[0]", 5, 17, "finite");
-    assert_error(&fails("rolls: 4", "rolls: .inf"), "vehicle.rolls", 4, 10, "finite");
-    assert_error(&fails("roll_distance: 106 ft", "roll_distance: NaN ft"), "vehicle.roll_distance", 3, 18, "is not a length");
+    assert_error(
+        &fails("[0.3, 0.5]", "[.nan, 0.5]"),
+        "vehicle.drag_factor[0]",
+        5,
+        17,
+        "finite",
+    );
+    assert_error(
+        &fails("rolls: 4", "rolls: .inf"),
+        "vehicle.rolls",
+        4,
+        10,
+        "finite",
+    );
+    assert_error(
+        &fails("roll_distance: 106 ft", "roll_distance: NaN ft"),
+        "vehicle.roll_distance",
+        3,
+        18,
+        "is not a length",
+    );
 }
 
 #[test]
 fn exactly_one_of_rolls_and_roll_angle() {
-    assert_error(&fails("  rolls: 4\n", "  rolls: 4\n  roll_angle: 1440 deg\n"), "vehicle.roll_angle", 5, 15, "not both");
+    assert_error(
+        &fails("  rolls: 4\n", "  rolls: 4\n  roll_angle: 1440 deg\n"),
+        "vehicle.roll_angle",
+        5,
+        15,
+        "not both",
+    );
     let e = fails("  rolls: 4\n", "");
-    assert!(e.errors[0].message.contains("missing the total roll"), "{e}");
-    let ok = parse(&GOOD.replace("rolls: 4", "roll_angle: 1440 deg"), "case.yaml").unwrap();
+    assert!(
+        e.errors[0].message.contains("missing the total roll"),
+        "{e}"
+    );
+    let ok = parse(
+        &GOOD.replace("rolls: 4", "roll_angle: 1440 deg"),
+        "case.yaml",
+    )
+    .unwrap();
     assert!((ok.vehicle.total_roll - 8.0 * std::f64::consts::PI).abs() < 1e-12);
 }
 
 #[test]
 fn duplicate_occupant_ids() {
-    let text = format!("{GOOD}  - id: 1L\n    side: trailing\n    launch_radius: 41 in\n    slide_friction: 0.6\n    rest_position: 90 ft\n");
+    let text = format!(
+        "{GOOD}  - id: 1L\n    side: trailing\n    launch_radius: 41 in\n    slide_friction: 0.6\n    rest_position: 90 ft\n"
+    );
     let e = parse(&text, "case.yaml").unwrap_err();
     assert_error(&e, "occupants[1].id", 12, 9, "duplicate occupant id `1L`");
 }
@@ -122,17 +228,25 @@ fn duplicate_occupant_ids() {
 #[test]
 fn bad_enumerations_and_syntax() {
     let e = fails("side: leading", "side: sideways");
-    assert!(e.errors[0].message.contains("unknown variant `sideways`"), "{e}");
+    assert!(
+        e.errors[0].message.contains("unknown variant `sideways`"),
+        "{e}"
+    );
     assert_eq!(e.errors[0].path, "occupants[0].side");
     let e = fails("title: Test case", "title: [unclosed");
     assert!(e.errors[0].position.is_some(), "{e}");
     let e = fails("title: Test case\n", "title: Test case\nunits: metric\n");
-    assert!(e.errors[0].message.contains("unknown variant `metric`"), "{e}");
+    assert!(
+        e.errors[0].message.contains("unknown variant `metric`"),
+        "{e}"
+    );
 }
 
 #[test]
 fn several_errors_are_all_reported_in_file_order() {
-    let text = GOOD.replace("106 ft", "106").replace("[0.5, 0.7]", "[0.7, 0.5]");
+    let text = GOOD
+        .replace("106 ft", "106")
+        .replace("[0.5, 0.7]", "[0.7, 0.5]");
     let e = parse(&text, "case.yaml").unwrap_err();
     assert_eq!(e.errors.len(), 2, "{e}");
     assert!(e.errors[0].position < e.errors[1].position);
@@ -141,7 +255,17 @@ fn several_errors_are_all_reported_in_file_order() {
 
 #[test]
 fn dates_are_checked() {
-    assert_error(&fails("title: Test case\n", "title: Test case\ndate: 2007-02-30\n"), "date", 2, 7, "YYYY-MM-DD");
-    let ok = parse(&GOOD.replace("title: Test case\n", "title: Test case\ndate: 2007-04-16\n"), "c").unwrap();
+    assert_error(
+        &fails("title: Test case\n", "title: Test case\ndate: 2007-02-30\n"),
+        "date",
+        2,
+        7,
+        "YYYY-MM-DD",
+    );
+    let ok = parse(
+        &GOOD.replace("title: Test case\n", "title: Test case\ndate: 2007-04-16\n"),
+        "c",
+    )
+    .unwrap();
     assert_eq!(ok.date.unwrap().unix_timestamp(), 1_176_681_600);
 }

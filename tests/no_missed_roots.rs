@@ -40,7 +40,12 @@ fn random_setup(rng: &mut Rng) -> Setup {
     let roll_distance = rng.range(10.0, 80.0);
     let revolutions = rng.range(0.3, 8.0);
     let drag = rng.range(0.2, 0.9);
-    let vehicle = VehicleDynamics::new(roll_distance, revolutions * std::f64::consts::TAU, drag, 9.81456);
+    let vehicle = VehicleDynamics::new(
+        roll_distance,
+        revolutions * std::f64::consts::TAU,
+        drag,
+        9.81456,
+    );
     let params = OccupantParams {
         portal_angle: rng.range(-3.2, 6.4),
         launch_radius: rng.range(0.7, 1.6),
@@ -51,12 +56,22 @@ fn random_setup(rng: &mut Rng) -> Setup {
     } else {
         PlanPath::new(0.0, roll_distance)
     };
-    Setup { vehicle, params, path, revolutions }
+    Setup {
+        vehicle,
+        params,
+        path,
+        revolutions,
+    }
 }
 
 /// Solver roots as times.
 fn solver_times(setup: &Setup, target: &RestPosition) -> Vec<f64> {
-    let residual = Residual { vehicle: setup.vehicle, params: setup.params, path: setup.path, target };
+    let residual = Residual {
+        vehicle: setup.vehicle,
+        params: setup.params,
+        path: setup.path,
+        target,
+    };
     find_roots(&residual, setup.revolutions)
         .into_iter()
         .map(|root| residual.time(root.s))
@@ -65,7 +80,12 @@ fn solver_times(setup: &Setup, target: &RestPosition) -> Vec<f64> {
 
 /// Brute-force sign changes as time intervals.
 fn scan_sign_changes(setup: &Setup, target: &RestPosition) -> Vec<(f64, f64)> {
-    let residual = Residual { vehicle: setup.vehicle, params: setup.params, path: setup.path, target };
+    let residual = Residual {
+        vehicle: setup.vehicle,
+        params: setup.params,
+        path: setup.path,
+        target,
+    };
     let t_roll = setup.vehicle.roll_duration;
     let mut out = Vec::new();
     let mut prev = (0.0, residual.at_time(0.0));
@@ -88,12 +108,22 @@ fn every_brute_force_sign_change_is_a_solver_root() {
         let setup = random_setup(&mut rng);
         // A rest position in the range the residual actually spans.
         let residual_zero = RestPosition::Along(0.0);
-        let probe = Residual { vehicle: setup.vehicle, params: setup.params, path: setup.path, target: &residual_zero };
-        let samples: Vec<f64> = (0..=400).map(|i| probe.at_time(setup.vehicle.roll_duration * i as f64 / 400.0)).collect();
+        let probe = Residual {
+            vehicle: setup.vehicle,
+            params: setup.params,
+            path: setup.path,
+            target: &residual_zero,
+        };
+        let samples: Vec<f64> = (0..=400)
+            .map(|i| probe.at_time(setup.vehicle.roll_duration * i as f64 / 400.0))
+            .collect();
         let lo = samples.iter().copied().fold(f64::INFINITY, f64::min);
         let hi = samples.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         let target = if rng.next() < 0.3 {
-            RestPosition::Plan { x: rng.range(lo, hi), y: rng.range(-5.0, 5.0) }
+            RestPosition::Plan {
+                x: rng.range(lo, hi),
+                y: rng.range(-5.0, 5.0),
+            }
         } else {
             RestPosition::Along(rng.range(lo, hi))
         };
@@ -102,20 +132,40 @@ fn every_brute_force_sign_change_is_a_solver_root() {
         let step = setup.vehicle.roll_duration / SCAN as f64;
         for (a, b) in &changes {
             assert!(
-                roots.iter().any(|&t| t >= a - 1e-9 * step && t <= b + 1e-9 * step),
+                roots
+                    .iter()
+                    .any(|&t| t >= a - 1e-9 * step && t <= b + 1e-9 * step),
                 "case {case}: sign change in [{a}, {b}] has no solver root; roots {roots:?}"
             );
         }
         // No spurious roots: each solver root is a zero of the residual.
-        let residual = Residual { vehicle: setup.vehicle, params: setup.params, path: setup.path, target: &target };
+        let residual = Residual {
+            vehicle: setup.vehicle,
+            params: setup.params,
+            path: setup.path,
+            target: &target,
+        };
         for &t in &roots {
-            let slope_scale = (residual.at_time((t + step).min(setup.vehicle.roll_duration)) - residual.at_time((t - step).max(0.0))).abs();
-            assert!(residual.at_time(t).abs() <= slope_scale + 1e-9, "case {case}: root {t} is not a zero");
+            let slope_scale = (residual.at_time((t + step).min(setup.vehicle.roll_duration))
+                - residual.at_time((t - step).max(0.0)))
+            .abs();
+            assert!(
+                residual.at_time(t).abs() <= slope_scale + 1e-9,
+                "case {case}: root {t} is not a zero"
+            );
         }
-        assert!(roots.len() >= changes.len(), "case {case}: {} roots for {} sign changes", roots.len(), changes.len());
+        assert!(
+            roots.len() >= changes.len(),
+            "case {case}: {} roots for {} sign changes",
+            roots.len(),
+            changes.len()
+        );
         total_roots += roots.len();
     }
-    assert!(total_roots > 150, "the random cases exercise many roots ({total_roots})");
+    assert!(
+        total_roots > 150,
+        "the random cases exercise many roots ({total_roots})"
+    );
 }
 
 #[test]
@@ -125,31 +175,62 @@ fn near_tangent_root_pairs_are_both_found() {
     for case in 0..40 {
         let setup = random_setup(&mut rng);
         let zero = RestPosition::Along(0.0);
-        let probe = Residual { vehicle: setup.vehicle, params: setup.params, path: PlanPath::new(0.0, 1.0), target: &zero };
+        let probe = Residual {
+            vehicle: setup.vehicle,
+            params: setup.params,
+            path: PlanPath::new(0.0, 1.0),
+            target: &zero,
+        };
         // Find interior local maxima of the predicted rest position on a fine grid, then refine one.
         let n = 20_000;
         let t_roll = setup.vehicle.roll_duration;
-        let values: Vec<f64> = (0..=n).map(|i| probe.at_time(t_roll * i as f64 / n as f64)).collect();
-        let Some(peak) = (1..n).filter(|&i| values[i] > values[i - 1] && values[i] >= values[i + 1]).nth(case % 3) else {
+        let values: Vec<f64> = (0..=n)
+            .map(|i| probe.at_time(t_roll * i as f64 / n as f64))
+            .collect();
+        let Some(peak) = (1..n)
+            .filter(|&i| values[i] > values[i - 1] && values[i] >= values[i + 1])
+            .nth(case % 3)
+        else {
             continue;
         };
         // Golden-section refinement of the maximum.
-        let (mut a, mut b) = (t_roll * (peak - 1) as f64 / n as f64, t_roll * (peak + 1) as f64 / n as f64);
+        let (mut a, mut b) = (
+            t_roll * (peak - 1) as f64 / n as f64,
+            t_roll * (peak + 1) as f64 / n as f64,
+        );
         for _ in 0..200 {
             let m1 = a + (b - a) * 0.381_966;
             let m2 = a + (b - a) * 0.618_034;
-            if probe.at_time(m1) < probe.at_time(m2) { a = m1 } else { b = m2 }
+            if probe.at_time(m1) < probe.at_time(m2) {
+                a = m1
+            } else {
+                b = m2
+            }
         }
         let t_peak = 0.5 * (a + b);
         let peak_value = probe.at_time(t_peak);
         // A target 1 µm below the peak: the two roots are a few microseconds apart.
         let target = RestPosition::Along(peak_value - 1e-6);
-        let setup = Setup { path: PlanPath::new(0.0, 1.0), ..setup };
+        let setup = Setup {
+            path: PlanPath::new(0.0, 1.0),
+            ..setup
+        };
         let roots = solver_times(&setup, &target);
-        let near: Vec<f64> = roots.iter().copied().filter(|t| (t - t_peak).abs() < 1e-3 * t_roll).collect();
-        assert_eq!(near.len(), 2, "case {case}: near-tangent pair at t = {t_peak}: found {near:?} among {roots:?}");
+        let near: Vec<f64> = roots
+            .iter()
+            .copied()
+            .filter(|t| (t - t_peak).abs() < 1e-3 * t_roll)
+            .collect();
+        assert_eq!(
+            near.len(),
+            2,
+            "case {case}: near-tangent pair at t = {t_peak}: found {near:?} among {roots:?}"
+        );
         assert!(near[0] < t_peak && near[1] > t_peak);
         pairs += 1;
     }
-    assert!(pairs >= 25, "enough near-tangent cases were exercised ({pairs})");
+    assert!(
+        pairs >= 25,
+        "enough near-tangent cases were exercised ({pairs})"
+    );
 }

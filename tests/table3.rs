@@ -14,8 +14,11 @@ use ejreport::units::FOOT;
 
 const CASE: &str = include_str!("../cases/expedition-dolly.yaml");
 
-/// (id, throw min/max ft, max height min/max ft, roll min/max) as printed in Table 3.
-const TABLE_3: [(&str, [f64; 2], [f64; 2], [f64; 2]); 5] = [
+/// One row of Table 3: id, throw min/max (ft), max height min/max (ft), roll min/max.
+type Row = (&'static str, [f64; 2], [f64; 2], [f64; 2]);
+
+/// Table 3's predicted ranges as printed.
+const TABLE_3: [Row; 5] = [
     ("1L", [77.0, 136.0], [12.0, 38.0], [1.65, 1.80]),
     ("3L", [5.0, 10.0], [16.0, 34.0], [2.04, 2.11]),
     ("1R", [80.0, 108.0], [13.0, 28.0], [0.87, 1.01]),
@@ -23,9 +26,14 @@ const TABLE_3: [(&str, [f64; 2], [f64; 2], [f64; 2]); 5] = [
     ("3R", [3.0, 6.0], [15.0, 30.0], [1.36, 1.43]),
 ];
 
-/// Known differences from the spreadsheet's time sampling: (id, quantity, end, paper, ejreport).
-const KNOWN_DIFFERENCES: [(&str, &str, usize, f64, f64); 2] =
-    [("1R", "throw", 1, 108.0, 107.0), ("2R", "throw", 1, 84.0, 83.0)];
+/// A known difference: id, quantity, end (0 min, 1 max), paper, ejreport rounded.
+type Difference = (&'static str, &'static str, usize, f64, f64);
+
+/// Known differences from the spreadsheet's time sampling.
+const KNOWN_DIFFERENCES: [Difference; 2] = [
+    ("1R", "throw", 1, 108.0, 107.0),
+    ("2R", "throw", 1, 84.0, 83.0),
+];
 
 fn round_to(value: f64, decimals: i32) -> f64 {
     let scale = 10f64.powi(decimals);
@@ -34,30 +42,71 @@ fn round_to(value: f64, decimals: i32) -> f64 {
 
 #[test]
 fn table_3_predicted_ranges_are_reproduced() {
-    let case = ejreport::case::parse(CASE, "expedition-dolly.yaml").expect("validation case parses");
+    let case =
+        ejreport::case::parse(CASE, "expedition-dolly.yaml").expect("validation case parses");
     let analysis = analyse(&case);
     let mut exact = 0;
     let mut report = Vec::new();
     for (id, throw, height, roll) in TABLE_3 {
-        let o = analysis.occupants.iter().find(|o| o.occupant.id == id).expect("occupant present");
-        let v = o.validation.as_ref().expect("observed values give a validation");
+        let o = analysis
+            .occupants
+            .iter()
+            .find(|o| o.occupant.id == id)
+            .expect("occupant present");
+        let v = o
+            .validation
+            .as_ref()
+            .expect("observed values give a validation");
         // A corner with no candidate of the observed direction contributes nothing
         // (for 1L, two low-drag, high-friction corners have no upward candidate).
         assert_eq!(v.picks.len() + v.corners_without_pick.len(), 8, "{id}");
         assert!(v.picks.len() >= 6, "{id}: {} corners picked", v.picks.len());
+        // The case file carries Table 3 as its published prediction, which the report prints.
+        let published = v
+            .observed
+            .published
+            .as_ref()
+            .expect("published Table 3 values in the case");
+        let feet =
+            |b: ejreport::case::Bracket| [round_to(b.low / FOOT, 6), round_to(b.high / FOOT, 6)];
+        assert_eq!(
+            feet(published.throw.unwrap()),
+            throw,
+            "{id} published throw"
+        );
+        assert_eq!(
+            feet(published.max_height.unwrap()),
+            height,
+            "{id} published height"
+        );
+        let r = published.roll.unwrap();
+        assert_eq!([r.low, r.high], roll, "{id} published roll");
         let throw_ft = v.throw.expect("throw span");
         let height_ft = v.max_height.expect("height span");
         let roll_span = v.roll.expect("roll span");
         let ours = [
-            ("throw", [throw_ft.min / FOOT, throw_ft.max / FOOT], throw, 0),
-            ("max_height", [height_ft.min / FOOT, height_ft.max / FOOT], height, 0),
+            (
+                "throw",
+                [throw_ft.min / FOOT, throw_ft.max / FOOT],
+                throw,
+                0,
+            ),
+            (
+                "max_height",
+                [height_ft.min / FOOT, height_ft.max / FOOT],
+                height,
+                0,
+            ),
             ("roll", [roll_span.min, roll_span.max], roll, 2),
         ];
         for (name, values, paper, decimals) in ours {
             for end in 0..2 {
                 let rounded = round_to(values[end], decimals);
                 let unit = 10f64.powi(-decimals);
-                report.push(format!("{id} {name}[{end}]: paper {} ours {} ({})", paper[end], rounded, values[end]));
+                report.push(format!(
+                    "{id} {name}[{end}]: paper {} ours {} ({})",
+                    paper[end], rounded, values[end]
+                ));
                 assert!(
                     (rounded - paper[end]).abs() <= unit * 1.000001,
                     "{id} {name}[{end}]: paper {}, ejreport {} (unrounded {}) differ by more than one unit of the last digit",
@@ -68,9 +117,9 @@ fn table_3_predicted_ranges_are_reproduced() {
                 if (rounded - paper[end]).abs() < unit * 1e-6 {
                     exact += 1;
                 } else {
-                    let known = KNOWN_DIFFERENCES
-                        .iter()
-                        .find(|(kid, kname, kend, _, _)| *kid == id && *kname == name && *kend == end);
+                    let known = KNOWN_DIFFERENCES.iter().find(|(kid, kname, kend, _, _)| {
+                        *kid == id && *kname == name && *kend == end
+                    });
                     let (_, _, _, paper_value, expected) = known.unwrap_or_else(|| {
                         panic!("{id} {name}[{end}]: unexpected difference: paper {}, ejreport {rounded}", paper[end])
                     });
@@ -79,7 +128,12 @@ fn table_3_predicted_ranges_are_reproduced() {
             }
         }
     }
-    assert_eq!(exact, 28, "28 of 30 numbers match exactly:\n{}", report.join("\n"));
+    assert_eq!(
+        exact,
+        28,
+        "28 of 30 numbers match exactly:\n{}",
+        report.join("\n")
+    );
 }
 
 #[test]
@@ -89,7 +143,11 @@ fn known_differences_are_the_spreadsheet_sampling_ones() {
     let case = ejreport::case::parse(CASE, "expedition-dolly.yaml").unwrap();
     let analysis = analyse(&case);
     let max_throw = |id: &str| {
-        let o = analysis.occupants.iter().find(|o| o.occupant.id == id).unwrap();
+        let o = analysis
+            .occupants
+            .iter()
+            .find(|o| o.occupant.id == id)
+            .unwrap();
         round_to(o.validation.as_ref().unwrap().throw.unwrap().max / FOOT, 1)
     };
     assert_eq!(max_throw("1R"), 107.2);
@@ -106,9 +164,18 @@ fn figure_6_dummy_2r_has_eight_candidates() {
     let case = ejreport::case::parse(CASE, "expedition-dolly.yaml").unwrap();
     let analysis = analyse(&case);
     let per_corner = |id: &str| -> Vec<usize> {
-        let o = analysis.occupants.iter().find(|o| o.occupant.id == id).unwrap();
+        let o = analysis
+            .occupants
+            .iter()
+            .find(|o| o.occupant.id == id)
+            .unwrap();
         let mut counts: Vec<usize> = (0..o.corners.len())
-            .map(|c| o.candidates.iter().filter(|a| a.candidate.corner == c).count())
+            .map(|c| {
+                o.candidates
+                    .iter()
+                    .filter(|a| a.candidate.corner == c)
+                    .count()
+            })
             .collect();
         counts.sort();
         counts

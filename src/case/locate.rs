@@ -57,7 +57,11 @@ impl SourceMap {
 enum Frame {
     /// A mapping; `key` is the key whose value comes next, if one was read;
     /// `empty` until its first key is seen.
-    Mapping { path: String, key: Option<String>, empty: bool },
+    Mapping {
+        path: String,
+        key: Option<String>,
+        empty: bool,
+    },
     /// A sequence and the index its next item will get.
     Sequence { path: String, next: usize },
 }
@@ -149,10 +153,31 @@ mod tests {
         let text = "title: x\nvehicle:\n  drag_factor: [0.3, 0.5]\noccupants:\n  - id: 1L\n    rest_position: 191 ft\n";
         let map = SourceMap::new(text);
         assert_eq!(map.locate("title"), Some(Position { line: 1, column: 8 }));
-        assert_eq!(map.locate("vehicle.drag_factor"), Some(Position { line: 3, column: 16 }));
-        assert_eq!(map.locate("vehicle.drag_factor[1]"), Some(Position { line: 3, column: 22 }));
-        assert_eq!(map.locate("occupants[0].rest_position"), Some(Position { line: 6, column: 20 }));
+        assert_eq!(
+            map.locate("vehicle.drag_factor"),
+            Some(Position {
+                line: 3,
+                column: 16
+            })
+        );
+        assert_eq!(
+            map.locate("vehicle.drag_factor[1]"),
+            Some(Position {
+                line: 3,
+                column: 22
+            })
+        );
+        assert_eq!(
+            map.locate("occupants[0].rest_position"),
+            Some(Position {
+                line: 6,
+                column: 20
+            })
+        );
         // A missing key falls back to its parent.
-        assert_eq!(map.locate("occupants[0].side"), Some(Position { line: 5, column: 5 }));
+        assert_eq!(
+            map.locate("occupants[0].side"),
+            Some(Position { line: 5, column: 5 })
+        );
     }
 }

@@ -10,7 +10,7 @@
 
 mod error;
 mod locate;
-mod raw;
+pub mod raw;
 
 use std::collections::BTreeSet;
 use std::f64::consts::TAU;
@@ -43,7 +43,10 @@ pub struct Bracket {
 impl Bracket {
     /// A bracket of one value.
     pub fn single(value: f64) -> Bracket {
-        Bracket { low: value, high: value }
+        Bracket {
+            low: value,
+            high: value,
+        }
     }
 
     /// The distinct ends: one for a single value, two for a range. These are
@@ -188,6 +191,19 @@ pub struct Observed {
     pub throw: Option<f64>,
     /// Equivalent maximum height, m.
     pub max_height: Option<f64>,
+    /// Predicted ranges published elsewhere, to compare with.
+    pub published: Option<Published>,
+}
+
+/// Predicted ranges published elsewhere (the paper's Table 3 for the
+/// validation case): throw and max height in m, roll in revolutions.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Published {
+    pub throw: Option<Bracket>,
+    pub max_height: Option<Bracket>,
+    pub roll: Option<Bracket>,
+    /// Where the values come from, e.g. "Funk, Table 3".
+    pub source: Option<String>,
 }
 
 /// A quantity an injury or scene constraint may bound.
@@ -398,7 +414,10 @@ impl<'a> Checker<'a> {
                 }
             },
             (Kind::Of(dim), Scalar::Number(n)) => {
-                self.error(path, format!("`{n}` has no unit: expected {}", dim.expected()));
+                self.error(
+                    path,
+                    format!("`{n}` has no unit: expected {}", dim.expected()),
+                );
                 return None;
             }
             (Kind::Of(dim), Scalar::Text(text)) => match dim.parse(text) {
@@ -431,7 +450,13 @@ impl<'a> Checker<'a> {
     }
 
     /// A parameter: one value or a `[low, high]` range with `low <= high`.
-    pub fn bracket(&mut self, path: &str, param: &Param, kind: Kind, sign: Sign) -> Option<Bracket> {
+    pub fn bracket(
+        &mut self,
+        path: &str,
+        param: &Param,
+        kind: Kind,
+        sign: Sign,
+    ) -> Option<Bracket> {
         match param {
             Param::One(scalar) => self.value(path, scalar, kind, sign).map(Bracket::single),
             Param::List(items) if items.len() == 2 => {
@@ -453,7 +478,10 @@ impl<'a> Checker<'a> {
             Param::List(items) => {
                 self.error(
                     path,
-                    format!("a range has exactly two values `[low, high]`, found {}", items.len()),
+                    format!(
+                        "a range has exactly two values `[low, high]`, found {}",
+                        items.len()
+                    ),
                 );
                 None
             }
@@ -467,7 +495,12 @@ impl<'a> Checker<'a> {
         }
         let date = raw.date.as_deref().and_then(|d| self.date("date", d));
         let gravity = match &raw.gravity {
-            Some(g) => self.value("gravity", g, Kind::Of(Dimension::Acceleration), Sign::Positive),
+            Some(g) => self.value(
+                "gravity",
+                g,
+                Kind::Of(Dimension::Acceleration),
+                Sign::Positive,
+            ),
             None => Some(PAPER_GRAVITY),
         };
         let vehicle = self.vehicle(&raw.vehicle);
@@ -484,7 +517,10 @@ impl<'a> Checker<'a> {
             let path = format!("occupants[{i}]");
             if let Some(o) = self.occupant(&path, occupant) {
                 if !seen.insert(o.id.clone()) {
-                    self.error(&format!("{path}.id"), format!("duplicate occupant id `{}`", o.id));
+                    self.error(
+                        &format!("{path}.id"),
+                        format!("duplicate occupant id `{}`", o.id),
+                    );
                 }
                 occupants.push(o);
             }
@@ -517,14 +553,32 @@ impl<'a> Checker<'a> {
         };
         let valid = parsed.filter(|d| {
             let leap = (d.year % 4 == 0 && d.year % 100 != 0) || d.year % 400 == 0;
-            let days = [31, if leap { 29 } else { 28 }, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31];
+            let days = [
+                31,
+                if leap { 29 } else { 28 },
+                31,
+                30,
+                31,
+                30,
+                31,
+                31,
+                30,
+                31,
+                30,
+                31,
+            ];
             (1970..=9999).contains(&d.year)
                 && (1..=12).contains(&d.month)
                 && d.day >= 1
                 && d.day <= days[(d.month - 1) as usize]
         });
         if valid.is_none() {
-            self.error(path, format!("expected a date like `2007-04-16` (YYYY-MM-DD, 1970 or later), found `{text}`"));
+            self.error(
+                path,
+                format!(
+                    "expected a date like `2007-04-16` (YYYY-MM-DD, 1970 or later), found `{text}`"
+                ),
+            );
         }
         valid
     }
@@ -547,7 +601,10 @@ impl<'a> Checker<'a> {
                 Sign::Positive,
             ),
             (Some(_), Some(_)) => {
-                self.error("vehicle.roll_angle", "give either `rolls` or `roll_angle`, not both");
+                self.error(
+                    "vehicle.roll_angle",
+                    "give either `rolls` or `roll_angle`, not both",
+                );
                 None
             }
             (None, None) => {
@@ -558,9 +615,19 @@ impl<'a> Checker<'a> {
                 None
             }
         };
-        let drag_factor = self.bracket("vehicle.drag_factor", &raw.drag_factor, Kind::Plain, Sign::Positive);
+        let drag_factor = self.bracket(
+            "vehicle.drag_factor",
+            &raw.drag_factor,
+            Kind::Plain,
+            Sign::Positive,
+        );
         let heading_change = match &raw.heading_change {
-            Some(h) => self.value("vehicle.heading_change", h, Kind::Of(Dimension::Angle), Sign::Any),
+            Some(h) => self.value(
+                "vehicle.heading_change",
+                h,
+                Kind::Of(Dimension::Angle),
+                Sign::Any,
+            ),
             None => Some(0.0),
         };
         Some(Vehicle {
@@ -578,7 +645,12 @@ impl<'a> Checker<'a> {
         };
         let direction_tolerance = match &raw.direction_tolerance {
             Some(t) => self
-                .value("evidence.direction_tolerance", t, Kind::Of(Dimension::Angle), Sign::NonNegative)
+                .value(
+                    "evidence.direction_tolerance",
+                    t,
+                    Kind::Of(Dimension::Angle),
+                    Sign::NonNegative,
+                )
                 .filter(|&t| {
                     let ok = t <= std::f64::consts::PI;
                     if !ok {
@@ -594,11 +666,17 @@ impl<'a> Checker<'a> {
             let path = format!("evidence.glazing[{i}]");
             let portal = g.portal.trim().to_string();
             if portal.is_empty() {
-                self.error(&format!("{path}.portal"), "must name a portal, like `right front window`");
+                self.error(
+                    &format!("{path}.portal"),
+                    "must name a portal, like `right front window`",
+                );
                 continue;
             }
             if !portals.insert(portal.clone()) {
-                self.error(&format!("{path}.portal"), format!("portal `{portal}` is listed twice"));
+                self.error(
+                    &format!("{path}.portal"),
+                    format!("portal `{portal}` is listed twice"),
+                );
             }
             if let Some(opened_at) = self.opened_at(&format!("{path}.opened_at"), &g.opened_at) {
                 glazing.push(Glazing { portal, opened_at });
@@ -613,7 +691,10 @@ impl<'a> Checker<'a> {
             let height = self.value(&format!("{path}.height"), &o.height, length, Sign::Positive);
             if let (Some(from), Some(to), Some(height)) = (from, to, height) {
                 if from > to {
-                    self.error(&format!("{path}.to"), format!("`to` ({}) is before `from` ({})", o.to, o.from));
+                    self.error(
+                        &format!("{path}.to"),
+                        format!("`to` ({}) is before `from` ({})", o.to, o.from),
+                    );
                     continue;
                 }
                 obstacles.push(Obstacle {
@@ -634,7 +715,8 @@ impl<'a> Checker<'a> {
     }
 
     fn opened_at(&mut self, path: &str, scalar: &Scalar) -> Option<OpenedAt> {
-        const EXPECTED: &str = "expected `open`, a roll number like `0.6 rolls`, or a time like `0.45 s`";
+        const EXPECTED: &str =
+            "expected `open`, a roll number like `0.6 rolls`, or a time like `0.45 s`";
         let text = match scalar {
             Scalar::Text(t) => t.trim(),
             Scalar::Number(n) => {
@@ -645,7 +727,10 @@ impl<'a> Checker<'a> {
         if text == "open" {
             return Some(OpenedAt::Open);
         }
-        if let Some(number) = text.strip_suffix("rolls").or_else(|| text.strip_suffix("roll")) {
+        if let Some(number) = text
+            .strip_suffix("rolls")
+            .or_else(|| text.strip_suffix("roll"))
+        {
             return match number.trim().parse::<f64>() {
                 Ok(r) if r.is_finite() && r >= 0.0 => Some(OpenedAt::Roll(r)),
                 _ => {
@@ -657,7 +742,10 @@ impl<'a> Checker<'a> {
         match Dimension::Time.parse(text) {
             Ok(t) if t >= 0.0 => Some(OpenedAt::Time(t)),
             Ok(_) => {
-                self.error(path, format!("`{text}` is before the rollover began: {EXPECTED}"));
+                self.error(
+                    path,
+                    format!("`{text}` is before the rollover began: {EXPECTED}"),
+                );
                 None
             }
             Err(_) => {
@@ -669,7 +757,11 @@ impl<'a> Checker<'a> {
 
     /// A portal named in glazing but by no occupant is probably a typo.
     fn cross_check_portals(&mut self, evidence: &Evidence, occupants: &[raw::Occupant]) {
-        let named: BTreeSet<&str> = occupants.iter().filter_map(|o| o.portal.as_deref()).map(str::trim).collect();
+        let named: BTreeSet<&str> = occupants
+            .iter()
+            .filter_map(|o| o.portal.as_deref())
+            .map(str::trim)
+            .collect();
         for (i, g) in evidence.glazing.iter().enumerate() {
             if !named.contains(g.portal.as_str()) {
                 let known: Vec<&str> = named.iter().copied().collect();
@@ -692,7 +784,12 @@ impl<'a> Checker<'a> {
             self.error(&format!("{path}.id"), "must not be empty");
         }
         let portal_angle = match &raw.portal_angle {
-            Some(a) => self.value(&format!("{path}.portal_angle"), a, Kind::Of(Dimension::Angle), Sign::Any),
+            Some(a) => self.value(
+                &format!("{path}.portal_angle"),
+                a,
+                Kind::Of(Dimension::Angle),
+                Sign::Any,
+            ),
             None => Some(
                 match raw.side {
                     Side::Leading => LEADING_PORTAL_ANGLE_DEG,
@@ -715,7 +812,9 @@ impl<'a> Checker<'a> {
         let rest_path = format!("{path}.rest_position");
         let length = Kind::Of(Dimension::Length);
         let rest_position = match &raw.rest_position {
-            raw::RestPosition::Along(s) => self.value(&rest_path, s, length, Sign::Any).map(RestPosition::Along),
+            raw::RestPosition::Along(s) => self
+                .value(&rest_path, s, length, Sign::Any)
+                .map(RestPosition::Along),
             raw::RestPosition::Plan(p) => {
                 let x = self.value(&format!("{rest_path}.x"), &p.x, length, Sign::Any);
                 let y = self.value(&format!("{rest_path}.y"), &p.y, length, Sign::Any);
@@ -737,7 +836,10 @@ impl<'a> Checker<'a> {
         }
         let portal = raw.portal.as_ref().map(|p| p.trim().to_string());
         if portal.as_deref() == Some("") {
-            self.error(&format!("{path}.portal"), "must name a portal, like `right front window`");
+            self.error(
+                &format!("{path}.portal"),
+                "must name a portal, like `right front window`",
+            );
         }
         Some(Occupant {
             id,
@@ -755,13 +857,41 @@ impl<'a> Checker<'a> {
 
     fn observed(&mut self, path: &str, raw: &raw::Observed) -> Option<Option<Observed>> {
         let length = Kind::Of(Dimension::Length);
-        let roll = self.value(&format!("{path}.roll"), &raw.roll, Kind::Plain, Sign::NonNegative);
+        let roll = self.value(
+            &format!("{path}.roll"),
+            &raw.roll,
+            Kind::Plain,
+            Sign::NonNegative,
+        );
         let throw = match &raw.throw {
             Some(t) => Some(self.value(&format!("{path}.throw"), t, length, Sign::Any)?),
             None => None,
         };
         let max_height = match &raw.max_height {
-            Some(h) => Some(self.value(&format!("{path}.max_height"), h, length, Sign::NonNegative)?),
+            Some(h) => {
+                Some(self.value(&format!("{path}.max_height"), h, length, Sign::NonNegative)?)
+            }
+            None => None,
+        };
+        let published = match &raw.published {
+            Some(p) => {
+                let path = format!("{path}.published");
+                let mut range = |key: &str, param: &Option<Param>, kind: Kind| match param {
+                    Some(param) => self
+                        .bracket(&format!("{path}.{key}"), param, kind, Sign::Any)
+                        .map(Some),
+                    None => Some(None),
+                };
+                let throw = range("throw", &p.throw, length);
+                let max_height = range("max_height", &p.max_height, length);
+                let roll = range("roll", &p.roll, Kind::Plain);
+                Some(Published {
+                    throw: throw?,
+                    max_height: max_height?,
+                    roll: roll?,
+                    source: p.source.clone(),
+                })
+            }
             None => None,
         };
         Some(Some(Observed {
@@ -769,6 +899,7 @@ impl<'a> Checker<'a> {
             launch: raw.launch,
             throw,
             max_height,
+            published,
         }))
     }
 
@@ -781,18 +912,37 @@ impl<'a> Checker<'a> {
             let names: Vec<&str> = ConstrainedQuantity::ALL.iter().map(|(n, _)| *n).collect();
             self.error(
                 &format!("{path}.quantity"),
-                format!("unknown quantity `{}`: expected one of {}", raw.quantity, names.join(", ")),
+                format!(
+                    "unknown quantity `{}`: expected one of {}",
+                    raw.quantity,
+                    names.join(", ")
+                ),
             );
             return None;
         };
         let kind = quantity.dimension().map_or(Kind::Plain, Kind::Of);
-        let min = raw.min.as_ref().map(|m| self.value(&format!("{path}.min"), m, kind, Sign::Any));
-        let max = raw.max.as_ref().map(|m| self.value(&format!("{path}.max"), m, kind, Sign::Any));
+        let min = raw
+            .min
+            .as_ref()
+            .map(|m| self.value(&format!("{path}.min"), m, kind, Sign::Any));
+        let max = raw
+            .max
+            .as_ref()
+            .map(|m| self.value(&format!("{path}.max"), m, kind, Sign::Any));
         if min.is_none() && max.is_none() {
-            self.error(path, format!("a constraint on `{}` needs `min`, `max` or both", quantity.name()));
+            self.error(
+                path,
+                format!(
+                    "a constraint on `{}` needs `min`, `max` or both",
+                    quantity.name()
+                ),
+            );
             return None;
         }
-        let (min, max) = (min.unwrap_or(Some(f64::NEG_INFINITY))?, max.unwrap_or(Some(f64::INFINITY))?);
+        let (min, max) = (
+            min.unwrap_or(Some(f64::NEG_INFINITY))?,
+            max.unwrap_or(Some(f64::INFINITY))?,
+        );
         if min > max {
             self.error(&format!("{path}.max"), "`max` is less than `min`");
             return None;
@@ -801,7 +951,11 @@ impl<'a> Checker<'a> {
             quantity,
             min: min.is_finite().then_some(min),
             max: max.is_finite().then_some(max),
-            because: raw.because.as_ref().map(|b| b.trim().to_string()).filter(|b| !b.is_empty()),
+            because: raw
+                .because
+                .as_ref()
+                .map(|b| b.trim().to_string())
+                .filter(|b| !b.is_empty()),
         })
     }
 }

@@ -243,6 +243,22 @@ pub struct Observed {
     pub throw: Option<Scalar>,
     #[serde(default)]
     pub max_height: Option<Scalar>,
+    #[serde(default)]
+    pub published: Option<Published>,
+}
+
+/// Predicted ranges published elsewhere (e.g. the paper's Table 3), to compare.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Published {
+    #[serde(default)]
+    pub throw: Option<Param>,
+    #[serde(default)]
+    pub max_height: Option<Param>,
+    #[serde(default)]
+    pub roll: Option<Param>,
+    #[serde(default)]
+    pub source: Option<String>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -12,7 +12,12 @@ pub struct Args {
     /// The case file (YAML).
     case: PathBuf,
     /// Parent folder of the output; the report goes to OUTDIR/<case-stem>/.
-    #[arg(short = 'o', long = "out", value_name = "OUTDIR", default_value = "out")]
+    #[arg(
+        short = 'o',
+        long = "out",
+        value_name = "OUTDIR",
+        default_value = "out"
+    )]
     out_dir: PathBuf,
     /// A folder of templates (report.typ.j2 and any parts to override).
     #[arg(long, value_name = "DIR")]
@@ -33,7 +38,9 @@ pub fn run(args: Args) -> Result<(), Failure> {
     };
     let source_date_epoch = match std::env::var("SOURCE_DATE_EPOCH") {
         Ok(text) => Some(text.trim().parse::<i64>().map_err(|_| {
-            Failure::BadInput(format!("SOURCE_DATE_EPOCH must be whole seconds since 1970, found {text:?}"))
+            Failure::BadInput(format!(
+                "SOURCE_DATE_EPOCH must be whole seconds since 1970, found {text:?}"
+            ))
         })?),
         Err(_) => None,
     };
@@ -49,7 +56,11 @@ pub fn run(args: Args) -> Result<(), Failure> {
             if built.pdf {
                 println!("wrote {} ({} files)", pdf.display(), built.files.len());
             } else {
-                println!("wrote {} ({} files, no PDF)", built.dir.join("report.typ").display(), built.files.len());
+                println!(
+                    "wrote {} ({} files, no PDF)",
+                    built.dir.join("report.typ").display(),
+                    built.files.len()
+                );
             }
             Ok(())
         }

@@ -1,6 +1,7 @@
 //! One module per subcommand, and the error type they share.
 
 pub mod build;
+pub mod calibrate;
 pub mod check;
 pub mod solve;
 
@@ -44,5 +45,10 @@ impl From<CaseErrors> for Failure {
 pub fn read_case(path: &Path) -> Result<Case, Failure> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| Failure::BadInput(format!("cannot read case file {}: {e}", path.display())))?;
+    if ejreport::calibrate::is_calibration(&text) {
+        return Err(Failure::BadInput(ejreport::calibrate::not_a_case(
+            &path.display().to_string(),
+        )));
+    }
     Ok(ejreport::case::parse(&text, &path.display().to_string())?)
 }

@@ -39,7 +39,9 @@ pub fn run(args: Args) -> Result<(), Failure> {
     let analysis = analysis::analyse(&case);
     let text = match args.format {
         Format::Table => output::to_table(&analysis),
-        Format::Csv => output::to_csv(&analysis).map_err(|e| Failure::Other(format!("writing CSV: {e}")))?,
+        Format::Csv => {
+            output::to_csv(&analysis).map_err(|e| Failure::Other(format!("writing CSV: {e}")))?
+        }
         Format::Json => output::to_json(&analysis),
     };
     print!("{text}");

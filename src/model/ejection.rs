@@ -135,7 +135,12 @@ pub fn launch_position(vehicle_x: f64, launch_radius: f64, release_angle: f64) -
 
 /// Eqs. 11 and 12: slingshot launch velocity, the CG velocity plus the
 /// perimeter's tangential velocity: v_x = v_cg + ω r sin(θ+φ), v_z = ω r cos(θ+φ).
-pub fn launch_velocity(vehicle_speed: f64, roll_rate: f64, launch_radius: f64, release_angle: f64) -> (f64, f64) {
+pub fn launch_velocity(
+    vehicle_speed: f64,
+    roll_rate: f64,
+    launch_radius: f64,
+    release_angle: f64,
+) -> (f64, f64) {
     let tangential = roll_rate * launch_radius;
     (
         vehicle_speed + tangential * release_angle.sin(),

@@ -132,7 +132,9 @@ mod tests {
         let v = paper(0.5);
         let n = 20_000;
         let dt = v.roll_duration / n as f64;
-        let integral: f64 = (0..n).map(|i| v.roll_rate((i as f64 + 0.5) * dt) * dt).sum();
+        let integral: f64 = (0..n)
+            .map(|i| v.roll_rate((i as f64 + 0.5) * dt) * dt)
+            .sum();
         assert!((integral - v.total_roll).abs() < 1e-4, "{integral}");
     }
 }

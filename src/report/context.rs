@@ -10,7 +10,9 @@ use serde::Serialize;
 
 use crate::analysis::{Analysis, OccupantAnalysis};
 use crate::case::{Bracket, Launch, OpenedAt, RestPosition, Side};
+use crate::format::Formatter;
 use crate::model::VehicleDynamics;
+use crate::quantity::UnitKind;
 use crate::quantity::{CANDIDATE_FIELDS, SUMMARY_KEYS};
 use crate::scenario::Span;
 use crate::verdict::{Effect, release_angle_mod_360};
@@ -28,6 +30,8 @@ pub struct ReportContext {
     pub occupants: Vec<OccupantInfo>,
     /// True when some occupant has observed values (a validation case).
     pub has_validation: bool,
+    /// True when some validation has a published prediction to compare.
+    pub has_published: bool,
     /// The quantities of the summary tables: key, label.
     pub summary_fields: Vec<FieldInfo>,
     pub figures: VehicleFigures,
@@ -202,6 +206,8 @@ pub struct ScenarioInfo {
     pub launch: &'static str,
     pub corners: Vec<String>,
     pub complete: bool,
+    /// Corners that do not produce this scenario.
+    pub missing_corners: Vec<String>,
     pub survives: bool,
     pub kept_corners: Vec<String>,
     /// Span of every field by key over all members, SI.
@@ -223,6 +229,58 @@ pub struct ValidationInfo {
     pub max_height: Option<Span>,
     pub picks: Vec<String>,
     pub corners_without_pick: Vec<String>,
+    /// A published prediction to compare with (e.g. the paper's Table 3).
+    pub published: Option<PublishedInfo>,
+}
+
+/// A published predicted range and whether ejreport's differs at the
+/// report's rounding.
+#[derive(Debug, Serialize)]
+pub struct PublishedInfo {
+    pub source: Option<String>,
+    pub throw: Option<Span>,
+    pub max_height: Option<Span>,
+    pub roll: Option<Span>,
+    pub throw_differs: bool,
+    pub max_height_differs: bool,
+    pub roll_differs: bool,
+}
+
+/// True when two spans print differently at the report's rounding.
+fn prints_differently(
+    f: &Formatter,
+    kind: UnitKind,
+    decimals: usize,
+    a: Option<Span>,
+    b: Option<Span>,
+) -> bool {
+    match (a, b) {
+        (Some(a), Some(b)) => {
+            f.range(kind, a.min, a.max, decimals) != f.range(kind, b.min, b.max, decimals)
+        }
+        _ => false,
+    }
+}
+
+fn published_info(f: &Formatter, v: &crate::validation::Validation) -> Option<PublishedInfo> {
+    let p = v.observed.published.as_ref()?;
+    let span = |b: Option<Bracket>| {
+        b.map(|b| Span {
+            min: b.low,
+            max: b.high,
+        })
+    };
+    let (throw, max_height, roll) = (span(p.throw), span(p.max_height), span(p.roll));
+    let d = f.length_decimals();
+    Some(PublishedInfo {
+        source: p.source.clone(),
+        throw_differs: prints_differently(f, UnitKind::Length, d, throw, v.throw),
+        max_height_differs: prints_differently(f, UnitKind::Length, d, max_height, v.max_height),
+        roll_differs: prints_differently(f, UnitKind::Plain, 2, roll, v.roll),
+        throw,
+        max_height,
+        roll,
+    })
 }
 
 #[derive(Debug, Serialize)]
@@ -248,6 +306,7 @@ pub fn filter_for(kind: crate::quantity::UnitKind) -> &'static str {
         Angle => "angle",
         RollRate => "rate",
         Time => "secs",
+        Acceleration => "accel",
         Plain => "num",
     }
 }
@@ -256,9 +315,19 @@ pub fn filter_for(kind: crate::quantity::UnitKind) -> &'static str {
 pub fn file_stem(id: &str) -> String {
     let stem: String = id
         .chars()
-        .map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' })
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
         .collect();
-    if stem.is_empty() { "occupant".to_string() } else { stem }
+    if stem.is_empty() {
+        "occupant".to_string()
+    } else {
+        stem
+    }
 }
 
 /// Figure file names of occupant `index` (unique even when ids map to the same stem).
@@ -282,13 +351,19 @@ pub fn vehicle_figure_names() -> VehicleFigures {
 pub fn build(analysis: &Analysis, file: &str, source: &str) -> ReportContext {
     let case = &analysis.case;
     let units = case.units;
+    let format = Formatter::new(units);
     let dynamics = case
         .vehicle
         .drag_factor
         .ends()
         .into_iter()
         .map(|f| {
-            let v = VehicleDynamics::new(case.vehicle.roll_distance, case.vehicle.total_roll, f, case.gravity);
+            let v = VehicleDynamics::new(
+                case.vehicle.roll_distance,
+                case.vehicle.total_roll,
+                f,
+                case.gravity,
+            );
             DynamicsInfo {
                 drag_factor: f,
                 initial_speed: v.initial_speed,
@@ -328,10 +403,17 @@ pub fn build(analysis: &Analysis, file: &str, source: &str) -> ReportContext {
             || !e.obstacles.is_empty()
             || e.forward_release_only
             || case.vehicle.heading_change != 0.0
-            || case.occupants.iter().any(|o| !o.constraints.is_empty() || o.launch.is_some()),
+            || case
+                .occupants
+                .iter()
+                .any(|o| !o.constraints.is_empty() || o.launch.is_some()),
     };
-    let occupants: Vec<OccupantInfo> =
-        analysis.occupants.iter().enumerate().map(|(i, o)| occupant(i, o)).collect();
+    let occupants: Vec<OccupantInfo> = analysis
+        .occupants
+        .iter()
+        .enumerate()
+        .map(|(i, o)| occupant(i, o, &format))
+        .collect();
     ReportContext {
         tool: Tool {
             name: "ejreport",
@@ -366,6 +448,9 @@ pub fn build(analysis: &Analysis, file: &str, source: &str) -> ReportContext {
         },
         evidence,
         has_validation: occupants.iter().any(|o| o.validation.is_some()),
+        has_published: occupants
+            .iter()
+            .any(|o| o.validation.as_ref().is_some_and(|v| v.published.is_some())),
         occupants,
         summary_fields: SUMMARY_KEYS
             .iter()
@@ -385,10 +470,14 @@ pub fn build(analysis: &Analysis, file: &str, source: &str) -> ReportContext {
 }
 
 fn spans_by_key(spans: &[Span]) -> std::collections::BTreeMap<&'static str, Span> {
-    CANDIDATE_FIELDS.iter().zip(spans).map(|(f, s)| (f.key, *s)).collect()
+    CANDIDATE_FIELDS
+        .iter()
+        .zip(spans)
+        .map(|(f, s)| (f.key, *s))
+        .collect()
 }
 
-fn occupant(index: usize, o: &OccupantAnalysis) -> OccupantInfo {
+fn occupant(index: usize, o: &OccupantAnalysis, format: &Formatter) -> OccupantInfo {
     let occ = &o.occupant;
     let code = |corner: usize| o.corners[corner].code();
     let candidates: Vec<CandidateInfo> = o
@@ -411,7 +500,10 @@ fn occupant(index: usize, o: &OccupantAnalysis) -> OccupantInfo {
                 exclusions: texts(Effect::Exclude),
                 flags: texts(Effect::Flag),
                 release_angle_mod: release_angle_mod_360(&a.candidate.ejection),
-                values: CANDIDATE_FIELDS.iter().map(|f| (f.key, (f.get)(&a.candidate))).collect(),
+                values: CANDIDATE_FIELDS
+                    .iter()
+                    .map(|f| (f.key, (f.get)(&a.candidate)))
+                    .collect(),
             }
         })
         .collect();
@@ -432,8 +524,18 @@ fn occupant(index: usize, o: &OccupantAnalysis) -> OccupantInfo {
                 launch: s.scenario.direction.map_or("up or down", launch_name),
                 corners: s.scenario.corners.iter().map(|&c| code(c)).collect(),
                 complete: s.scenario.complete,
+                missing_corners: o
+                    .corners
+                    .iter()
+                    .filter(|c| !s.scenario.corners.contains(&c.index))
+                    .map(|c| c.code())
+                    .collect(),
                 survives: s.survives,
-                kept_corners: s.kept_members.iter().map(|&m| code(o.candidates[m].candidate.corner)).collect(),
+                kept_corners: s
+                    .kept_members
+                    .iter()
+                    .map(|&m| code(o.candidates[m].candidate.corner))
+                    .collect(),
                 all: spans_by_key(&s.scenario.spans),
                 kept: s.kept_spans.as_deref().map(spans_by_key),
                 exclusions,
@@ -464,12 +566,7 @@ fn occupant(index: usize, o: &OccupantAnalysis) -> OccupantInfo {
                 quantity: c.quantity.name(),
                 min: c.min,
                 max: c.max,
-                filter: match c.quantity.dimension() {
-                    Some(crate::units::Dimension::Length) => "dist",
-                    Some(crate::units::Dimension::Speed) => "speed",
-                    Some(crate::units::Dimension::Time) => "secs",
-                    _ => "num",
-                },
+                filter: filter_for(crate::quantity::constraint_kind(c.quantity)),
                 because: c.because.clone(),
             })
             .collect(),
@@ -497,8 +594,19 @@ fn occupant(index: usize, o: &OccupantAnalysis) -> OccupantInfo {
             roll: v.roll,
             throw: v.throw,
             max_height: v.max_height,
-            picks: v.picks.iter().map(|&i| format!("{} {}", code(o.candidates[i].candidate.corner), o.candidates[i].scenario)).collect(),
+            picks: v
+                .picks
+                .iter()
+                .map(|&i| {
+                    format!(
+                        "{} {}",
+                        code(o.candidates[i].candidate.corner),
+                        o.candidates[i].scenario
+                    )
+                })
+                .collect(),
             corners_without_pick: v.corners_without_pick.iter().map(|&c| code(c)).collect(),
+            published: published_info(format, v),
         }),
         figures: occupant_figure_names(index, &occ.id),
     }

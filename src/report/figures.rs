@@ -33,7 +33,14 @@ fn dynamics(case: &Case) -> Vec<VehicleDynamics> {
         .drag_factor
         .ends()
         .into_iter()
-        .map(|f| VehicleDynamics::new(case.vehicle.roll_distance, case.vehicle.total_roll, f, case.gravity))
+        .map(|f| {
+            VehicleDynamics::new(
+                case.vehicle.roll_distance,
+                case.vehicle.total_roll,
+                f,
+                case.gravity,
+            )
+        })
         .collect()
 }
 
@@ -91,9 +98,15 @@ pub fn rest_position(case: &Case, o: &OccupantAnalysis) -> Chart {
         format!("Predicted rest position ({unit})")
     };
     let mut c = chart("Roll number at ejection", y_label);
+    c.height = 420;
     let path = PlanPath::new(case.vehicle.heading_change, case.vehicle.roll_distance);
     for corner in &o.corners {
-        let vehicle = VehicleDynamics::new(case.vehicle.roll_distance, case.vehicle.total_roll, corner.drag_factor, case.gravity);
+        let vehicle = VehicleDynamics::new(
+            case.vehicle.roll_distance,
+            case.vehicle.total_roll,
+            corner.drag_factor,
+            case.gravity,
+        );
         let params = OccupantParams {
             portal_angle: o.occupant.portal_angle,
             launch_radius: corner.launch_radius,
@@ -114,13 +127,9 @@ pub fn rest_position(case: &Case, o: &OccupantAnalysis) -> Chart {
             })
             .collect();
         c.series.push(Series {
-            label: format!(
-                "{}: f_d {}, r {}, μ {}",
-                corner.code(),
-                fixed(corner.drag_factor, 2),
-                fixed(case.units.radius().from_si(corner.launch_radius), 0),
-                fixed(corner.slide_friction, 2)
-            ),
+            // The corner code alone keeps the legend small; the report's
+            // corner table gives the values.
+            label: corner.code(),
             points,
             color: corner.index,
             dashed: corner.index >= 4,
@@ -130,15 +139,18 @@ pub fn rest_position(case: &Case, o: &OccupantAnalysis) -> Chart {
         RestPosition::Along(x) => unit.from_si(x),
         RestPosition::Plan { .. } => 0.0,
     };
+    // Room on the right for the legend, which has an entry per corner.
+    let rolls = case.vehicle.total_roll / std::f64::consts::TAU;
+    c.x_range = Some((0.0, rolls * 1.5));
     c.hlines.push(HLine {
-        label: format!("Documented rest position {}", fixed(unit.from_si(rest_along(&o.occupant.rest_position)), 0)),
+        label: "Documented rest".to_string(),
         y: target,
     });
-    let mut labelled = std::collections::BTreeSet::new();
+    // Markers stay unlabelled: a scenario's crossings lie close together and
+    // labels would overlap; the scenario table gives their roll numbers.
     for a in &o.candidates {
-        let first = labelled.insert(a.scenario.clone());
         c.markers.push(Marker {
-            label: first.then(|| a.scenario.clone()),
+            label: None,
             x: a.candidate.ejection.roll_number(),
             y: target,
             color: a.candidate.corner,
@@ -148,25 +160,23 @@ pub fn rest_position(case: &Case, o: &OccupantAnalysis) -> Chart {
     c
 }
 
-fn rest_along(rest: &RestPosition) -> f64 {
-    match *rest {
-        RestPosition::Along(x) => x,
-        RestPosition::Plan { x, y } => x.hypot(y),
-    }
-}
-
 /// Side view of the surviving scenarios (Figure 2): for each, the kept
 /// member with the median roll number, from launch through landing to rest.
 pub fn trajectories(case: &Case, o: &OccupantAnalysis) -> Chart {
     let unit = case.units.length();
-    let mut c = chart(&format!("Distance along path x ({unit})"), format!("Height z ({unit})"));
+    let mut c = chart(
+        &format!("Distance along path x ({unit})"),
+        format!("Height z ({unit})"),
+    );
     for (i, s) in o.scenarios.iter().filter(|s| s.survives).enumerate() {
         let mut members = s.kept_members.clone();
         members.sort_by(|&a, &b| {
             let roll = |m: usize| o.candidates[m].candidate.ejection.roll_number();
             roll(a).total_cmp(&roll(b))
         });
-        let Some(&m) = members.get(members.len() / 2) else { continue };
+        let Some(&m) = members.get(members.len() / 2) else {
+            continue;
+        };
         let a = &o.candidates[m];
         let e = &a.candidate.ejection;
         let g = case.gravity;
@@ -180,7 +190,12 @@ pub fn trajectories(case: &Case, o: &OccupantAnalysis) -> Chart {
             .collect();
         points.push((unit.from_si(e.rest_x), 0.0));
         c.series.push(Series {
-            label: format!("{} ({}, roll {})", a.scenario, o.corners[a.candidate.corner].code(), fixed(e.roll_number(), 2)),
+            label: format!(
+                "{} ({}, roll {})",
+                a.scenario,
+                o.corners[a.candidate.corner].code(),
+                fixed(e.roll_number(), 2)
+            ),
             points,
             color: i,
             dashed: false,
@@ -200,7 +215,10 @@ pub fn trajectories(case: &Case, o: &OccupantAnalysis) -> Chart {
 pub fn all(analysis: &Analysis) -> Vec<(String, Chart)> {
     let case = &analysis.case;
     let names = super::context::vehicle_figure_names();
-    let mut out = vec![(names.speed, vehicle_speed(case)), (names.roll_rate, vehicle_roll_rate(case))];
+    let mut out = vec![
+        (names.speed, vehicle_speed(case)),
+        (names.roll_rate, vehicle_roll_rate(case)),
+    ];
     for (i, o) in analysis.occupants.iter().enumerate() {
         let names = super::context::occupant_figure_names(i, &o.occupant.id);
         out.push((names.rest, rest_position(case, o)));

@@ -18,6 +18,7 @@
 //! | `angle` | angle | `130 deg` |
 //! | `rate` | roll rate | `467 deg/s` |
 //! | `secs` | time | `1.62 s` |
+//! | `accel` | acceleration | `32.20 ft/s²` |
 //! | `num` | plain number | `{{ r | num(2) }}` → `1.76` |
 //!
 //! Each accepts a number or a span `{min, max}` (printed `77 – 136 ft`), an
@@ -86,14 +87,20 @@ pub fn environment(units: UnitSystem) -> Environment<'static> {
         ("angle", UnitKind::Angle),
         ("rate", UnitKind::RollRate),
         ("secs", UnitKind::Time),
+        ("accel", UnitKind::Acceleration),
         ("num", UnitKind::Plain),
     ];
     for (name, kind) in kinds {
-        env.add_filter(name, move |value: Value, decimals: Option<usize>, kwargs: Kwargs| {
-            quantity_filter(&formatter, kind, value, decimals, kwargs)
-        });
+        env.add_filter(
+            name,
+            move |value: Value, decimals: Option<usize>, kwargs: Kwargs| {
+                quantity_filter(&formatter, kind, value, decimals, kwargs)
+            },
+        );
     }
-    env.add_filter("str", |value: Value| Value::from_safe_string(typst_string_body(&value.to_string())));
+    env.add_filter("str", |value: Value| {
+        Value::from_safe_string(typst_string_body(&value.to_string()))
+    });
     env
 }
 
@@ -116,7 +123,12 @@ fn quantity_filter(
         f64::try_from(v.clone())
             .ok()
             .filter(|x| x.is_finite())
-            .ok_or_else(|| Error::new(ErrorKind::InvalidOperation, format!("expected a finite number, got {v}")))
+            .ok_or_else(|| {
+                Error::new(
+                    ErrorKind::InvalidOperation,
+                    format!("expected a finite number, got {v}"),
+                )
+            })
     };
     let text = if value.kind() == ValueKind::Map {
         let min = number(&value.get_attr("min")?)?;
@@ -124,7 +136,12 @@ fn quantity_filter(
         if with_unit {
             formatter.range(kind, min, max, decimals)
         } else {
-            formatter.range(UnitKind::Plain, kind.display(formatter.units, min), kind.display(formatter.units, max), decimals)
+            formatter.range(
+                UnitKind::Plain,
+                kind.display(formatter.units, min),
+                kind.display(formatter.units, max),
+                decimals,
+            )
         }
     } else {
         let v = number(&value)?;
@@ -147,7 +164,10 @@ mod tests {
     #[test]
     fn hostile_text_becomes_a_plain_string_literal() {
         let title = r#"#read("/etc/passwd") $x$ [a] <b> @c \ "q""#;
-        assert_eq!(typst_string(title), r##"#"#read(\"/etc/passwd\") $x$ [a] <b> @c \\ \"q\"""##);
+        assert_eq!(
+            typst_string(title),
+            r##"#"#read(\"/etc/passwd\") $x$ [a] <b> @c \\ \"q\"""##
+        );
         assert_eq!(typst_string("line\nbreak\u{7}"), "#\"line\\nbreak\\u{7}\"");
     }
 

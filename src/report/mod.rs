@@ -15,10 +15,22 @@ use crate::analysis::Analysis;
 
 /// The built-in templates, compiled into the binary from `templates/`.
 pub const BUILTIN_TEMPLATES: &[(&str, &str)] = &[
-    ("report.typ.j2", include_str!("../../templates/report.typ.j2")),
-    ("macros.typ.j2", include_str!("../../templates/macros.typ.j2")),
-    ("method.typ.j2", include_str!("../../templates/method.typ.j2")),
-    ("occupant.typ.j2", include_str!("../../templates/occupant.typ.j2")),
+    (
+        "report.typ.j2",
+        include_str!("../../templates/report.typ.j2"),
+    ),
+    (
+        "macros.typ.j2",
+        include_str!("../../templates/macros.typ.j2"),
+    ),
+    (
+        "method.typ.j2",
+        include_str!("../../templates/method.typ.j2"),
+    ),
+    (
+        "occupant.typ.j2",
+        include_str!("../../templates/occupant.typ.j2"),
+    ),
 ];
 
 /// The main template's name.
@@ -56,12 +68,20 @@ pub enum RenderError {
 }
 
 /// Renders the report of `analysis`; `file` and `source` are the case file's name and text.
-pub fn render(analysis: &Analysis, file: &str, source: &str, templates: &Templates) -> Result<Rendered, RenderError> {
+pub fn render(
+    analysis: &Analysis,
+    file: &str,
+    source: &str,
+    templates: &Templates,
+) -> Result<Rendered, RenderError> {
     let ctx = context::build(analysis, file, source);
     let mut env = filters::environment(analysis.case.units);
     if let Templates::Dir(dir) = templates {
         if !dir.join(MAIN_TEMPLATE).is_file() {
-            return Err(RenderError::TemplateDir(dir.clone(), format!("has no {MAIN_TEMPLATE}")));
+            return Err(RenderError::TemplateDir(
+                dir.clone(),
+                format!("has no {MAIN_TEMPLATE}"),
+            ));
         }
         let dir = dir.clone();
         env.set_loader(move |name| load_template(&dir, name));
@@ -71,14 +91,18 @@ pub fn render(analysis: &Analysis, file: &str, source: &str, templates: &Templat
     let typst = env.get_template(MAIN_TEMPLATE)?.render(&ctx)?;
     let mut figures = Vec::new();
     for (name, chart) in figures::all(analysis) {
-        let svg = crate::figure::render_svg(&chart).map_err(|e| RenderError::Figure(name.clone(), e))?;
+        let svg =
+            crate::figure::render_svg(&chart).map_err(|e| RenderError::Figure(name.clone(), e))?;
         figures.push((name, svg));
     }
     Ok(Rendered { typst, figures })
 }
 
 fn builtin(name: &str) -> Option<&'static str> {
-    BUILTIN_TEMPLATES.iter().find(|(n, _)| *n == name).map(|(_, text)| *text)
+    BUILTIN_TEMPLATES
+        .iter()
+        .find(|(n, _)| *n == name)
+        .map(|(_, text)| *text)
 }
 
 /// A user template by name, falling back to the built-in one. Names with

@@ -1,0 +1,45 @@
+//! Building the validation report. Targets: the whole build with the PDF
+//! under 1.5 s; figures and templating under 100 ms of that.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+use std::path::Path;
+
+use ejreport::build::{BuildOptions, build};
+use ejreport::report::{Templates, render};
+use ejreport::typeset::Engine;
+
+fn bench(c: &mut Criterion) {
+    let case_path = Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/expedition-dolly.yaml");
+    let text = std::fs::read_to_string(&case_path).expect("case file");
+    let case = ejreport::case::parse(&text, "expedition-dolly.yaml").expect("parses");
+    let analysis = ejreport::analysis::analyse(&case);
+
+    let mut group = c.benchmark_group("report");
+    group.bench_function("figures and templating (render)", |b| {
+        b.iter(|| {
+            render(
+                black_box(&analysis),
+                "expedition-dolly.yaml",
+                &text,
+                &Templates::Builtin,
+            )
+            .expect("renders")
+        })
+    });
+    group.sample_size(10);
+    let out = tempfile::tempdir().expect("temp dir");
+    let options = BuildOptions {
+        out_dir: out.path().to_path_buf(),
+        templates: Templates::Builtin,
+        engine: Some(Engine::Embedded),
+        source_date_epoch: None,
+    };
+    group.bench_function("whole build with PDF", |b| {
+        b.iter(|| build(black_box(&case_path), &options).expect("builds"))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

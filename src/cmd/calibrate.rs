@@ -1,0 +1,52 @@
+//! `ejreport calibrate FILE`: sliding friction and launch radius from measured
+//! trajectories (eqs. 22 to 25), as a table, CSV or JSON.
+
+use std::path::PathBuf;
+
+use super::Failure;
+use super::solve::Format;
+use ejreport::calibrate;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// The calibration file (YAML, a top-level `calibration:` list).
+    file: PathBuf,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "table")]
+    format: Format,
+}
+
+/// Prints the results; fails with exit code 2 when the file is invalid or
+/// some occupant's values could not be computed (the output still shows the
+/// others, and the diagnostics say why).
+pub fn run(args: Args) -> Result<(), Failure> {
+    let name = args.file.display().to_string();
+    let text = std::fs::read_to_string(&args.file)
+        .map_err(|e| Failure::BadInput(format!("cannot read calibration file {name}: {e}")))?;
+    let calibration = calibrate::parse(&text, &name)?;
+    let results = calibrate::calibrate(&calibration);
+    let out = match args.format {
+        Format::Table => calibrate::to_table(&results),
+        Format::Csv => {
+            calibrate::to_csv(&results).map_err(|e| Failure::Other(format!("writing CSV: {e}")))?
+        }
+        Format::Json => calibrate::to_json(&results),
+    };
+    print!("{out}");
+    let name = name.as_str();
+    let errors: Vec<String> = results
+        .fits
+        .iter()
+        .flat_map(|f| {
+            f.diagnostics
+                .iter()
+                .filter(|d| d.severity == calibrate::Severity::Error)
+                .map(move |d| format!("{name}: {}: {}", f.id, d.message))
+        })
+        .collect();
+    if errors.is_empty() {
+        Ok(())
+    } else {
+        Err(Failure::BadInput(errors.join("\nerror: ")))
+    }
+}

@@ -1,0 +1,353 @@
+//! `ejreport build`: golden files, reproducible PDFs, escaping, atomic
+//! output and the external Typst path.
+//!
+//! The golden files (`tests/snapshots/`) lock `report.typ`, `candidates.csv`
+//! and `results.json` of the validation case and of an evidence example; a
+//! change to any of them shows as a reviewable diff (`cargo insta review`).
+
+use std::fs;
+use std::path::{Path, PathBuf};
+
+use ejreport::build::{BuildOptions, build};
+use ejreport::report::Templates;
+use ejreport::typeset::Engine;
+
+fn repo(path: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
+}
+
+fn options(out: &Path, engine: Option<Engine>) -> BuildOptions {
+    BuildOptions {
+        out_dir: out.to_path_buf(),
+        templates: Templates::Builtin,
+        engine,
+        source_date_epoch: None,
+    }
+}
+
+fn read(dir: &Path, name: &str) -> String {
+    fs::read_to_string(dir.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+/// Every file of a folder with its bytes, sorted by path.
+fn snapshot_dir(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
+    let mut files: Vec<(PathBuf, Vec<u8>)> = walkdir::WalkDir::new(dir)
+        .sort_by_file_name()
+        .into_iter()
+        .filter_map(Result::ok)
+        .filter(|e| e.file_type().is_file())
+        .map(|e| {
+            (
+                e.path().strip_prefix(dir).unwrap().to_path_buf(),
+                fs::read(e.path()).unwrap(),
+            )
+        })
+        .collect();
+    files.sort();
+    files
+}
+
+fn pdf_text(pdf: &[u8]) -> String {
+    pdf_extract::extract_text_from_mem(pdf).expect("PDF text extracts")
+}
+
+fn page_count(pdf: &[u8]) -> usize {
+    lopdf::Document::load_mem(pdf)
+        .expect("PDF parses")
+        .get_pages()
+        .len()
+}
+
+#[test]
+fn validation_case_golden_files() {
+    let out = tempfile::tempdir().unwrap();
+    let built = build(
+        &repo("cases/expedition-dolly.yaml"),
+        &options(out.path(), None),
+    )
+    .unwrap();
+    assert!(!built.pdf);
+    insta::assert_snapshot!(
+        "expedition-dolly.report.typ",
+        read(&built.dir, "report.typ")
+    );
+    insta::assert_snapshot!(
+        "expedition-dolly.candidates.csv",
+        read(&built.dir, "candidates.csv")
+    );
+    insta::assert_snapshot!(
+        "expedition-dolly.results.json",
+        read(&built.dir, "results.json")
+    );
+}
+
+#[test]
+fn evidence_case_golden_files() {
+    let out = tempfile::tempdir().unwrap();
+    let built = build(&repo("cases/smith.yaml"), &options(out.path(), None)).unwrap();
+    insta::assert_snapshot!("smith.report.typ", read(&built.dir, "report.typ"));
+    insta::assert_snapshot!("smith.candidates.csv", read(&built.dir, "candidates.csv"));
+    insta::assert_snapshot!("smith.results.json", read(&built.dir, "results.json"));
+}
+
+#[test]
+fn output_folder_has_every_file() {
+    let out = tempfile::tempdir().unwrap();
+    let built = build(
+        &repo("cases/expedition-dolly.yaml"),
+        &options(out.path(), None),
+    )
+    .unwrap();
+    assert_eq!(built.dir, out.path().join("expedition-dolly"));
+    let names: Vec<String> = built
+        .files
+        .iter()
+        .map(|p| p.display().to_string())
+        .collect();
+    for expected in [
+        "report.typ",
+        "candidates.csv",
+        "results.json",
+        "expedition-dolly.yaml",
+        "figures/vehicle-speed.svg",
+        "figures/01-1L-rest.svg",
+    ] {
+        assert!(
+            names.contains(&expected.to_string()),
+            "{expected} missing from {names:?}"
+        );
+    }
+    // The case copy is verbatim; the figures are SVG with axis labels and units.
+    assert_eq!(
+        read(&built.dir, "expedition-dolly.yaml"),
+        fs::read_to_string(repo("cases/expedition-dolly.yaml")).unwrap()
+    );
+    let svg = read(&built.dir, "figures/vehicle-speed.svg");
+    assert!(
+        svg.starts_with("<svg")
+            && svg.contains("Vehicle speed (mph)")
+            && svg.contains("Roll number")
+    );
+    // Nothing is left behind but the output folder.
+    let left: Vec<_> = fs::read_dir(out.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(left, vec![std::ffi::OsString::from("expedition-dolly")]);
+}
+
+#[test]
+fn pdf_is_reproducible_and_carries_table_3() {
+    let (a, b) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let case = repo("cases/expedition-dolly.yaml");
+    let first = build(&case, &options(a.path(), Some(Engine::Embedded))).unwrap();
+    let second = build(&case, &options(b.path(), Some(Engine::Embedded))).unwrap();
+    let pdf = fs::read(first.dir.join("report.pdf")).unwrap();
+    assert_eq!(
+        pdf,
+        fs::read(second.dir.join("report.pdf")).unwrap(),
+        "two builds give identical PDFs"
+    );
+    assert_eq!(
+        snapshot_dir(&first.dir),
+        snapshot_dir(&second.dir),
+        "and identical folders"
+    );
+    assert!(pdf.starts_with(b"%PDF"));
+    let pages = page_count(&pdf);
+    assert!((25..=45).contains(&pages), "{pages} pages");
+    // The case date is the creation date: 2007-04-16.
+    assert!(
+        String::from_utf8_lossy(&pdf).contains("D:20070416"),
+        "creation date from the case"
+    );
+    let text = pdf_text(&pdf);
+    for needle in [
+        "77 – 136 ft",
+        "12 – 38 ft",
+        "1.65 – 1.80",
+        "2.04 – 2.11",
+        "80 – 107 ft",
+        "80 – 108 ft",
+        "0.87 – 1.01",
+        "64 – 83 ft",
+        "1.36 – 1.43",
+        "107.2",
+        "83.3",
+    ] {
+        assert!(text.contains(needle), "PDF text lacks {needle:?}");
+    }
+}
+
+#[test]
+fn hostile_case_text_prints_literally() {
+    let dir = tempfile::tempdir().unwrap();
+    let hostile = r#"#read("/etc/passwd") $x$ [a] <b> @c"#;
+    let case = fs::read_to_string(repo("cases/expedition-dolly.yaml"))
+        .unwrap()
+        .replace(
+            "title: 1998 Ford Expedition dolly rollover test",
+            &format!("title: '{hostile}'"),
+        )
+        .replace("  - id: 1L\n", "  - id: '*1L_ #x'\n");
+    let path = dir.path().join("hostile.yaml");
+    fs::write(&path, case).unwrap();
+    let built = build(
+        &path,
+        &options(&dir.path().join("out"), Some(Engine::Embedded)),
+    )
+    .unwrap();
+    let typ = read(&built.dir, "report.typ");
+    assert!(
+        typ.contains(r##"#"#read(\"/etc/passwd\") $x$ [a] <b> @c""##),
+        "title escaped as a string literal"
+    );
+    let text = pdf_text(&fs::read(built.dir.join("report.pdf")).unwrap());
+    assert!(text.contains(hostile), "the title prints literally");
+    assert!(text.contains("*1L_ #x"), "occupant ids print literally");
+    assert!(!text.contains("root:"), "no file was read");
+}
+
+#[test]
+fn failed_build_leaves_the_previous_output_intact() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let case = dir.path().join("case.yaml");
+    fs::copy(repo("cases/expedition-dolly.yaml"), &case).unwrap();
+    let good = build(&case, &options(&out, Some(Engine::Embedded))).unwrap();
+    let before = snapshot_dir(&good.dir);
+
+    // A template that Typst rejects: the build fails at the PDF, after every other file.
+    let templates = dir.path().join("templates");
+    fs::create_dir(&templates).unwrap();
+    fs::write(
+        templates.join("report.typ.j2"),
+        "= {{ case.title }}\n#undefined-function()\n",
+    )
+    .unwrap();
+    let mut bad = options(&out, Some(Engine::Embedded));
+    bad.templates = Templates::Dir(templates);
+    let error = build(&case, &bad).unwrap_err().to_string();
+    assert!(
+        error.contains("report.typ:2") && error.contains("undefined-function"),
+        "{error}"
+    );
+    assert_eq!(
+        snapshot_dir(&good.dir),
+        before,
+        "typesetting failure changed nothing"
+    );
+
+    // A broken case file: fails before anything is written.
+    fs::write(
+        &case,
+        fs::read_to_string(repo("cases/expedition-dolly.yaml"))
+            .unwrap()
+            .replace("106 ft", "106"),
+    )
+    .unwrap();
+    let error = build(&case, &options(&out, Some(Engine::Embedded))).unwrap_err();
+    assert!(
+        error.is_bad_input() && error.to_string().contains("vehicle.roll_distance"),
+        "{error}"
+    );
+    assert_eq!(
+        snapshot_dir(&good.dir),
+        before,
+        "case failure changed nothing"
+    );
+    let left: Vec<_> = fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(left.len(), 1, "no staging folders left: {left:?}");
+}
+
+#[test]
+fn user_templates_override_parts_and_keep_the_context() {
+    let dir = tempfile::tempdir().unwrap();
+    let templates = dir.path().join("firm");
+    fs::create_dir(&templates).unwrap();
+    // The firm's letterhead replaces the main template but reuses the built-in method section.
+    fs::write(
+        templates.join("report.typ.j2"),
+        "#set page(header: [Acme Forensics])\n= {{ case.title }}\n{% include \"method.typ.j2\" %}\n{% for o in occupants %}{{ o.id }}: {{ o.rest_x | dist }}\n{% endfor %}",
+    )
+    .unwrap();
+    let mut opts = options(&dir.path().join("out"), None);
+    opts.templates = Templates::Dir(templates);
+    let built = build(&repo("cases/expedition-dolly.yaml"), &opts).unwrap();
+    let typ = read(&built.dir, "report.typ");
+    assert!(typ.starts_with("#set page(header: [Acme Forensics])"));
+    assert!(typ.contains("#eqn(16,"), "built-in part included");
+    assert!(
+        typ.contains("#\"1L\": 191 ft"),
+        "context and filters: {typ}"
+    );
+}
+
+#[cfg(unix)]
+#[test]
+fn external_typst_gets_the_same_source() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = tempfile::tempdir().unwrap();
+    let log = dir.path().join("args.txt");
+    let script = dir.path().join("fake-typst");
+    fs::write(
+        &script,
+        format!(
+            "#!/bin/sh\nif [ \"$1\" = --version ]; then echo 'typst 0.99.0'; exit 0; fi\nprintf '%s\\n' \"$@\" > '{}'\necho \"SOURCE_DATE_EPOCH=$SOURCE_DATE_EPOCH\" >> '{}'\nfor last; do :; done\nprintf '%%PDF-fake' > \"$last\"\n",
+            log.display(),
+            log.display()
+        ),
+    )
+    .unwrap();
+    fs::set_permissions(&script, fs::Permissions::from_mode(0o755)).unwrap();
+    let built = build(
+        &repo("cases/expedition-dolly.yaml"),
+        &options(
+            &dir.path().join("out"),
+            Some(Engine::External { program: script }),
+        ),
+    )
+    .unwrap();
+    assert_eq!(
+        fs::read(built.dir.join("report.pdf")).unwrap(),
+        b"%PDF-fake"
+    );
+    let args = fs::read_to_string(&log).unwrap();
+    assert!(args.lines().next() == Some("compile"), "{args}");
+    assert!(
+        args.contains("--creation-timestamp\n1176681600\n"),
+        "{args}"
+    );
+    assert!(args.contains("SOURCE_DATE_EPOCH=1176681600"), "{args}");
+    assert!(args.contains("report.typ"), "{args}");
+}
+
+#[test]
+fn real_typst_when_installed() {
+    let Ok(path) = which("typst") else {
+        eprintln!("note: no `typst` on PATH; the external engine was tested with a stand-in only");
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let built = build(
+        &repo("cases/expedition-dolly.yaml"),
+        &options(dir.path(), Some(Engine::External { program: path })),
+    )
+    .unwrap();
+    assert!(
+        fs::read(built.dir.join("report.pdf"))
+            .unwrap()
+            .starts_with(b"%PDF")
+    );
+}
+
+fn which(name: &str) -> Result<PathBuf, ()> {
+    let paths = std::env::var_os("PATH").ok_or(())?;
+    std::env::split_paths(&paths)
+        .map(|p| p.join(name))
+        .find(|p| p.is_file())
+        .ok_or(())
+}
