@@ -22,7 +22,7 @@
 #
 # Known differences from the published values with these rounded inputs
 # (the output marks them with *): 1L's friction recomputes to 0.64 (published
-# 0.56; a 56 ft slide would give 0.56) and 3L's launch radius to 53 in
+# 0.56; a 56 ft slide would give 0.56) and 3L's launch radius to 52.9 in
 # (published 48 in). 1L's radius recomputes to 53.5 in (published 52 in),
 # within 2 in, but the measured launch velocity points 9.5 deg from the
 # nominal release angle.

@@ -68,7 +68,7 @@ pub fn analyse(case: &Case) -> Analysis {
 fn analyse_occupant(case: &Case, occupant: &Occupant) -> OccupantAnalysis {
     let (corners, candidates) = solver::solve_occupant(case, occupant);
     let names = scenario::scenario_names(&candidates, occupant.portal_angle);
-    let scenarios = scenario::group(&candidates, &names, corners.len(), occupant.portal_angle);
+    let scenarios = scenario::group(&candidates, &names, corners.len());
     let format = Formatter::new(case.units);
     let glazing = occupant
         .portal
@@ -91,7 +91,7 @@ fn analyse_occupant(case: &Case, occupant: &Occupant) -> OccupantAnalysis {
     let validation = occupant
         .observed
         .as_ref()
-        .map(|o| validation::compare(o, &candidates, corners.len(), occupant.portal_angle));
+        .map(|o| validation::compare(o, &candidates, corners.len()));
     let assessed: Vec<Assessed> = candidates
         .into_iter()
         .zip(names)

@@ -47,6 +47,9 @@ pub enum BuildError {
     ReadCase(PathBuf, std::io::Error),
     #[error("{0}")]
     Case(#[from] CaseErrors),
+    /// A calibration file was given; calibration reports are not built yet.
+    #[error("{0} (`build` makes reports of cases only)")]
+    Calibration(String),
     #[error("{0}")]
     Render(#[from] report::RenderError),
     #[error("writing CSV: {0}")]
@@ -94,6 +97,9 @@ pub fn build(case_path: &Path, options: &BuildOptions) -> Result<Built, BuildErr
         .file_name()
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_else(|| "case.yaml".to_string());
+    if crate::calibrate::is_calibration(&source) {
+        return Err(BuildError::Calibration(crate::calibrate::not_a_case(&case_path.display().to_string())));
+    }
     let case = crate::case::parse(&source, &case_path.display().to_string())?;
     let analysis = analyse(&case);
     let rendered = report::render(&analysis, &file_name, &source, &options.templates)?;

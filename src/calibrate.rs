@@ -1410,7 +1410,11 @@ fn stats_json(s: &Option<Stats>, kind: UnitKind, units: UnitSystem) -> Value {
 fn summary_json(s: &ParameterSummary, kind: UnitKind, units: UnitSystem) -> Value {
     json!({
         "included": s.included,
-        "excluded": s.excluded.iter().map(|(id, reason)| json!({"id": id, "reason": reason})).collect::<Vec<_>>(),
+        "excluded": s
+            .excluded
+            .iter()
+            .map(|(id, reason)| json!({"id": id, "reason": reason}))
+            .collect::<Vec<_>>(),
         "unavailable": s.unavailable,
         "recomputed": stats_json(&s.recomputed, kind, units),
         "published": stats_json(&s.published, kind, units),
@@ -1443,7 +1447,7 @@ pub fn to_json(c: &Calibrated) -> String {
                         "quantity": kind.column(cmp.field.key, units),
                         "published": kind.display(units, cmp.published),
                         "recomputed": number(kind, cmp.recomputed),
-                        "difference": cmp.difference().map_or(Value::Null, |d| json!(kind.display(units, d))),
+                        "difference": number(kind, cmp.difference()),
                         "tolerance": cmp.field.tolerance.map(|t| kind.display(units, t)),
                         "agrees": cmp.agrees(),
                     })
@@ -1460,7 +1464,11 @@ pub fn to_json(c: &Calibrated) -> String {
                     "slide_friction": m.exclusion.slide_friction,
                     "launch_radius": m.exclusion.launch_radius,
                 },
-                "diagnostics": fit.diagnostics.iter().map(|d| json!({"severity": d.severity.label(), "message": d.message})).collect::<Vec<_>>(),
+                "diagnostics": fit
+                    .diagnostics
+                    .iter()
+                    .map(|d| json!({"severity": d.severity.label(), "message": d.message}))
+                    .collect::<Vec<_>>(),
             })
         })
         .collect();
@@ -1468,11 +1476,13 @@ pub fn to_json(c: &Calibrated) -> String {
         "tool": TOOL,
         "title": c.calibration.title,
         "units": units.name(),
-        UnitKind::Acceleration.column("gravity", units): UnitKind::Acceleration.display(units, c.calibration.gravity),
+        UnitKind::Acceleration.column("gravity", units):
+            UnitKind::Acceleration.display(units, c.calibration.gravity),
         "occupants": occupants,
         "summary": {
             "slide_friction": summary_json(&c.summary.slide_friction, UnitKind::Plain, units),
-            UnitKind::Radius.column("launch_radius", units): summary_json(&c.summary.launch_radius, UnitKind::Radius, units),
+            UnitKind::Radius.column("launch_radius", units):
+                summary_json(&c.summary.launch_radius, UnitKind::Radius, units),
         },
     });
     let mut text = serde_json::to_string_pretty(&doc).unwrap_or_default();
@@ -1480,34 +1490,6 @@ pub fn to_json(c: &Calibrated) -> String {
     text
 }
 
-/// Aligns rows of cells into columns separated by two spaces.
-fn aligned(rows: &[Vec<String>]) -> String {
-    let columns = rows.iter().map(Vec::len).max().unwrap_or(0);
-    let widths: Vec<usize> = (0..columns)
-        .map(|c| {
-            rows.iter()
-                .filter_map(|r| r.get(c))
-                .map(|s| s.chars().count())
-                .max()
-                .unwrap_or(0)
-        })
-        .collect();
-    let mut out = String::new();
-    for row in rows {
-        let cells: Vec<String> = row
-            .iter()
-            .enumerate()
-            .map(|(c, cell)| {
-                let pad = widths[c].saturating_sub(cell.chars().count());
-                format!("{cell}{}", " ".repeat(pad))
-            })
-            .collect();
-        out.push_str("  ");
-        out.push_str(cells.join("  ").trim_end());
-        out.push('\n');
-    }
-    out
-}
 
 /// "mean 0.68, 0.64 – 0.73 (3 occupants)".
 fn stats_text(f: &Formatter, s: &Option<Stats>, kind: UnitKind, decimals: usize) -> String {
@@ -1572,7 +1554,7 @@ pub fn to_table(c: &Calibrated) -> String {
         }
         rows.push(row);
     }
-    out.push_str(&aligned(&rows));
+    out.push_str(&crate::format::aligned_columns(&rows));
 
     let total = agreeing + differences.len();
     if total > 0 {
@@ -1694,7 +1676,7 @@ mod tests {
         assert!((slide_friction(vx, vz, 0.0, G).unwrap() - 2.0).abs() < 1e-12);
         // Against the motion: no real root, or no positive one.
         assert!(matches!(
-            slide_friction(vx, vz, -1.0 * FOOT, G),
+            slide_friction(vx, vz, -FOOT, G),
             Err(FrictionError::NoRealRoot { .. })
         ));
         assert_eq!(

@@ -9,7 +9,7 @@ use serde_json::{Map, Value, json};
 
 use crate::analysis::{Analysis, Assessed, OccupantAnalysis};
 use crate::case::{Launch, RestPosition, Side};
-use crate::format::Formatter;
+use crate::format::{Formatter, aligned_columns};
 use crate::quantity::{CANDIDATE_FIELDS, SUMMARY_KEYS, UnitKind, field};
 use crate::scenario::Span;
 use crate::solver::Corner;
@@ -218,37 +218,6 @@ pub fn to_json(analysis: &Analysis) -> String {
     text
 }
 
-/// Aligns rows of cells into columns separated by two spaces.
-fn aligned(rows: &[Vec<String>]) -> String {
-    let columns = rows.iter().map(Vec::len).max().unwrap_or(0);
-    let width = |c: usize| {
-        rows.iter()
-            .filter_map(|r| r.get(c))
-            .map(|s| s.chars().count())
-            .max()
-            .unwrap_or(0)
-    };
-    let widths: Vec<usize> = (0..columns).map(width).collect();
-    let mut out = String::new();
-    for row in rows {
-        let line: Vec<String> = row
-            .iter()
-            .enumerate()
-            .map(|(c, cell)| {
-                let pad = widths[c].saturating_sub(cell.chars().count());
-                if c + 1 == row.len() {
-                    cell.clone()
-                } else {
-                    format!("{cell}{}", " ".repeat(pad))
-                }
-            })
-            .collect();
-        out.push_str("  ");
-        out.push_str(line.join("  ").trim_end());
-        out.push('\n');
-    }
-    out
-}
 
 /// The readable terminal table: per occupant, its scenarios with ranges,
 /// then every candidate with its verdict.
@@ -310,7 +279,7 @@ pub fn to_table(analysis: &Analysis) -> String {
             }
             rows.push(row);
         }
-        out.push_str(&aligned(&rows));
+        out.push_str(&aligned_columns(&rows));
         if let Some(v) = &o.validation {
             let range = |s: &Option<Span>, kind: UnitKind, d: usize| {
                 s.map_or("no candidate".to_string(), |s| {
@@ -365,7 +334,7 @@ pub fn to_table(analysis: &Analysis) -> String {
             ]);
         }
         out.push_str("  candidates (x = excluded; corner letters: drag factor, launch radius, friction, L low, H high):\n");
-        out.push_str(&aligned(&rows));
+        out.push_str(&aligned_columns(&rows));
     }
     out
 }

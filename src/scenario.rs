@@ -43,7 +43,7 @@ pub fn direction_of(release_angle: f64) -> Launch {
 
 /// The launch direction of a candidate (v_z > 0 is up; at v_z = 0 the rule
 /// above decides, so the direction is never ambiguous).
-pub fn launch_direction(candidate: &Candidate, _portal_angle: f64) -> Launch {
+pub fn launch_direction(candidate: &Candidate) -> Launch {
     direction_of(candidate.ejection.release_angle)
 }
 
@@ -126,7 +126,6 @@ pub fn group(
     candidates: &[Candidate],
     names: &[String],
     corner_count: usize,
-    portal_angle: f64,
 ) -> Vec<Scenario> {
     let mut by_name: BTreeMap<&str, Vec<usize>> = BTreeMap::new();
     for (i, name) in names.iter().enumerate() {
@@ -147,10 +146,10 @@ pub fn group(
             Scenario {
                 name: name.to_string(),
                 direction: {
-                    let first = launch_direction(&candidates[members[0]], portal_angle);
+                    let first = launch_direction(&candidates[members[0]]);
                     members
                         .iter()
-                        .all(|&i| launch_direction(&candidates[i], portal_angle) == first)
+                        .all(|&i| launch_direction(&candidates[i]) == first)
                         .then_some(first)
                 },
                 complete: corners.len() == corner_count,

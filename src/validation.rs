@@ -32,7 +32,6 @@ pub fn compare(
     observed: &Observed,
     candidates: &[Candidate],
     corner_count: usize,
-    portal_angle: f64,
 ) -> Validation {
     let mut picks = Vec::new();
     let mut corners_without_pick = Vec::new();
@@ -41,7 +40,7 @@ pub fn compare(
             .iter()
             .enumerate()
             .filter(|(_, c)| {
-                c.corner == corner && launch_direction(c, portal_angle) == observed.launch
+                c.corner == corner && launch_direction(c) == observed.launch
             })
             .min_by(|(_, a), (_, b)| {
                 let da = (a.ejection.roll_number() - observed.roll).abs();

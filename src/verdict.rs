@@ -8,7 +8,7 @@
 //! pure functions; numbers in reasons are formatted in the case's display
 //! units by [`crate::format`].
 
-use std::f64::consts::TAU;
+use std::f64::consts::{PI, TAU};
 
 use crate::case::{
     ConstrainedQuantity, Evidence, Glazing, Launch, Obstacle, Occupant, OpenedAt, RestPosition,
@@ -240,7 +240,7 @@ pub fn forward_release(e: &Ejection, ctx: &Context) -> Option<Reason> {
 /// Launch direction required by the evidence (`launch: up|down`).
 pub fn launch_direction(candidate: &Candidate, ctx: &Context) -> Option<Reason> {
     let required = ctx.occupant.launch?;
-    let actual = crate::scenario::launch_direction(candidate, ctx.occupant.portal_angle);
+    let actual = crate::scenario::launch_direction(candidate);
     if actual != required {
         let name = |l: Launch| if l == Launch::Up { "up" } else { "down" };
         return exclude(
@@ -317,18 +317,29 @@ pub fn constraint_check(
 }
 
 /// Curving path: the occupant leaves along the heading at ejection, so the
-/// documented rest position must lie within the tolerance of that heading.
+/// documented rest position must lie within the tolerance of that line of
+/// travel. An occupant predicted to come to rest behind the CG at ejection
+/// (D = x_rest − x_cg < 0, predicted rest P + D u) travels along −u, so its
+/// angle is measured from the reverse heading, π − `direction_error`.
 pub fn direction(candidate: &Candidate, ctx: &Context) -> Option<Reason> {
     if !matches!(ctx.occupant.rest_position, RestPosition::Plan { .. }) {
         return None;
     }
     let tolerance = ctx.evidence.direction_tolerance;
-    if candidate.direction_error > tolerance {
+    let e = &candidate.ejection;
+    let backwards = e.rest_x < e.vehicle_x;
+    let error = if backwards {
+        PI - candidate.direction_error
+    } else {
+        candidate.direction_error
+    };
+    if error > tolerance {
         return exclude(
             Rule::Direction,
             format!(
-                "rest position lies {} deg off the heading at ejection (tolerance {} deg)",
-                ctx.format.plain(candidate.direction_error / DEGREE, 1),
+                "rest position lies {} deg off the {}heading at ejection (tolerance {} deg)",
+                ctx.format.plain(error / DEGREE, 1),
+                if backwards { "reverse " } else { "" },
                 ctx.format.plain(tolerance / DEGREE, 1)
             ),
         );

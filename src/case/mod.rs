@@ -525,8 +525,8 @@ impl<'a> Checker<'a> {
                 occupants.push(o);
             }
         }
-        if let Some(evidence) = &evidence {
-            self.cross_check_portals(evidence, &raw.occupants);
+        if let Some(raw_evidence) = &raw.evidence {
+            self.cross_check_portals(&raw_evidence.glazing, &raw.occupants);
         }
         Some(Case {
             title,
@@ -756,14 +756,18 @@ impl<'a> Checker<'a> {
     }
 
     /// A portal named in glazing but by no occupant is probably a typo.
-    fn cross_check_portals(&mut self, evidence: &Evidence, occupants: &[raw::Occupant]) {
+    /// Checks the raw entries, so that each error names its own entry even
+    /// when an earlier entry was rejected (and left out of the evidence).
+    fn cross_check_portals(&mut self, glazing: &[raw::Glazing], occupants: &[raw::Occupant]) {
         let named: BTreeSet<&str> = occupants
             .iter()
             .filter_map(|o| o.portal.as_deref())
             .map(str::trim)
             .collect();
-        for (i, g) in evidence.glazing.iter().enumerate() {
-            if !named.contains(g.portal.as_str()) {
+        for (i, g) in glazing.iter().enumerate() {
+            let portal = g.portal.trim();
+            // An empty portal has been reported already.
+            if !portal.is_empty() && !named.contains(portal) {
                 let known: Vec<&str> = named.iter().copied().collect();
                 let known = if known.is_empty() {
                     "no occupant names a portal (add `portal:` to an occupant)".to_string()
@@ -772,7 +776,7 @@ impl<'a> Checker<'a> {
                 };
                 self.error(
                     &format!("evidence.glazing[{i}].portal"),
-                    format!("no occupant is ejected through `{}`; {known}", g.portal),
+                    format!("no occupant is ejected through `{portal}`; {known}"),
                 );
             }
         }

@@ -77,6 +77,8 @@ pub struct Units {
 pub struct FieldInfo {
     pub key: &'static str,
     pub label: &'static str,
+    /// Display unit symbol (empty for plain numbers).
+    pub unit: &'static str,
     /// Filter name for this field's unit (`dist`, `speed`, …).
     pub filter: &'static str,
     pub decimals: usize,
@@ -458,6 +460,7 @@ pub fn build(analysis: &Analysis, file: &str, source: &str) -> ReportContext {
             .map(|f| FieldInfo {
                 key: f.key,
                 label: f.label,
+                unit: f.unit.unit(units).map_or("", |u| u.symbol),
                 filter: filter_for(f.unit),
                 decimals: f.decimals(),
             })
