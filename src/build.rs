@@ -98,7 +98,9 @@ pub fn build(case_path: &Path, options: &BuildOptions) -> Result<Built, BuildErr
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_else(|| "case.yaml".to_string());
     if crate::calibrate::is_calibration(&source) {
-        return Err(BuildError::Calibration(crate::calibrate::not_a_case(&case_path.display().to_string())));
+        return Err(BuildError::Calibration(crate::calibrate::not_a_case(
+            &case_path.display().to_string(),
+        )));
     }
     let case = crate::case::parse(&source, &case_path.display().to_string())?;
     let analysis = analyse(&case);

@@ -1490,7 +1490,6 @@ pub fn to_json(c: &Calibrated) -> String {
     text
 }
 
-
 /// "mean 0.68, 0.64 – 0.73 (3 occupants)".
 fn stats_text(f: &Formatter, s: &Option<Stats>, kind: UnitKind, decimals: usize) -> String {
     match s {

@@ -218,7 +218,6 @@ pub fn to_json(analysis: &Analysis) -> String {
     text
 }
 
-
 /// The readable terminal table: per occupant, its scenarios with ranges,
 /// then every candidate with its verdict.
 pub fn to_table(analysis: &Analysis) -> String {

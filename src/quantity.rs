@@ -237,10 +237,38 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         .rest_x),
     // Plan view (curving path). On a straight path the heading and direction
     // error are 0 and the plan rest position is (rest_x, 0).
-    field!("heading", "Heading at ejection", "psi", Angle, Some(1), |c| c.heading),
-    field!("rest_plan_x", "Predicted rest, plan x", "x_\"rest\"", Length, Some(1), |c| c.rest_plan.0),
-    field!("rest_plan_y", "Predicted rest, plan y", "y_\"rest\"", Length, Some(1), |c| c.rest_plan.1),
-    field!("direction_error", "Direction to rest off heading", "Delta psi", Angle, Some(1), |c| c.direction_error),
+    field!(
+        "heading",
+        "Heading at ejection",
+        "psi",
+        Angle,
+        Some(1),
+        |c| c.heading
+    ),
+    field!(
+        "rest_plan_x",
+        "Predicted rest, plan x",
+        "x_\"rest\"",
+        Length,
+        Some(1),
+        |c| c.rest_plan.0
+    ),
+    field!(
+        "rest_plan_y",
+        "Predicted rest, plan y",
+        "y_\"rest\"",
+        Length,
+        Some(1),
+        |c| c.rest_plan.1
+    ),
+    field!(
+        "direction_error",
+        "Direction to rest off heading",
+        "Delta psi",
+        Angle,
+        Some(1),
+        |c| c.direction_error
+    ),
 ];
 
 /// The field called `key`.

@@ -122,11 +122,7 @@ pub struct Scenario {
 }
 
 /// Groups candidates into scenarios, ordered by their earliest roll number.
-pub fn group(
-    candidates: &[Candidate],
-    names: &[String],
-    corner_count: usize,
-) -> Vec<Scenario> {
+pub fn group(candidates: &[Candidate], names: &[String], corner_count: usize) -> Vec<Scenario> {
     let mut by_name: BTreeMap<&str, Vec<usize>> = BTreeMap::new();
     for (i, name) in names.iter().enumerate() {
         by_name.entry(name.as_str()).or_default().push(i);

@@ -28,20 +28,14 @@ pub struct Validation {
 }
 
 /// Picks per corner and builds the comparison.
-pub fn compare(
-    observed: &Observed,
-    candidates: &[Candidate],
-    corner_count: usize,
-) -> Validation {
+pub fn compare(observed: &Observed, candidates: &[Candidate], corner_count: usize) -> Validation {
     let mut picks = Vec::new();
     let mut corners_without_pick = Vec::new();
     for corner in 0..corner_count {
         let best = candidates
             .iter()
             .enumerate()
-            .filter(|(_, c)| {
-                c.corner == corner && launch_direction(c) == observed.launch
-            })
+            .filter(|(_, c)| c.corner == corner && launch_direction(c) == observed.launch)
             .min_by(|(_, a), (_, b)| {
                 let da = (a.ejection.roll_number() - observed.roll).abs();
                 let db = (b.ejection.roll_number() - observed.roll).abs();
