@@ -32,9 +32,10 @@ occupants:
     side: leading                  # portal angle 130 deg (roof rail)
     launch_radius: [48 in, 54 in]
     slide_friction: [0.5, 0.7]
-    # Far ahead and to the left. Early ejections (first revolution, heading
-    # about 7 to 9 deg) point 11 to 13 deg to the right of it and are
-    # excluded; later ones (heading 13 to 20 deg) point within 8 deg.
+    # Far ahead and to the left. Ejections during the first roll (roll 0.6
+    # to 1.0, heading 7 to 9 deg) leave 10.8 to 12.6 deg to the right of the
+    # direction to it and are excluded; later ones (rolls 1.6 to 2.9,
+    # heading 13 to 20 deg) are within 8 deg of it and are kept.
     rest_position: {x: 175 ft, y: 53 ft}
 
   - id: 3L

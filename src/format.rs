@@ -72,6 +72,17 @@ impl Formatter {
         }
     }
 
+    /// Two values of one kind to compare in a reason ("0.24 < 0.25"), with
+    /// as many more decimals as it takes (up to six more) for values that
+    /// differ to print differently, so a reason never reads "0.25 < 0.25".
+    pub fn distinct(&self, kind: UnitKind, a: f64, b: f64, decimals: usize) -> (String, String) {
+        let mut d = decimals;
+        while a != b && d < decimals + 6 && self.number(kind, a, d) == self.number(kind, b, d) {
+            d += 1;
+        }
+        (self.value(kind, a, d), self.value(kind, b, d))
+    }
+
     /// A length with the default decimals (whole feet or metres to 0.1).
     pub fn length(&self, si: f64) -> String {
         self.value(UnitKind::Length, si, self.length_decimals())
@@ -144,6 +155,23 @@ mod tests {
         assert_eq!(fixed(-0.4, 0), "0");
         assert_eq!(fixed(-0.6, 0), "-1");
         assert_eq!(fixed(f64::NAN, 1), "n/a");
+    }
+
+    #[test]
+    fn distinct_values_never_print_the_same() {
+        let f = Formatter::new(UnitSystem::Us);
+        assert_eq!(
+            f.distinct(UnitKind::Plain, 0.2499, 0.25, 2),
+            ("0.2499".into(), "0.2500".into())
+        );
+        assert_eq!(
+            f.distinct(UnitKind::Plain, 0.1, 0.25, 2),
+            ("0.10".into(), "0.25".into())
+        );
+        assert_eq!(
+            f.distinct(UnitKind::Length, 20.0 * FOOT, 20.0 * FOOT, 1),
+            ("20.0 ft".into(), "20.0 ft".into())
+        );
     }
 
     #[test]

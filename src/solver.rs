@@ -124,8 +124,10 @@ pub struct Candidate {
     pub heading: f64,
     /// Predicted rest position in plan, m.
     pub rest_plan: (f64, f64),
-    /// Angle between the heading at ejection and the direction from the CG to
-    /// the documented rest position, rad (0 on a straight path with y = 0).
+    /// Angle between the occupant's direction of travel at ejection (the
+    /// heading, reversed when it comes to rest behind the CG) and the
+    /// direction from the CG to the documented rest position, rad (0 on a
+    /// straight path with y = 0).
     pub direction_error: f64,
 }
 
@@ -180,11 +182,19 @@ impl Residual<'_> {
             RestPosition::Plan { x, y } => (x, y),
         };
         let (dx, dy) = (rx - px, ry - py);
+        // The occupant travels along +u, or along −u when it comes to rest
+        // behind the CG (D < 0): the direction of travel is sign(D)·u.
+        let (tx, ty) = if travelled < 0.0 {
+            (-ux, -uy)
+        } else {
+            (ux, uy)
+        };
         let direction_error = if dx == 0.0 && dy == 0.0 {
             0.0
         } else {
-            // Angle between u and (R − P), via atan2 of cross and dot products.
-            (ux * dy - uy * dx).atan2(ux * dx + uy * dy).abs()
+            // Angle between the direction of travel and R − P, via atan2 of
+            // the cross and dot products.
+            (tx * dy - ty * dx).atan2(tx * dx + ty * dy).abs()
         };
         Candidate {
             corner,

@@ -122,13 +122,10 @@ pub fn quarter_turn(e: &Ejection, ctx: &Context) -> Option<Reason> {
     let min = ctx.evidence.min_roll;
     let roll = e.roll_number();
     if min > 0.0 && roll < min {
+        let (roll, min) = ctx.format.distinct(UnitKind::Plain, roll, min, 2);
         return exclude(
             Rule::QuarterTurn,
-            format!(
-                "before the quarter-turn cutoff ({} < {} rolls)",
-                ctx.format.plain(roll, 2),
-                ctx.format.plain(min, 2)
-            ),
+            format!("before the quarter-turn cutoff ({roll} < {min} rolls)"),
         );
     }
     None
@@ -140,24 +137,23 @@ pub fn glazing(e: &Ejection, ctx: &Context) -> Option<Reason> {
     let f = ctx.format;
     match g.opened_at {
         OpenedAt::Open => None,
-        OpenedAt::Roll(opened) if e.roll_number() < opened => exclude(
-            Rule::Glazing,
-            format!(
-                "before glass break of {} ({} < {} rolls)",
-                g.portal,
-                f.plain(e.roll_number(), 2),
-                f.plain(opened, 2)
-            ),
-        ),
-        OpenedAt::Time(opened) if e.time < opened => exclude(
-            Rule::Glazing,
-            format!(
-                "before glass break of {} ({} < {} s)",
-                g.portal,
-                f.plain(e.time, 3),
-                f.plain(opened, 3)
-            ),
-        ),
+        OpenedAt::Roll(opened) if e.roll_number() < opened => {
+            let (roll, opened) = f.distinct(UnitKind::Plain, e.roll_number(), opened, 2);
+            exclude(
+                Rule::Glazing,
+                format!(
+                    "before glass break of {} ({roll} < {opened} rolls)",
+                    g.portal
+                ),
+            )
+        }
+        OpenedAt::Time(opened) if e.time < opened => {
+            let (time, opened) = f.distinct(UnitKind::Plain, e.time, opened, 3);
+            exclude(
+                Rule::Glazing,
+                format!("before glass break of {} ({time} < {opened} s)", g.portal),
+            )
+        }
         _ => None,
     }
 }
@@ -225,7 +221,7 @@ pub fn forward_release(e: &Ejection, ctx: &Context) -> Option<Reason> {
         return None;
     }
     let angle = release_angle_mod_360(e);
-    if !(angle > 0.0 && angle < std::f64::consts::PI) {
+    if !(angle > 0.0 && angle < PI) {
         return exclude(
             Rule::ForwardRelease,
             format!(
@@ -281,7 +277,6 @@ pub fn constraint_check(
     } else {
         kind.decimals().max(1)
     };
-    let show = |v: f64| ctx.format.value(kind, v, decimals);
     let because = c
         .because
         .as_ref()
@@ -290,27 +285,19 @@ pub fn constraint_check(
     if let Some(max) = c.max
         && value > max
     {
+        let (value, max) = ctx.format.distinct(kind, value, max, decimals);
         return exclude(
             Rule::Constraint,
-            format!(
-                "{} {} > {} max{because}",
-                c.quantity.name(),
-                show(value),
-                show(max)
-            ),
+            format!("{} {value} > {max} max{because}", c.quantity.name()),
         );
     }
     if let Some(min) = c.min
         && value < min
     {
+        let (value, min) = ctx.format.distinct(kind, value, min, decimals);
         return exclude(
             Rule::Constraint,
-            format!(
-                "{} {} < {} min{because}",
-                c.quantity.name(),
-                show(value),
-                show(min)
-            ),
+            format!("{} {value} < {min} min{because}", c.quantity.name()),
         );
     }
     None
@@ -319,20 +306,18 @@ pub fn constraint_check(
 /// Curving path: the occupant leaves along the heading at ejection, so the
 /// documented rest position must lie within the tolerance of that line of
 /// travel. An occupant predicted to come to rest behind the CG at ejection
-/// (D = x_rest − x_cg < 0, predicted rest P + D u) travels along −u, so its
-/// angle is measured from the reverse heading, π − `direction_error`.
+/// (D = x_rest − x_cg < 0, predicted rest P + D u) travels along −u; the
+/// solver's `direction_error` is measured from that direction of travel.
 pub fn direction(candidate: &Candidate, ctx: &Context) -> Option<Reason> {
     if !matches!(ctx.occupant.rest_position, RestPosition::Plan { .. }) {
         return None;
     }
     let tolerance = ctx.evidence.direction_tolerance;
     let e = &candidate.ejection;
+    // The solver measures the error from the direction of travel, which is
+    // the reverse heading for an occupant coming to rest behind the CG.
     let backwards = e.rest_x < e.vehicle_x;
-    let error = if backwards {
-        PI - candidate.direction_error
-    } else {
-        candidate.direction_error
-    };
+    let error = candidate.direction_error;
     if error > tolerance {
         return exclude(
             Rule::Direction,

@@ -15,16 +15,17 @@ use std::f64::consts::{PI, TAU};
 
 use ejreport::analysis::{Analysis, OccupantAnalysis, analyse};
 use ejreport::case::{
-    Bracket, Case, CaseErrors, ConstrainedQuantity, Constraint, Evidence, Glazing, Launch, Obstacle, Occupant,
-    OpenedAt, RestPosition, Side, parse,
+    Bracket, Case, CaseErrors, ConstrainedQuantity, Constraint, Evidence, Glazing, Launch,
+    Obstacle, Occupant, OpenedAt, RestPosition, Side, parse,
 };
 use ejreport::format::Formatter;
 use ejreport::model::{Ejection, OccupantParams, VehicleDynamics, eject};
+use ejreport::quantity::CANDIDATE_FIELDS;
 use ejreport::solver::{Candidate, solve_occupant};
 use ejreport::units::{DEGREE, FOOT, INCH, MPH, UnitSystem};
 use ejreport::verdict::{
-    Context, Effect, Reason, Rule, assess, constraint_check, direction, forward_release, glazing, launch_direction,
-    lowest_height_over, obstacle_hit, quarter_turn, run_over,
+    Context, Effect, Reason, Rule, assess, constraint_check, direction, forward_release, glazing,
+    launch_direction, lowest_height_over, obstacle_hit, quarter_turn, run_over,
 };
 
 // ---------------------------------------------------------------------------
@@ -113,7 +114,9 @@ fn flight(launch_x: f64, launch_z: f64, vx: f64, vz: f64, slide: f64) -> Ejectio
 }
 
 /// The standard test flight: launched at x = 0, 1 m up, at (8, 4) m/s, with
-/// a 5 m slide. Its apex is at τ = 4/G ≈ 0.408 s; it lands near x = 7.3 m.
+/// a 5 m slide. Its apex is at τ = 4/G ≈ 0.408 s, x ≈ 3.26 m; h_max =
+/// 1 + 16/(2G) = 1.8153 m; t_air = 0.4076 + 0.6083 = 1.0159 s; it lands at
+/// x ≈ 8.127 m and rests at 13.127 m.
 fn standard() -> Ejection {
     flight(0.0, 1.0, 8.0, 4.0, 5.0)
 }
@@ -173,7 +176,10 @@ fn quarter_turn_excludes_below_the_cutoff_and_keeps_it_exactly() {
     assert_eq!(quarter_turn(&at_roll(0.251), &f.ctx()), None);
     // Just outside.
     let text = excluded(quarter_turn(&at_roll(0.2499), &f.ctx()), Rule::QuarterTurn);
-    assert!(text.starts_with("before the quarter-turn cutoff ("), "{text}");
+    assert!(
+        text.starts_with("before the quarter-turn cutoff ("),
+        "{text}"
+    );
     let text = excluded(quarter_turn(&at_roll(0.24), &f.ctx()), Rule::QuarterTurn);
     assert_eq!(text, "before the quarter-turn cutoff (0.24 < 0.25 rolls)");
 }
@@ -206,7 +212,10 @@ fn glazing_by_roll_number() {
     let mut f = Fixture::new();
     f.glazing = glass(OpenedAt::Roll(0.6));
     let text = excluded(glazing(&at_roll(0.42), &f.ctx()), Rule::Glazing);
-    assert_eq!(text, "before glass break of right front window (0.42 < 0.60 rolls)");
+    assert_eq!(
+        text,
+        "before glass break of right front window (0.42 < 0.60 rolls)"
+    );
     // Just outside and just inside the boundary.
     assert!(glazing(&at_roll(0.6 - 1e-9), &f.ctx()).is_some());
     let at = Ejection {
@@ -227,7 +236,10 @@ fn glazing_by_time() {
         ..at_roll(2.0)
     };
     let text = excluded(glazing(&early, &f.ctx()), Rule::Glazing);
-    assert_eq!(text, "before glass break of right front window (0.449 < 0.450 s)");
+    assert_eq!(
+        text,
+        "before glass break of right front window (0.449 < 0.450 s)"
+    );
     // The time rule ignores the roll number.
     let on_time = Ejection {
         time: 0.45,
@@ -263,10 +275,19 @@ fn airborne_path_clearing_an_obstacle_by_a_hair_is_kept_and_touching_it_excluded
     assert_eq!(height_at(&e, 4.0), z);
     assert_eq!(lowest_height_over(&e, 4.0, 4.0, G), Some(z));
     // Clears by a hair.
-    assert_eq!(obstacle_hit(&e, &obstacle("pole", 4.0, 4.0, z - 1e-9), &f.ctx()), None);
+    assert_eq!(
+        obstacle_hit(&e, &obstacle("pole", 4.0, 4.0, z - 1e-9), &f.ctx()),
+        None
+    );
     // Exactly equal height counts as a hit.
-    let text = excluded(obstacle_hit(&e, &obstacle("pole", 4.0, 4.0, z), &f.ctx()), Rule::Obstacle);
-    assert_eq!(text, "airborne path meets pole (1.8 m above ground over 4.0 m, obstacle 1.8 m high)");
+    let text = excluded(
+        obstacle_hit(&e, &obstacle("pole", 4.0, 4.0, z), &f.ctx()),
+        Rule::Obstacle,
+    );
+    assert_eq!(
+        text,
+        "airborne path meets pole (1.8 m above ground over 4.0 m, obstacle 1.8 m high)"
+    );
     assert!(obstacle_hit(&e, &obstacle("pole", 4.0, 4.0, z + 1e-9), &f.ctx()).is_some());
 }
 
@@ -278,10 +299,16 @@ fn lowest_height_over_a_span_is_at_one_of_its_ends() {
     let z5 = 1.0 + 2.5 - 0.5 * G * 0.390625;
     assert_eq!(lowest_height_over(&e, 3.0, 5.0, G), Some(z5));
     let f = Fixture::new();
-    assert_eq!(obstacle_hit(&e, &obstacle("sign", 3.0, 5.0, z5 - 1e-9), &f.ctx()), None);
+    assert_eq!(
+        obstacle_hit(&e, &obstacle("sign", 3.0, 5.0, z5 - 1e-9), &f.ctx()),
+        None
+    );
     assert!(obstacle_hit(&e, &obstacle("sign", 3.0, 5.0, z5), &f.ctx()).is_some());
     // A span around the launch point starts at the launch height.
-    assert_eq!(lowest_height_over(&e, -1.0, 0.5, G), Some(height_at(&e, 0.5).min(1.0)));
+    assert_eq!(
+        lowest_height_over(&e, -1.0, 0.5, G),
+        Some(height_at(&e, 0.5).min(1.0))
+    );
     assert_eq!(lowest_height_over(&e, -1.0, 0.0, G), Some(1.0));
     // A span holding the landing point reaches the ground.
     let land = e.landing_x;
@@ -294,11 +321,17 @@ fn obstacle_behind_the_launch_point_or_beyond_the_landing_is_not_over_the_flight
     let e = standard();
     // Behind the launch point (x < 0) of a forward throw.
     assert_eq!(lowest_height_over(&e, -3.0, -1e-9, G), None);
-    assert_eq!(obstacle_hit(&e, &obstacle("trailer", -3.0, -1e-9, 30.0), &f.ctx()), None);
+    assert_eq!(
+        obstacle_hit(&e, &obstacle("trailer", -3.0, -1e-9, 30.0), &f.ctx()),
+        None
+    );
     // Beyond the rest position: neither flight nor slide reaches it.
     let beyond = e.rest_x + 1e-9;
     assert_eq!(lowest_height_over(&e, beyond, beyond + 1.0, G), None);
-    assert_eq!(obstacle_hit(&e, &obstacle("wall", beyond, beyond + 1.0, 30.0), &f.ctx()), None);
+    assert_eq!(
+        obstacle_hit(&e, &obstacle("wall", beyond, beyond + 1.0, 30.0), &f.ctx()),
+        None
+    );
 }
 
 #[test]
@@ -309,15 +342,27 @@ fn backwards_throw_meets_obstacles_behind_the_launch_point() {
     assert!(e.throw < 0.0 && e.rest_x < e.landing_x);
     let z = 1.7734375;
     assert_eq!(lowest_height_over(&e, -4.0, -4.0, G), Some(z));
-    assert_eq!(obstacle_hit(&e, &obstacle("pole", -4.0, -4.0, z - 1e-9), &f.ctx()), None);
+    assert_eq!(
+        obstacle_hit(&e, &obstacle("pole", -4.0, -4.0, z - 1e-9), &f.ctx()),
+        None
+    );
     assert!(obstacle_hit(&e, &obstacle("pole", -4.0, -4.0, z), &f.ctx()).is_some());
     // An obstacle ahead of the launch point is behind a backwards throw.
     assert_eq!(lowest_height_over(&e, 4.0, 4.0, G), None);
-    assert_eq!(obstacle_hit(&e, &obstacle("pole", 4.0, 4.0, 30.0), &f.ctx()), None);
+    assert_eq!(
+        obstacle_hit(&e, &obstacle("pole", 4.0, 4.0, 30.0), &f.ctx()),
+        None
+    );
     // Its backwards slide crosses an obstacle between landing and rest.
     let mid = 0.5 * (e.landing_x + e.rest_x);
-    let text = excluded(obstacle_hit(&e, &obstacle("kerb", mid, mid + 0.1, 0.15), &f.ctx()), Rule::Obstacle);
-    assert!(text.starts_with("slide from -7.3 m to -12.3 m crosses kerb ("), "{text}");
+    let text = excluded(
+        obstacle_hit(&e, &obstacle("kerb", mid, mid + 0.1, 0.15), &f.ctx()),
+        Rule::Obstacle,
+    );
+    assert_eq!(
+        text,
+        "slide from -8.1 m to -13.1 m crosses kerb (-10.6 – -10.5 m)"
+    );
 }
 
 #[test]
@@ -340,15 +385,86 @@ fn slide_crossing_an_obstacle_is_excluded() {
             fmt.length_range(kerb.from, kerb.to)
         )
     );
-    assert_eq!(text, "slide from 24 ft to 40 ft crosses kerb (27 ft)");
+    // Lands at 8.127 m = 26.7 ft, rests 5 m = 16.4 ft further on.
+    assert_eq!(text, "slide from 27 ft to 43 ft crosses kerb (30 – 31 ft)");
     // Just beyond the rest position: kept. Reaching it exactly: the slide
     // interval [landing, rest] is closed, like the airborne rule.
-    assert_eq!(obstacle_hit(&e, &obstacle("kerb", rest + 1e-9, rest + 1.0, 0.15), &f.ctx()), None);
+    assert_eq!(
+        obstacle_hit(
+            &e,
+            &obstacle("kerb", rest + 1e-9, rest + 1.0, 0.15),
+            &f.ctx()
+        ),
+        None
+    );
     assert!(obstacle_hit(&e, &obstacle("kerb", rest, rest + 1.0, 0.15), &f.ctx()).is_some());
     // No slide, nothing to cross.
     let still = flight(0.0, 1.0, 8.0, 4.0, 0.0);
     let after = still.landing_x + 1e-9;
-    assert_eq!(obstacle_hit(&still, &obstacle("kerb", after, after + 1.0, 0.15), &f.ctx()), None);
+    assert_eq!(
+        obstacle_hit(
+            &still,
+            &obstacle("kerb", after, after + 1.0, 0.15),
+            &f.ctx()
+        ),
+        None
+    );
+}
+
+#[test]
+fn lowest_height_over_matches_a_dense_scan_of_model_flights() {
+    // Ejections from the model itself (the paper's vehicle, f_d = 0.4, a
+    // trailing occupant) over the whole roll, forward and backward throws,
+    // against spans before, across and after the flight.
+    let vehicle = VehicleDynamics::new(106.0 * FOOT, 4.0 * TAU, 0.4, G);
+    let params = OccupantParams {
+        portal_angle: 35.0 * DEGREE,
+        launch_radius: 44.0 * INCH,
+        slide_friction: 0.6,
+    };
+    let (mut over, mut backwards) = (0, 0);
+    // (At t_roll the vehicle and the perimeter stop: a vertical drop, tested below.)
+    for i in 0..200 {
+        let e = eject(&vehicle, &params, vehicle.roll_duration * i as f64 / 200.0);
+        backwards += usize::from(e.launch_vx < 0.0);
+        for (a, b) in [
+            (-5.0, 0.0),
+            (0.0, 10.0),
+            (10.0, 12.0),
+            (20.0, 40.0),
+            (35.0, 36.0),
+            (50.0, 80.0),
+        ] {
+            let (from, to) = (a * FOOT + e.launch_x, b * FOOT + e.launch_x);
+            let (lo, hi) = (e.launch_x.min(e.landing_x), e.launch_x.max(e.landing_x));
+            // The flight's part of the span, scanned densely, ends included.
+            let (x1, x2) = (from.max(lo), to.min(hi));
+            let scan = (x1 <= x2).then(|| {
+                (0..=20_000)
+                    .map(|k| x1 + (x2 - x1) * k as f64 / 20_000.0)
+                    .map(|x| height_at(&e, x))
+                    .fold(f64::INFINITY, f64::min)
+            });
+            let got = lowest_height_over(&e, from, to, G);
+            match (scan, got) {
+                (None, None) => {}
+                (Some(z), Some(h)) => {
+                    over += 1;
+                    assert!(
+                        (z.max(0.0) - h).abs() < 1e-9,
+                        "t = {}: scan {z}, rule {h}",
+                        e.time
+                    );
+                }
+                (scan, got) => panic!(
+                    "t = {}: scan {scan:?}, rule {got:?} over [{from}, {to}]",
+                    e.time
+                ),
+            }
+        }
+    }
+    assert!(over > 200, "{over}");
+    assert!(backwards > 0, "some flights are thrown backwards");
 }
 
 #[test]
@@ -375,21 +491,56 @@ fn forward_release_keeps_0_to_180_exclusive_modulo_360() {
     // Off by default.
     assert_eq!(forward_release(&released(270.0 * DEGREE), &f.ctx()), None);
     f.evidence.forward_release_only = true;
-    for kept in [1e-9, 1.0 * DEGREE, 90.0 * DEGREE, PI - 1e-9, TAU + 1e-6, 2.0 * TAU + 179.9 * DEGREE] {
-        assert_eq!(forward_release(&released(kept), &f.ctx()), None, "{}", kept / DEGREE);
+    for kept in [
+        1e-9,
+        1.0 * DEGREE,
+        90.0 * DEGREE,
+        PI - 1e-9,
+        TAU + 1e-6,
+        2.0 * TAU + 179.9 * DEGREE,
+    ] {
+        assert_eq!(
+            forward_release(&released(kept), &f.ctx()),
+            None,
+            "{}",
+            kept / DEGREE
+        );
     }
-    for out in [0.0, PI, PI + 1e-9, 359.9 * DEGREE, TAU, -1.0 * DEGREE, 3.0 * TAU + 200.0 * DEGREE] {
-        assert!(forward_release(&released(out), &f.ctx()).is_some(), "{}", out / DEGREE);
+    for out in [
+        0.0,
+        PI,
+        PI + 1e-9,
+        359.9 * DEGREE,
+        TAU,
+        -DEGREE,
+        3.0 * TAU + 200.0 * DEGREE,
+    ] {
+        assert!(
+            forward_release(&released(out), &f.ctx()).is_some(),
+            "{}",
+            out / DEGREE
+        );
     }
-    let text = excluded(forward_release(&released(550.0 * DEGREE), &f.ctx()), Rule::ForwardRelease);
-    assert_eq!(text, "backward release (release angle 190 deg modulo 360, outside 0–180 deg)");
+    let text = excluded(
+        forward_release(&released(550.0 * DEGREE), &f.ctx()),
+        Rule::ForwardRelease,
+    );
+    assert_eq!(
+        text,
+        "backward release (release angle 190 deg modulo 360, outside 0–180 deg)"
+    );
 }
 
 // ---------------------------------------------------------------------------
 // 5. Constraints and launch direction
 // ---------------------------------------------------------------------------
 
-fn bound(quantity: ConstrainedQuantity, min: Option<f64>, max: Option<f64>, because: Option<&str>) -> Constraint {
+fn bound(
+    quantity: ConstrainedQuantity,
+    min: Option<f64>,
+    max: Option<f64>,
+    because: Option<&str>,
+) -> Constraint {
     Constraint {
         quantity,
         min,
@@ -415,14 +566,25 @@ fn constraint_max_is_inclusive() {
     };
     assert_eq!(constraint_check(&high(20.0 * FOOT), &c, &f.ctx()), None);
     assert!(constraint_check(&high(20.0 * FOOT * (1.0 + 1e-12)), &c, &f.ctx()).is_some());
-    let text = excluded(constraint_check(&high(25.0 * FOOT), &c, &f.ctx()), Rule::Constraint);
-    assert_eq!(text, "max_height 25.0 ft > 20.0 ft max: no injuries consistent with a 30 ft fall");
+    let text = excluded(
+        constraint_check(&high(25.0 * FOOT), &c, &f.ctx()),
+        Rule::Constraint,
+    );
+    assert_eq!(
+        text,
+        "max_height 25.0 ft > 20.0 ft max: no injuries consistent with a 30 ft fall"
+    );
 }
 
 #[test]
 fn constraint_min_is_inclusive_and_because_is_optional() {
     let f = Fixture::new();
-    let c = bound(ConstrainedQuantity::LandingSpeed, Some(20.0 * MPH), None, None);
+    let c = bound(
+        ConstrainedQuantity::LandingSpeed,
+        Some(20.0 * MPH),
+        None,
+        None,
+    );
     // Landing speed is √(vx² + vz²) at landing (eqs. 14, 15).
     let landing = |vx: f64, vz: f64| {
         candidate(Ejection {
@@ -434,9 +596,15 @@ fn constraint_min_is_inclusive_and_because_is_optional() {
     // 3-4-5: exactly 20 mph.
     let v = 20.0 * MPH;
     assert_eq!(landing(0.6 * v, 0.8 * v).ejection.landing_speed(), v);
-    assert_eq!(constraint_check(&landing(0.6 * v, 0.8 * v), &c, &f.ctx()), None);
+    assert_eq!(
+        constraint_check(&landing(0.6 * v, 0.8 * v), &c, &f.ctx()),
+        None
+    );
     assert!(constraint_check(&landing(0.6 * v, 0.8 * v * (1.0 - 1e-12)), &c, &f.ctx()).is_some());
-    let text = excluded(constraint_check(&landing(19.0 * MPH, 0.0), &c, &f.ctx()), Rule::Constraint);
+    let text = excluded(
+        constraint_check(&landing(19.0 * MPH, 0.0), &c, &f.ctx()),
+        Rule::Constraint,
+    );
     assert_eq!(text, "landing_speed 19.0 mph < 20.0 mph min");
 }
 
@@ -449,35 +617,62 @@ fn every_quantity_bounds_the_right_value() {
     e.roll_angle = 1.5 * TAU;
     e.time_in_air = 1.5;
     let c = candidate(e);
-    let check = |q, min: Option<f64>, max: Option<f64>| constraint_check(&c, &bound(q, min, max, None), &f.ctx());
+    let check = |q, min: Option<f64>, max: Option<f64>| {
+        constraint_check(&c, &bound(q, min, max, None), &f.ctx())
+    };
     use ConstrainedQuantity::*;
     // Inside: each is its own value, bounds inclusive.
     assert_eq!(check(Slide, Some(30.0 * FOOT), Some(30.0 * FOOT)), None);
     assert_eq!(check(Throw, Some(90.0 * FOOT), Some(90.0 * FOOT)), None);
     assert_eq!(check(Roll, Some(1.5), Some(1.5)), None);
     assert_eq!(check(TimeInAir, Some(1.5), Some(1.5)), None);
-    assert_eq!(check(MaxHeight, Some(e.max_height), Some(e.max_height)), None);
+    assert_eq!(
+        check(MaxHeight, Some(e.max_height), Some(e.max_height)),
+        None
+    );
     // Outside, with the value in display units.
-    assert_eq!(excluded(check(Slide, None, Some(25.0 * FOOT)), Rule::Constraint), "slide 30.0 ft > 25.0 ft max");
-    assert_eq!(excluded(check(Throw, Some(100.0 * FOOT), None), Rule::Constraint), "throw 90.0 ft < 100.0 ft min");
-    assert_eq!(excluded(check(Roll, Some(1.6), None), Rule::Constraint), "roll 1.50 < 1.60 min");
-    assert_eq!(excluded(check(TimeInAir, None, Some(1.2)), Rule::Constraint), "time_in_air 1.50 s > 1.20 s max");
+    assert_eq!(
+        excluded(check(Slide, None, Some(25.0 * FOOT)), Rule::Constraint),
+        "slide 30.0 ft > 25.0 ft max"
+    );
+    assert_eq!(
+        excluded(check(Throw, Some(100.0 * FOOT), None), Rule::Constraint),
+        "throw 90.0 ft < 100.0 ft min"
+    );
+    assert_eq!(
+        excluded(check(Roll, Some(1.6), None), Rule::Constraint),
+        "roll 1.50 < 1.60 min"
+    );
+    assert_eq!(
+        excluded(check(TimeInAir, None, Some(1.2)), Rule::Constraint),
+        "time_in_air 1.50 s > 1.20 s max"
+    );
 }
 
 #[test]
 fn launch_direction_splits_at_90_degrees() {
     let mut f = Fixture::new();
     let at = |deg: f64| candidate(released(deg * DEGREE));
-    assert_eq!(launch_direction(&at(120.0), &f.ctx()), None, "no evidence, no rule");
+    assert_eq!(
+        launch_direction(&at(120.0), &f.ctx()),
+        None,
+        "no evidence, no rule"
+    );
     f.occupant.launch = Some(Launch::Up);
     assert_eq!(launch_direction(&at(89.999), &f.ctx()), None);
     assert_eq!(launch_direction(&at(-89.999), &f.ctx()), None);
-    let text = excluded(launch_direction(&at(90.001), &f.ctx()), Rule::LaunchDirection);
+    let text = excluded(
+        launch_direction(&at(90.001), &f.ctx()),
+        Rule::LaunchDirection,
+    );
     assert_eq!(text, "launched down, evidence requires up");
     f.occupant.launch = Some(Launch::Down);
     assert_eq!(launch_direction(&at(90.001), &f.ctx()), None);
     assert_eq!(launch_direction(&at(269.999 + 720.0), &f.ctx()), None);
-    let text = excluded(launch_direction(&at(270.001 + 720.0), &f.ctx()), Rule::LaunchDirection);
+    let text = excluded(
+        launch_direction(&at(270.001 + 720.0), &f.ctx()),
+        Rule::LaunchDirection,
+    );
     assert_eq!(text, "launched up, evidence requires down");
 }
 
@@ -504,7 +699,10 @@ fn direction_tolerance_boundary() {
     assert_eq!(direction(&off(9.99 * DEGREE), &f.ctx()), None);
     assert!(direction(&off(tol + 1e-12), &f.ctx()).is_some());
     let text = excluded(direction(&off(12.34 * DEGREE), &f.ctx()), Rule::Direction);
-    assert_eq!(text, "rest position lies 12.3 deg off the heading at ejection (tolerance 10.0 deg)");
+    assert_eq!(
+        text,
+        "rest position lies 12.3 deg off the heading at ejection (tolerance 10.0 deg)"
+    );
     f.evidence.direction_tolerance = 0.0;
     assert_eq!(direction(&off(0.0), &f.ctx()), None);
     assert!(direction(&off(1e-12), &f.ctx()).is_some());
@@ -514,26 +712,30 @@ fn direction_tolerance_boundary() {
 fn direction_of_a_backwards_travel_is_measured_against_the_reverse_heading() {
     // The occupant comes to rest 2 m behind the CG at ejection (D < 0): the
     // predicted rest is P + D u, on the −u side. A documented rest exactly
-    // there lies 180° from u but 0° from the predicted line of travel.
+    // there lies 180° from u but 0° from the predicted line of travel, and
+    // the solver measures `direction_error` from that line of travel (−u).
     let mut f = Fixture::new();
     f.occupant.rest_position = RestPosition::Plan { x: 28.0, y: 0.0 };
     let mut e = standard();
     e.vehicle_x = 30.0;
     e.rest_x = 28.0;
     let c = Candidate {
-        direction_error: PI,
+        direction_error: 0.0,
         rest_plan: (28.0, 0.0),
         ..candidate(e)
     };
     assert_eq!(direction(&c, &f.ctx()), None);
     // 5° off the reverse heading: inside the tolerance; 11°: outside.
     let off = |deg: f64| Candidate {
-        direction_error: PI - deg * DEGREE,
+        direction_error: deg * DEGREE,
         ..c.clone()
     };
     assert_eq!(direction(&off(5.0), &f.ctx()), None);
     let text = excluded(direction(&off(11.0), &f.ctx()), Rule::Direction);
-    assert!(text.starts_with("rest position lies 11.0 deg off"), "{text}");
+    assert!(
+        text.starts_with("rest position lies 11.0 deg off"),
+        "{text}"
+    );
 }
 
 // ---------------------------------------------------------------------------
@@ -562,7 +764,11 @@ fn run_over_flags_rest_short_of_vehicle_rest_plus_launch_radius() {
     let v = assess(&c, r, &f.ctx());
     assert!(v.kept());
     assert_eq!(v.label(), "kept");
-    assert!(v.joined().starts_with("flag: may have been run over"), "{}", v.joined());
+    assert!(
+        v.joined().starts_with("flag: may have been run over"),
+        "{}",
+        v.joined()
+    );
 }
 
 // ---------------------------------------------------------------------------
@@ -576,9 +782,14 @@ fn assess_lists_every_reason_in_rule_order() {
     f.evidence.obstacles = vec![obstacle("pole", 4.0, 4.0, 2.0)];
     f.glazing = glass(OpenedAt::Roll(0.6));
     f.occupant.launch = Some(Launch::Down);
-    f.occupant.constraints = vec![bound(ConstrainedQuantity::TimeInAir, None, Some(0.5), Some("short flight"))];
+    f.occupant.constraints = vec![bound(
+        ConstrainedQuantity::TimeInAir,
+        None,
+        Some(0.5),
+        Some("short flight"),
+    )];
     let mut e = at_roll(0.1);
-    e.release_angle = 200.0 * DEGREE; // backwards and upward
+    e.release_angle = 300.0 * DEGREE; // backwards and upward
     e.rest_x = 50.0 * FOOT;
     let v = assess(&candidate(e), 44.0 * INCH, &f.ctx());
     let rules: Vec<Rule> = v.reasons.iter().map(|r| r.rule).collect();
@@ -597,12 +808,21 @@ fn assess_lists_every_reason_in_rule_order() {
     assert!(!v.kept());
     assert_eq!(v.label(), "excluded");
     let joined = v.joined();
-    assert!(joined.contains("(0.10 < 0.60 rolls); airborne path meets pole"), "{joined}");
+    assert!(
+        joined.contains("(0.10 < 0.60 rolls); airborne path meets pole"),
+        "{joined}"
+    );
     assert!(joined.ends_with("; flag: may have been run over: rest 50 ft is short of vehicle rest + launch radius (110 ft), slide unreliable"), "{joined}");
-    assert!(joined.contains("time_in_air 1.77 s > 0.50 s max: short flight"), "{joined}");
+    assert!(
+        joined.contains("time_in_air 1.02 s > 0.50 s max: short flight"),
+        "{joined}"
+    );
     // With no evidence a plain candidate has no reasons.
     let g = Fixture::new();
-    let plain = candidate(at_roll(1.5));
+    let plain = candidate(Ejection {
+        rest_x: 143.0 * FOOT,
+        ..at_roll(1.5)
+    });
     assert_eq!(assess(&plain, 44.0 * INCH, &g.ctx()).reasons, []);
 }
 
@@ -650,7 +870,10 @@ fn fails(from: &str, to: &str) -> (String, CaseErrors) {
 /// the line holding `anchor` (found independently of the library).
 fn where_is(text: &str, anchor: &str, needle: &str) -> (usize, usize) {
     let start = text.find(anchor).unwrap_or_else(|| panic!("no {anchor:?}"));
-    let at = start + text[start..].find(needle).unwrap_or_else(|| panic!("no {needle:?}"));
+    let at = start
+        + text[start..]
+            .find(needle)
+            .unwrap_or_else(|| panic!("no {needle:?}"));
     let line = text[..at].matches('\n').count() + 1;
     let column = at - text[..at].rfind('\n').map_or(0, |i| i + 1) + 1;
     (line, column)
@@ -666,9 +889,16 @@ fn assert_error(errors: &CaseErrors, path: &str, at: (usize, usize), needle: &st
         .unwrap_or_else(|| panic!("no error at {path}:\n{errors}"));
     let p = e.position.expect("error has a position");
     assert_eq!((p.line, p.column), at, "position of {path}:\n{errors}");
-    assert!(e.message.contains(needle), "message for {path} lacks {needle:?}: {}", e.message);
+    assert!(
+        e.message.contains(needle),
+        "message for {path} lacks {needle:?}: {}",
+        e.message
+    );
     let shown = errors.to_string();
-    assert!(shown.contains(&format!("x.yaml:{}:{}: {path}: ", at.0, at.1)), "{shown}");
+    assert!(
+        shown.contains(&format!("x.yaml:{}:{}: {path}: ", at.0, at.1)),
+        "{shown}"
+    );
 }
 
 #[test]
@@ -677,13 +907,19 @@ fn the_evidence_fixture_is_valid() {
     let ev = &case.evidence;
     assert_eq!(ev.min_roll, 0.25);
     assert_eq!(ev.glazing[0].opened_at, OpenedAt::Roll(0.6));
-    assert_eq!(ev.obstacles[0], obstacle("utility pole", 120.0 * FOOT, 121.5 * FOOT, 30.0 * FOOT));
+    assert_eq!(
+        ev.obstacles[0],
+        obstacle("utility pole", 120.0 * FOOT, 121.5 * FOOT, 30.0 * FOOT)
+    );
     assert!(!ev.forward_release_only);
     assert_eq!(ev.direction_tolerance, 10.0 * DEGREE);
     let c = &case.occupants[0].constraints[0];
     assert_eq!(c.quantity, ConstrainedQuantity::MaxHeight);
     assert_eq!((c.min, c.max), (None, Some(20.0 * FOOT)));
-    assert_eq!(c.because.as_deref(), Some("no injuries consistent with a 30 ft fall"));
+    assert_eq!(
+        c.because.as_deref(),
+        Some("no injuries consistent with a 30 ft fall")
+    );
     // Other forms of opened_at.
     for (text, want) in [
         ("open", OpenedAt::Open),
@@ -691,7 +927,8 @@ fn the_evidence_fixture_is_valid() {
         ("0.45 s", OpenedAt::Time(0.45)),
         ("450 ms", OpenedAt::Time(0.45)),
     ] {
-        let case = parse(&GOOD.replacen("0.6 rolls", text, 1), "x.yaml").unwrap_or_else(|e| panic!("{e}"));
+        let case =
+            parse(&GOOD.replacen("0.6 rolls", text, 1), "x.yaml").unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(case.evidence.glazing[0].opened_at, want, "{text}");
     }
     // Defaults without an evidence section.
@@ -704,43 +941,100 @@ fn the_evidence_fixture_is_valid() {
 
 #[test]
 fn unknown_keys_in_glazing_obstacles_and_constraints() {
-    let (text, e) = fails("opened_at: 0.6 rolls}", "opened_at: 0.6 rolls, broken: yes}");
-    let error = &e.errors[0];
-    assert!(error.message.contains("unknown field `broken`"), "{e}");
-    assert!(error.path.starts_with("evidence.glazing[0]"), "{e}");
-    assert_eq!(error.position.map(|p| p.line), Some(where_is(&text, "broken", "broken").0));
-
-    let (text, e) = fails("height: 30 ft}", "height: 30 ft, width: 1 ft}");
-    let error = &e.errors[0];
-    assert!(error.message.contains("unknown field `width`"), "{e}");
-    assert!(error.path.starts_with("evidence.obstacles[0]"), "{e}");
-    assert_eq!(error.position.map(|p| p.line), Some(where_is(&text, "width", "width").0));
-
-    let (text, e) = fails("        max: 20 ft\n", "        max: 20 ft\n        maximum: 25 ft\n");
-    let error = &e.errors[0];
-    assert!(error.message.contains("unknown field `maximum`"), "{e}");
-    assert!(error.path.starts_with("occupants[0].constraints[0]"), "{e}");
-    assert_eq!(error.position.map(|p| p.line), Some(where_is(&text, "maximum", "maximum").0));
-
-    let (_, e) = fails("  min_roll: 0.25\n", "  min_roll: 0.25\n  min_rolls: 0.5\n");
-    assert!(e.errors[0].message.contains("unknown field `min_rolls`"), "{e}");
-    assert!(e.errors[0].path.starts_with("evidence"), "{e}");
+    // serde reports the unknown key itself, at its own line and column, and
+    // the message does not repeat the path.
+    for (from, to, path, key) in [
+        (
+            "opened_at: 0.6 rolls}",
+            "opened_at: 0.6 rolls, broken: yes}",
+            "evidence.glazing[0].broken",
+            "broken",
+        ),
+        (
+            "height: 30 ft}",
+            "height: 30 ft, width: 1 ft}",
+            "evidence.obstacles[0].width",
+            "width",
+        ),
+        (
+            "        max: 20 ft\n",
+            "        max: 20 ft\n        maximum: 25 ft\n",
+            "occupants[0].constraints[0].maximum",
+            "maximum",
+        ),
+        (
+            "  min_roll: 0.25\n",
+            "  min_roll: 0.25\n  min_rolls: 0.5\n",
+            "evidence.min_rolls",
+            "min_rolls",
+        ),
+    ] {
+        let (text, e) = fails(from, to);
+        assert_error(
+            &e,
+            path,
+            where_is(&text, &format!("{key}:"), key),
+            &format!("unknown field `{key}`, expected "),
+        );
+        assert!(e.errors[0].message.starts_with("unknown field"), "{e}");
+    }
 }
 
 #[test]
 fn obstacle_from_after_to() {
     let (text, e) = fails("from: 120 ft, to: 121.5 ft", "from: 122 ft, to: 121.5 ft");
-    assert_error(&e, "evidence.obstacles[0].to", where_is(&text, "to: 121.5", "121.5 ft"), "before `from`");
-    assert!(e.errors[0].message.contains("121.5 ft") && e.errors[0].message.contains("122 ft"), "{e}");
+    assert_error(
+        &e,
+        "evidence.obstacles[0].to",
+        where_is(&text, "to: 121.5", "121.5 ft"),
+        "before `from`",
+    );
+    assert!(
+        e.errors[0].message.contains("121.5 ft") && e.errors[0].message.contains("122 ft"),
+        "{e}"
+    );
     // A zero-width obstacle (a pole) is fine.
     assert!(parse(&GOOD.replacen("to: 121.5 ft", "to: 120 ft", 1), "x.yaml").is_ok());
+    // Reported even when the height is wrong too: every mistake at once.
+    let (text, e) = fails(
+        "from: 120 ft, to: 121.5 ft, height: 30 ft",
+        "from: 122 ft, to: 121.5 ft, height: -30 ft",
+    );
+    assert_error(
+        &e,
+        "evidence.obstacles[0].to",
+        where_is(&text, "to: 121.5", "121.5 ft"),
+        "before `from`",
+    );
+    assert_error(
+        &e,
+        "evidence.obstacles[0].height",
+        where_is(&text, "height: -30", "-30 ft"),
+        "greater than zero",
+    );
+}
+
+#[test]
+fn obstacle_needs_a_name() {
+    let (text, e) = fails("{name: utility pole,", "{name: \" \",");
+    assert_error(
+        &e,
+        "evidence.obstacles[0].name",
+        where_is(&text, "{name", "\" \""),
+        "must name the obstacle",
+    );
 }
 
 #[test]
 fn obstacle_height_must_be_positive() {
     for bad in ["-3 ft", "0 ft"] {
         let (text, e) = fails("height: 30 ft", &format!("height: {bad}"));
-        assert_error(&e, "evidence.obstacles[0].height", where_is(&text, "height:", bad), "greater than zero");
+        assert_error(
+            &e,
+            "evidence.obstacles[0].height",
+            where_is(&text, "height:", bad),
+            "greater than zero",
+        );
     }
 }
 
@@ -757,12 +1051,15 @@ fn unknown_constraint_quantity() {
 
 #[test]
 fn constraint_min_above_max_and_constraint_without_bounds() {
-    let (text, e) = fails("        max: 20 ft\n", "        min: 30 ft\n        max: 20 ft\n");
+    let (text, e) = fails(
+        "        max: 20 ft\n",
+        "        min: 30 ft\n        max: 20 ft\n",
+    );
     assert_error(
         &e,
         "occupants[0].constraints[0].max",
         where_is(&text, "max: 20", "20 ft"),
-        "`max` is less than `min`",
+        "`max` (20 ft) is less than `min` (30 ft)",
     );
     let (text, e) = fails("        max: 20 ft\n", "");
     assert_error(
@@ -772,7 +1069,11 @@ fn constraint_min_above_max_and_constraint_without_bounds() {
         "needs `min`, `max` or both",
     );
     // min == max is a single allowed value.
-    let same = GOOD.replacen("        max: 20 ft\n", "        min: 20 ft\n        max: 20 ft\n", 1);
+    let same = GOOD.replacen(
+        "        max: 20 ft\n",
+        "        min: 20 ft\n        max: 20 ft\n",
+        1,
+    );
     assert!(parse(&same, "x.yaml").is_ok());
 }
 
@@ -781,7 +1082,10 @@ fn opened_at_needs_a_unit_or_open() {
     let path = "evidence.glazing[0].opened_at";
     for (bad, needle) in [
         ("0.6", "`0.6` has no unit"),
-        ("0.6 rols", "expected `open`, a roll number like `0.6 rolls`, or a time like `0.45 s`"),
+        (
+            "0.6 rols",
+            "expected `open`, a roll number like `0.6 rolls`, or a time like `0.45 s`",
+        ),
         ("soon", "expected `open`"),
         ("-0.5 rolls", "expected `open`"),
         ("-1 s", "before the rollover began"),
@@ -802,7 +1106,10 @@ fn glazing_portal_that_no_occupant_names() {
         "no occupant is ejected through `left front window`; occupants name: right front window",
     );
     let (_, e) = fails("    portal: right front window\n", "");
-    assert!(e.errors[0].message.contains("no occupant names a portal"), "{e}");
+    assert!(
+        e.errors[0].message.contains("no occupant names a portal"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -813,8 +1120,18 @@ fn glazing_errors_name_the_entry_they_belong_to() {
         "    - {portal: right front window, opened_at: 0.6 rolls}\n",
         "    - {portal: right front window, opened_at: later}\n    - {portal: sunroof, opened_at: open}\n",
     );
-    assert_error(&e, "evidence.glazing[0].opened_at", where_is(&text, "opened_at: later", "later"), "expected `open`");
-    assert_error(&e, "evidence.glazing[1].portal", where_is(&text, "sunroof", "sunroof"), "`sunroof`");
+    assert_error(
+        &e,
+        "evidence.glazing[0].opened_at",
+        where_is(&text, "opened_at: later", "later"),
+        "expected `open`",
+    );
+    assert_error(
+        &e,
+        "evidence.glazing[1].portal",
+        where_is(&text, "sunroof", "sunroof"),
+        "`sunroof`",
+    );
     assert_eq!(e.errors.len(), 2, "{e}");
     // A portal listed twice.
     let (text, e) = fails(
@@ -829,24 +1146,60 @@ fn glazing_errors_name_the_entry_they_belong_to() {
 #[test]
 fn bare_numbers_where_units_are_required() {
     let (text, e) = fails("from: 120 ft", "from: 120");
-    assert_error(&e, "evidence.obstacles[0].from", where_is(&text, "from:", "120"), "`120` has no unit");
+    assert_error(
+        &e,
+        "evidence.obstacles[0].from",
+        where_is(&text, "from:", "120"),
+        "`120` has no unit",
+    );
     let (text, e) = fails("height: 30 ft", "height: 30");
-    assert_error(&e, "evidence.obstacles[0].height", where_is(&text, "height:", "30"), "has no unit");
+    assert_error(
+        &e,
+        "evidence.obstacles[0].height",
+        where_is(&text, "height:", "30"),
+        "has no unit",
+    );
     let (text, e) = fails("        max: 20 ft\n", "        max: 20\n");
-    assert_error(&e, "occupants[0].constraints[0].max", where_is(&text, "max: 20", "20"), "`20` has no unit");
+    assert_error(
+        &e,
+        "occupants[0].constraints[0].max",
+        where_is(&text, "max: 20", "20"),
+        "`20` has no unit",
+    );
     let (text, e) = fails("direction_tolerance: 10 deg", "direction_tolerance: 10");
-    assert_error(&e, "evidence.direction_tolerance", where_is(&text, "direction_tolerance", "10"), "has no unit");
+    assert_error(
+        &e,
+        "evidence.direction_tolerance",
+        where_is(&text, "direction_tolerance", "10"),
+        "has no unit",
+    );
     // A plain quantity takes a plain number.
-    let (text, e) = fails("quantity: max_height\n        max: 20 ft", "quantity: roll\n        max: 2 ft");
-    assert_error(&e, "occupants[0].constraints[0].max", where_is(&text, "max: 2", "2 ft"), "plain number");
+    let (text, e) = fails(
+        "quantity: max_height\n        max: 20 ft",
+        "quantity: roll\n        max: 2 ft",
+    );
+    assert_error(
+        &e,
+        "occupants[0].constraints[0].max",
+        where_is(&text, "max: 2", "2 ft"),
+        "plain number",
+    );
     // And a landing speed a speed.
     let (text, e) = fails("quantity: max_height", "quantity: landing_speed");
-    assert_error(&e, "occupants[0].constraints[0].max", where_is(&text, "max: 20", "20 ft"), "unit");
+    assert_error(
+        &e,
+        "occupants[0].constraints[0].max",
+        where_is(&text, "max: 20", "20 ft"),
+        "unit",
+    );
 }
 
 #[test]
 fn direction_tolerance_is_at_most_180_degrees() {
-    let (text, e) = fails("direction_tolerance: 10 deg", "direction_tolerance: 190 deg");
+    let (text, e) = fails(
+        "direction_tolerance: 10 deg",
+        "direction_tolerance: 190 deg",
+    );
     assert_error(
         &e,
         "evidence.direction_tolerance",
@@ -854,25 +1207,59 @@ fn direction_tolerance_is_at_most_180_degrees() {
         "at most 180 deg",
     );
     let ok = GOOD.replacen("10 deg", "180 deg", 1);
-    assert_eq!(parse(&ok, "x.yaml").unwrap().evidence.direction_tolerance, PI);
+    assert_eq!(
+        parse(&ok, "x.yaml").unwrap().evidence.direction_tolerance,
+        PI
+    );
     let (text, e) = fails("direction_tolerance: 10 deg", "direction_tolerance: -1 deg");
-    assert_error(&e, "evidence.direction_tolerance", where_is(&text, "direction_tolerance", "-1 deg"), "zero or more");
+    assert_error(
+        &e,
+        "evidence.direction_tolerance",
+        where_is(&text, "direction_tolerance", "-1 deg"),
+        "zero or more",
+    );
 }
 
 #[test]
 fn other_evidence_values() {
     let (text, e) = fails("min_roll: 0.25", "min_roll: -0.25");
-    assert_error(&e, "evidence.min_roll", where_is(&text, "min_roll", "-0.25"), "zero or more");
+    assert_error(
+        &e,
+        "evidence.min_roll",
+        where_is(&text, "min_roll", "-0.25"),
+        "zero or more",
+    );
     let (text, e) = fails("rest_position: 143 ft", "rest_position: {x: 140 ft, y: 12}");
-    assert_error(&e, "occupants[0].rest_position.y", where_is(&text, "y: 12", "12"), "has no unit");
-    let (_, e) = fails("rest_position: 143 ft", "rest_position: {x: 140 ft, y: 12 ft, z: 0 ft}");
+    assert_error(
+        &e,
+        "occupants[0].rest_position.y",
+        where_is(&text, "y: 12", "12"),
+        "has no unit",
+    );
+    let (_, e) = fails(
+        "rest_position: 143 ft",
+        "rest_position: {x: 140 ft, y: 12 ft, z: 0 ft}",
+    );
     assert!(e.errors[0].message.contains("unknown field `z`"), "{e}");
     let (text, e) = fails("  rolls: 4\n", "  rolls: 4\n  heading_change: 25\n");
-    assert_error(&e, "vehicle.heading_change", where_is(&text, "heading_change", "25"), "has no unit");
+    assert_error(
+        &e,
+        "vehicle.heading_change",
+        where_is(&text, "heading_change", "25"),
+        "has no unit",
+    );
     let (_, e) = fails("side: trailing\n", "side: trailing\n    launch: sideways\n");
-    assert!(e.errors[0].message.contains("unknown variant `sideways`"), "{e}");
+    assert!(
+        e.errors[0].message.contains("unknown variant `sideways`"),
+        "{e}"
+    );
     let (text, e) = fails("    portal: right front window\n", "    portal: \"  \"\n");
-    assert_error(&e, "occupants[0].portal", where_is(&text, "portal: \"", "\""), "must name a portal");
+    assert_error(
+        &e,
+        "occupants[0].portal",
+        where_is(&text, "portal: \"", "\""),
+        "must name a portal",
+    );
 }
 
 // ---------------------------------------------------------------------------
@@ -890,7 +1277,9 @@ fn straight_plan_rest_on_the_axis_gives_the_straight_line_candidates() {
     let case = dolly();
     assert_eq!(case.vehicle.heading_change, 0.0);
     for occupant in &case.occupants {
-        let RestPosition::Along(x) = occupant.rest_position else { panic!() };
+        let RestPosition::Along(x) = occupant.rest_position else {
+            panic!()
+        };
         let plan = Occupant {
             rest_position: RestPosition::Plan { x, y: 0.0 },
             ..occupant.clone()
@@ -901,7 +1290,13 @@ fn straight_plan_rest_on_the_axis_gives_the_straight_line_candidates() {
         for (a, p) in along.iter().zip(&planned) {
             assert_eq!(a.corner, p.corner, "{}", occupant.id);
             assert_eq!(a.slope, p.slope, "{}", occupant.id);
-            assert!((a.ejection.time - p.ejection.time).abs() < 1e-12, "{} {} {}", occupant.id, a.ejection.time, p.ejection.time);
+            assert!(
+                (a.ejection.time - p.ejection.time).abs() < 1e-12,
+                "{} {} {}",
+                occupant.id,
+                a.ejection.time,
+                p.ejection.time
+            );
             assert_eq!(p.heading, 0.0);
             assert!((p.rest_plan.0 - x).abs() < 1e-9 && p.rest_plan.1 == 0.0);
         }
@@ -917,7 +1312,9 @@ fn straight_plan_rest_on_the_axis_gives_the_straight_line_verdicts() {
     let along = analyse(&dolly());
     let mut case = dolly();
     for o in &mut case.occupants {
-        let RestPosition::Along(x) = o.rest_position else { panic!() };
+        let RestPosition::Along(x) = o.rest_position else {
+            panic!()
+        };
         o.rest_position = RestPosition::Plan { x, y: 0.0 };
     }
     let plan = analyse(&case);
@@ -929,8 +1326,20 @@ fn straight_plan_rest_on_the_axis_gives_the_straight_line_verdicts() {
             if e.rest_x < e.vehicle_x {
                 behind += 1;
             }
-            assert_eq!(ca.verdict.label(), cp.verdict.label(), "{} {} t = {}: {}", a.occupant.id, ca.scenario, e.time, cp.verdict.joined());
-            assert!(!cp.verdict.reasons.iter().any(|r| r.rule == Rule::Direction), "{}", cp.verdict.joined());
+            assert_eq!(
+                ca.verdict.label(),
+                cp.verdict.label(),
+                "{} {} t = {}: {}",
+                a.occupant.id,
+                ca.scenario,
+                e.time,
+                cp.verdict.joined()
+            );
+            assert!(
+                !cp.verdict.reasons.iter().any(|r| r.rule == Rule::Direction),
+                "{}",
+                cp.verdict.joined()
+            );
         }
     }
     assert!(behind > 0, "the case has candidates that end behind the CG");
@@ -939,7 +1348,10 @@ fn straight_plan_rest_on_the_axis_gives_the_straight_line_verdicts() {
 /// The plan path by hand: P(s) = (sin κs / κ, (1 − cos κs) / κ), u = (cos κs, sin κs).
 fn by_hand(kappa: f64, s: f64) -> ((f64, f64), (f64, f64)) {
     let a = kappa * s;
-    ((a.sin() / kappa, (1.0 - a.cos()) / kappa), (a.cos(), a.sin()))
+    (
+        (a.sin() / kappa, (1.0 - a.cos()) / kappa),
+        (a.cos(), a.sin()),
+    )
 }
 
 const CURVE: &str = include_str!("../cases/evidence-curve.yaml");
@@ -950,7 +1362,9 @@ fn curving_path_candidates_satisfy_the_plan_equation_and_direction_error_by_hand
     assert_eq!(case.vehicle.heading_change, 25.0 * DEGREE);
     let kappa = case.vehicle.heading_change / case.vehicle.roll_distance;
     for occupant in &case.occupants {
-        let RestPosition::Plan { x: rx, y: ry } = occupant.rest_position else { panic!() };
+        let RestPosition::Plan { x: rx, y: ry } = occupant.rest_position else {
+            panic!()
+        };
         let (_, candidates) = solve_occupant(&case, occupant);
         assert!(!candidates.is_empty());
         for c in &candidates {
@@ -959,14 +1373,31 @@ fn curving_path_candidates_satisfy_the_plan_equation_and_direction_error_by_hand
             let d = e.rest_x - e.vehicle_x;
             let (dx, dy) = (rx - px, ry - py);
             // The root: (R − P)·u = D.
-            assert!((dx * ux + dy * uy - d).abs() < 1e-9, "{} t = {}", occupant.id, e.time);
+            assert!(
+                (dx * ux + dy * uy - d).abs() < 1e-9,
+                "{} t = {}",
+                occupant.id,
+                e.time
+            );
             // Heading 25° · s / 106 ft.
             assert!((c.heading - 25.0 * DEGREE * e.vehicle_x / (106.0 * FOOT)).abs() < 1e-12);
-            // Angle between u and R − P.
-            let angle = ((dx * ux + dy * uy) / dx.hypot(dy)).clamp(-1.0, 1.0).acos();
-            assert!((c.direction_error - angle).abs() < 1e-9, "{} {} vs {}", occupant.id, c.direction_error, angle);
+            // Angle between the line of travel, sign(D)·u, and R − P.
+            let travel = if d < 0.0 { -1.0 } else { 1.0 };
+            let angle = (travel * (dx * ux + dy * uy) / dx.hypot(dy))
+                .clamp(-1.0, 1.0)
+                .acos();
+            assert!(
+                (c.direction_error - angle).abs() < 1e-9,
+                "{} {} vs {}",
+                occupant.id,
+                c.direction_error,
+                angle
+            );
             // The predicted rest is R's projection on the line of travel.
-            assert!((c.rest_plan.0 - (px + d * ux)).abs() < 1e-9 && (c.rest_plan.1 - (py + d * uy)).abs() < 1e-9);
+            assert!(
+                (c.rest_plan.0 - (px + d * ux)).abs() < 1e-9
+                    && (c.rest_plan.1 - (py + d * uy)).abs() < 1e-9
+            );
         }
     }
 }
@@ -974,15 +1405,33 @@ fn curving_path_candidates_satisfy_the_plan_equation_and_direction_error_by_hand
 #[test]
 fn curving_path_direction_error_of_one_candidate_by_hand() {
     // 1L, corner LLL, its first candidate (the rising flank of the second
-    // revolution). Reference values from the independent script:
-    // t = 0.771128 s, x_cg = 31.97 ft, heading 7.541°, D = 148.5 ft, error 12.02°.
+    // revolution). From the independent script: t = 0.771833 s, the CG has
+    // travelled s = 32.051 ft along the arc, heading ψ = 25° · 32.051/106 =
+    // 7.559°; P = (31.958, 2.111) ft; R − P = (143.042, 50.889) ft points
+    // atan2(50.889, 143.042) = 19.584° left of +x; the error is
+    // 19.584° − 7.559° = 12.024°; D = 148.49 ft.
     let case = parse(CURVE, "evidence-curve.yaml").unwrap();
     let (_, candidates) = solve_occupant(&case, &case.occupants[0]);
     let c = &candidates[0];
     assert_eq!(c.corner, 0);
-    assert!((c.ejection.time - 0.771128).abs() < 1e-6, "{}", c.ejection.time);
-    assert!((c.heading / DEGREE - 7.541).abs() < 1e-3, "{}", c.heading / DEGREE);
-    assert!((c.direction_error / DEGREE - 12.02).abs() < 5e-3, "{}", c.direction_error / DEGREE);
+    let e = &c.ejection;
+    assert!((e.time - 0.771833).abs() < 1e-6, "{}", e.time);
+    assert!(
+        (e.vehicle_x / FOOT - 32.051).abs() < 1e-3,
+        "{}",
+        e.vehicle_x / FOOT
+    );
+    assert!(((e.rest_x - e.vehicle_x) / FOOT - 148.493).abs() < 1e-3);
+    assert!(
+        (c.heading / DEGREE - 7.559).abs() < 1e-3,
+        "{}",
+        c.heading / DEGREE
+    );
+    assert!(
+        (c.direction_error / DEGREE - 12.024).abs() < 1e-3,
+        "{}",
+        c.direction_error / DEGREE
+    );
 }
 
 #[test]
@@ -990,7 +1439,10 @@ fn tiny_heading_change_is_continuous_with_the_straight_path() {
     let mut case = dolly();
     let id = 1; // 3L, with its near-tangent pair
     let o = Occupant {
-        rest_position: RestPosition::Plan { x: 91.0 * FOOT, y: 0.0 },
+        rest_position: RestPosition::Plan {
+            x: 91.0 * FOOT,
+            y: 0.0,
+        },
         ..case.occupants[id].clone()
     };
     let (_, straight) = solve_occupant(&case, &o);
@@ -1037,14 +1489,33 @@ fn tokens(case: &Case, reasons: &[Reason]) -> Vec<String> {
 fn check_expected(case: &Case, analysis: &Analysis, expected: &[Expected]) {
     for o in &analysis.occupants {
         let want: Vec<&Expected> = expected.iter().filter(|e| e.0 == o.occupant.id).collect();
-        assert_eq!(o.candidates.len(), want.len(), "{}: candidate count", o.occupant.id);
+        assert_eq!(
+            o.candidates.len(),
+            want.len(),
+            "{}: candidate count",
+            o.occupant.id
+        );
         for (a, w) in o.candidates.iter().zip(want) {
             let c = &a.candidate;
             let code = o.corners[c.corner].code();
             assert_eq!(code, w.1, "{}", o.occupant.id);
-            assert!((c.ejection.time - w.2).abs() < 1e-9, "{} {code}: t = {} vs {}", o.occupant.id, c.ejection.time, w.2);
+            assert!(
+                (c.ejection.time - w.2).abs() < 1e-9,
+                "{} {code}: t = {} vs {}",
+                o.occupant.id,
+                c.ejection.time,
+                w.2
+            );
             let got = tokens(case, &a.verdict.reasons);
-            assert_eq!(got, w.3, "{} {code} {} t = {}: {}", o.occupant.id, a.scenario, w.2, a.verdict.joined());
+            assert_eq!(
+                got,
+                w.3,
+                "{} {code} {} t = {}: {}",
+                o.occupant.id,
+                a.scenario,
+                w.2,
+                a.verdict.joined()
+            );
             let kept = !w.3.iter().any(|t| *t != "RunOver");
             assert_eq!(a.verdict.kept(), kept);
         }
@@ -1052,12 +1523,20 @@ fn check_expected(case: &Case, analysis: &Analysis, expected: &[Expected]) {
 }
 
 fn occupant_of<'a>(analysis: &'a Analysis, id: &str) -> &'a OccupantAnalysis {
-    analysis.occupants.iter().find(|o| o.occupant.id == id).unwrap()
+    analysis
+        .occupants
+        .iter()
+        .find(|o| o.occupant.id == id)
+        .unwrap()
 }
 
 /// Names of the scenarios that survive, in order.
 fn surviving(o: &OccupantAnalysis) -> Vec<&str> {
-    o.scenarios.iter().filter(|s| s.survives).map(|s| s.scenario.name.as_str()).collect()
+    o.scenarios
+        .iter()
+        .filter(|s| s.survives)
+        .map(|s| s.scenario.name.as_str())
+        .collect()
 }
 
 fn reason_of<'a>(o: &'a OccupantAnalysis, code: &str, scenario: &str, rule: Rule) -> &'a str {
@@ -1066,7 +1545,12 @@ fn reason_of<'a>(o: &'a OccupantAnalysis, code: &str, scenario: &str, rule: Rule
         .iter()
         .find(|a| o.corners[a.candidate.corner].code() == code && a.scenario == scenario)
         .unwrap_or_else(|| panic!("{} has no {code} {scenario}", o.occupant.id));
-    &a.verdict.reasons.iter().find(|r| r.rule == rule).unwrap_or_else(|| panic!("{}", a.verdict.joined())).text
+    &a.verdict
+        .reasons
+        .iter()
+        .find(|r| r.rule == rule)
+        .unwrap_or_else(|| panic!("{}", a.verdict.joined()))
+        .text
 }
 
 const GLAZING_CASE: &str = include_str!("../cases/evidence-glazing.yaml");
@@ -1094,17 +1578,27 @@ fn example_glazing_case_verdicts() {
         reason_of(r1, "HHL", "R2+", Rule::ForwardRelease),
         "backward release (release angle 349 deg modulo 360, outside 0–180 deg)"
     );
-    assert_eq!(reason_of(r1, "LLL", "R2-", Rule::LaunchDirection), "launched down, evidence requires up");
+    assert_eq!(
+        reason_of(r1, "LLL", "R2-", Rule::LaunchDirection),
+        "launched down, evidence requires up"
+    );
     assert_eq!(surviving(r1), ["R2+", "R2-", "R3+", "R3-", "R4+", "R4-"]);
     let r3 = occupant_of(&analysis, "3R");
     // LLL's first candidate: t = 0.441 s, before the rear window broke at 0.5 s.
-    assert_eq!(reason_of(r3, "LLL", "R1-", Rule::Glazing), "before glass break of right rear window (0.441 < 0.500 s)");
+    assert_eq!(
+        reason_of(r3, "LLL", "R1-", Rule::Glazing),
+        "before glass break of right rear window (0.441 < 0.500 s)"
+    );
     // R3+ lands slowly (13.2 mph for LLL) after a backward release (306.8°).
     assert_eq!(
         reason_of(r3, "LLL", "R3+", Rule::Constraint),
         "landing_speed 13.2 mph < 20.0 mph min: pelvic fracture and a detached arm indicate a severe landing"
     );
-    assert!(r3.candidates.iter().all(|a| a.verdict.reasons.iter().any(|r| r.rule == Rule::RunOver)));
+    assert!(
+        r3.candidates
+            .iter()
+            .all(|a| a.verdict.reasons.iter().any(|r| r.rule == Rule::RunOver))
+    );
     assert_eq!(surviving(r3), ["R2-"]);
     let kept: Vec<String> = r3
         .candidates
@@ -1116,12 +1610,84 @@ fn example_glazing_case_verdicts() {
 }
 
 #[test]
+fn scenario_ranges_over_kept_candidates_and_over_all() {
+    let case = parse(GLAZING_CASE, "evidence-glazing.yaml").unwrap();
+    let analysis = analyse(&case);
+    let r1 = occupant_of(&analysis, "1R");
+    let roll = CANDIDATE_FIELDS
+        .iter()
+        .position(|f| f.key == "roll")
+        .unwrap();
+    for s in &r1.scenarios {
+        let kept: Vec<usize> = s
+            .scenario
+            .members
+            .iter()
+            .copied()
+            .filter(|&i| r1.candidates[i].verdict.kept())
+            .collect();
+        assert_eq!(s.kept_members, kept, "{}", s.scenario.name);
+        assert_eq!(s.survives, !kept.is_empty());
+        let rolls = |members: &[usize]| {
+            let r: Vec<f64> = members
+                .iter()
+                .map(|&i| r1.candidates[i].candidate.ejection.roll_number())
+                .collect();
+            (
+                r.iter().copied().fold(f64::INFINITY, f64::min),
+                r.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            )
+        };
+        let all = s.scenario.spans[roll];
+        assert_eq!(
+            (all.min, all.max),
+            rolls(&s.scenario.members),
+            "{}",
+            s.scenario.name
+        );
+        match &s.kept_spans {
+            None => assert!(kept.is_empty()),
+            Some(spans) => assert_eq!(
+                (spans[roll].min, spans[roll].max),
+                rolls(&kept),
+                "{}",
+                s.scenario.name
+            ),
+        }
+    }
+    // R2+ loses its high-drag members (too high, and released backwards):
+    // its kept range is narrower than its full range.
+    let r2 = r1
+        .scenarios
+        .iter()
+        .find(|s| s.scenario.name == "R2+")
+        .unwrap();
+    let kept = r2.kept_spans.as_ref().unwrap()[roll];
+    let all = r2.scenario.spans[roll];
+    assert!(
+        kept.min > all.min && kept.max == all.max,
+        "{kept:?} {all:?}"
+    );
+    // R1+ is excluded entirely: no kept range.
+    let r1p = r1
+        .scenarios
+        .iter()
+        .find(|s| s.scenario.name == "R1+")
+        .unwrap();
+    assert!(!r1p.survives && r1p.kept_spans.is_none());
+}
+
+#[test]
 fn example_obstacle_case_verdicts() {
     let case = parse(OBSTACLE_CASE, "evidence-obstacle.yaml").unwrap_or_else(|e| panic!("{e}"));
     let analysis = analyse(&case);
     check_expected(&case, &analysis, OBSTACLE_EXPECTED);
     let l1 = occupant_of(&analysis, "1L");
-    assert!(l1.notes.is_empty(), "open glazing is evidence: {:?}", l1.notes);
+    assert!(
+        l1.notes.is_empty(),
+        "open glazing is evidence: {:?}",
+        l1.notes
+    );
     // Only the high-drag rising crossings fly over the fence.
     assert_eq!(surviving(l1), ["R2+", "R3+", "R4+"]);
     // LHL R3+ clears the headwall but is 4.0 ft up over the 5 ft fence.
@@ -1134,7 +1700,10 @@ fn example_obstacle_case_verdicts() {
         "slide from 91 ft to 191 ft crosses wire fence (150 – 151 ft)"
     );
     let r2 = occupant_of(&analysis, "2R");
-    assert_eq!(r2.notes, ["portal `right rear window` has no glazing evidence: treated as open from the start"]);
+    assert_eq!(
+        r2.notes,
+        ["portal `right rear window` has no glazing evidence: treated as open from the start"]
+    );
     // LLL R3+ passes 3.76 ft above the 4 ft headwall.
     assert_eq!(
         reason_of(r2, "LLL", "R3+", Rule::Obstacle),
@@ -1155,11 +1724,26 @@ fn example_curve_case_verdicts() {
         "rest position lies 12.0 deg off the heading at ejection (tolerance 10.0 deg)"
     );
     let l3 = occupant_of(&analysis, "3L");
-    assert!(l3.candidates.iter().all(|a| a.verdict.reasons.iter().any(|r| r.rule == Rule::RunOver)));
+    assert!(
+        l3.candidates
+            .iter()
+            .all(|a| a.verdict.reasons.iter().any(|r| r.rule == Rule::RunOver))
+    );
     // The ejections that end behind the CG at ejection are kept.
-    let behind: Vec<_> = l3.candidates.iter().filter(|a| a.candidate.ejection.rest_x < a.candidate.ejection.vehicle_x).collect();
+    let behind: Vec<_> = l3
+        .candidates
+        .iter()
+        .filter(|a| a.candidate.ejection.rest_x < a.candidate.ejection.vehicle_x)
+        .collect();
     assert_eq!(behind.len(), 4);
-    assert!(behind.iter().all(|a| a.verdict.kept()), "{:?}", behind.iter().map(|a| a.verdict.joined()).collect::<Vec<_>>());
+    assert!(
+        behind.iter().all(|a| a.verdict.kept()),
+        "{:?}",
+        behind
+            .iter()
+            .map(|a| a.verdict.joined())
+            .collect::<Vec<_>>()
+    );
 }
 
 #[test]
@@ -1173,11 +1757,24 @@ fn validation_case_evidence_leaves_table_3_alone() {
     for o in &analysis.occupants {
         let v = o.validation.as_ref().unwrap();
         for &i in &v.picks {
-            assert!(o.candidates[i].verdict.kept(), "{}: {}", o.occupant.id, o.candidates[i].verdict.joined());
+            assert!(
+                o.candidates[i].verdict.kept(),
+                "{}: {}",
+                o.occupant.id,
+                o.candidates[i].verdict.joined()
+            );
         }
-        let flagged = o.candidates.iter().any(|a| a.verdict.reasons.iter().any(|r| r.rule == Rule::RunOver));
+        let flagged = o
+            .candidates
+            .iter()
+            .any(|a| a.verdict.reasons.iter().any(|r| r.rule == Rule::RunOver));
         // 3L and 3R came to rest short of the vehicle and were run over in the test.
-        assert_eq!(flagged, ["3L", "3R"].contains(&o.occupant.id.as_str()), "{}", o.occupant.id);
+        assert_eq!(
+            flagged,
+            ["3L", "3R"].contains(&o.occupant.id.as_str()),
+            "{}",
+            o.occupant.id
+        );
     }
 }
 
@@ -1186,6 +1783,7 @@ fn validation_case_evidence_leaves_table_3_alone() {
 // ---------------------------------------------------------------------------
 
 // cases/evidence-glazing.yaml
+#[rustfmt::skip]
 const GLAZING_EXPECTED: &[Expected] = &[
     ("1R", "LLL", 0.9430271798628924, &[]),
     ("1R", "LLL", 1.1419951695288504, &["LaunchDirection"]),
@@ -1277,6 +1875,7 @@ const GLAZING_EXPECTED: &[Expected] = &[
     ("3R", "HHH", 1.2122070470644184, &["ForwardRelease", "Constraint:landing_speed", "RunOver"]),
 ];
 // cases/evidence-obstacle.yaml
+#[rustfmt::skip]
 const OBSTACLE_EXPECTED: &[Expected] = &[
     ("1L", "LLL", 0.7941227627915869, &["Obstacle:wire fence", "Obstacle:concrete headwall"]),
     ("1L", "LLL", 0.8747137419592526, &["Obstacle:wire fence", "Obstacle:concrete headwall"]),
@@ -1362,6 +1961,7 @@ const OBSTACLE_EXPECTED: &[Expected] = &[
     ("2R", "HHH", 2.2389970826221717, &["Obstacle:concrete headwall"]),
 ];
 // cases/evidence-curve.yaml
+#[rustfmt::skip]
 const CURVE_EXPECTED: &[Expected] = &[
     ("1L", "LLL", 0.7718332684153061, &["Direction"]), // direction 12.02 deg
     ("1L", "LLL", 0.8958899232737262, &["Direction"]), // direction 11.29 deg

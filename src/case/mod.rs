@@ -317,8 +317,18 @@ fn deserialize<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, CaseErro
         if let Some(cut) = message.rfind(" at line ") {
             message.truncate(cut);
         }
-        if let Some(rest) = message.strip_prefix(&format!("{path}: ")) {
-            message = rest.to_string();
+        // Its path is the enclosing map's for an unknown field, so try the
+        // path and each of its ancestors.
+        let mut prefix = path.as_str();
+        loop {
+            if let Some(rest) = message.strip_prefix(&format!("{prefix}: ")) {
+                message = rest.to_string();
+                break;
+            }
+            match prefix.rfind(['.', '[']) {
+                Some(cut) => prefix = &prefix[..cut],
+                None => break,
+            }
         }
         let source_line = position.and_then(|p| text.lines().nth(p.line - 1).map(str::to_string));
         CaseError {
@@ -689,14 +699,22 @@ impl<'a> Checker<'a> {
             let from = self.value(&format!("{path}.from"), &o.from, length, Sign::Any);
             let to = self.value(&format!("{path}.to"), &o.to, length, Sign::Any);
             let height = self.value(&format!("{path}.height"), &o.height, length, Sign::Positive);
+            if o.name.trim().is_empty() {
+                self.error(
+                    &format!("{path}.name"),
+                    "must name the obstacle, like `utility pole`",
+                );
+            }
+            if let (Some(from), Some(to)) = (from, to)
+                && from > to
+            {
+                self.error(
+                    &format!("{path}.to"),
+                    format!("`to` ({}) is before `from` ({})", o.to, o.from),
+                );
+                continue;
+            }
             if let (Some(from), Some(to), Some(height)) = (from, to, height) {
-                if from > to {
-                    self.error(
-                        &format!("{path}.to"),
-                        format!("`to` ({}) is before `from` ({})", o.to, o.from),
-                    );
-                    continue;
-                }
                 obstacles.push(Obstacle {
                     name: o.name.trim().to_string(),
                     from,
@@ -948,7 +966,15 @@ impl<'a> Checker<'a> {
             max.unwrap_or(Some(f64::INFINITY))?,
         );
         if min > max {
-            self.error(&format!("{path}.max"), "`max` is less than `min`");
+            let shown = |s: &Option<Scalar>| s.as_ref().map(Scalar::to_string).unwrap_or_default();
+            self.error(
+                &format!("{path}.max"),
+                format!(
+                    "`max` ({}) is less than `min` ({})",
+                    shown(&raw.max),
+                    shown(&raw.min)
+                ),
+            );
             return None;
         }
         Some(Constraint {

@@ -32,7 +32,7 @@ pub fn run(args: Args) -> Result<(), Failure> {
         }
         Format::Json => calibrate::to_json(&results),
     };
-    print!("{out}");
+    super::emit(&out)?;
     let name = name.as_str();
     let errors: Vec<String> = results
         .fits

@@ -41,6 +41,21 @@ impl From<CaseErrors> for Failure {
     }
 }
 
+/// Writes command output to stdout. A closed pipe (`ejreport solve … | head`)
+/// ends the output quietly instead of panicking, as `print!` would.
+pub fn emit(text: &str) -> Result<(), Failure> {
+    use std::io::Write;
+    let mut stdout = std::io::stdout().lock();
+    match stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+    {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        Err(e) => Err(Failure::Other(format!("writing output: {e}"))),
+    }
+}
+
 /// Reads and validates a case file.
 pub fn read_case(path: &Path) -> Result<Case, Failure> {
     let text = std::fs::read_to_string(path)

@@ -44,6 +44,6 @@ pub fn run(args: Args) -> Result<(), Failure> {
         }
         Format::Json => output::to_json(&analysis),
     };
-    print!("{text}");
+    super::emit(&text)?;
     Ok(())
 }
