@@ -132,7 +132,7 @@ pub struct Series {
 /// One candidate point of a [`Chart`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct Marker {
-    /// Short text drawn next to the point, e.g. "U2+".
+    /// Short text drawn next to the point, e.g. "R2+".
     pub label: Option<String>,
     /// Horizontal position, in data units.
     pub x: f64,
