@@ -814,20 +814,6 @@ fn precondition_errors(m: &Measured, gravity: f64) -> Vec<String> {
     errors
 }
 
-fn launch_name(l: Launch) -> &'static str {
-    match l {
-        Launch::Up => "up",
-        Launch::Down => "down",
-    }
-}
-
-fn side_name(s: Side) -> &'static str {
-    match s {
-        Side::Leading => "leading",
-        Side::Trailing => "trailing",
-    }
-}
-
 /// Calibrates one occupant: eqs. 22 to 25 and the launch-radius fit.
 /// `units` is only used to word diagnostics.
 pub fn fit(m: &Measured, gravity: f64, units: UnitSystem) -> Fit {
@@ -918,7 +904,7 @@ pub fn fit(m: &Measured, gravity: f64, units: UnitSystem) -> Fit {
              time_in_air {} s: a trajectory from that height landing after that time starts \
              {implied} (v_z = g t/2 − z/t = {}); it starts upward only if launch_height is \
              below g t²/2 = {}: check launch, launch_height and time_in_air",
-            launch_name(m.launch),
+            m.launch.name(),
             length(z),
             as_written(UnitKind::Time, units, t),
             speed(flight_vz),
@@ -1358,8 +1344,8 @@ pub fn csv_records(c: &Calibrated) -> Vec<Vec<String>> {
         .map(|(m, fit)| {
             let mut row = vec![
                 m.id.clone(),
-                m.side.map_or(String::new(), |s| side_name(s).to_string()),
-                launch_name(m.launch).to_string(),
+                m.side.map_or(String::new(), |s| s.name().to_string()),
+                m.launch.name().to_string(),
             ];
             row.extend(
                 INPUT_COLUMNS
@@ -1455,8 +1441,8 @@ pub fn to_json(c: &Calibrated) -> String {
                 .collect();
             json!({
                 "id": m.id,
-                "side": m.side.map(side_name),
-                "launch": launch_name(m.launch),
+                "side": m.side.map(Side::name),
+                "launch": m.launch.name(),
                 "inputs": inputs,
                 "results": results,
                 "comparisons": compared,
@@ -1530,7 +1516,7 @@ pub fn to_table(c: &Calibrated) -> String {
     let mut agreeing = 0;
     for (m, fit) in c.pairs() {
         let compared = comparisons(m, fit);
-        let mut row = vec![m.id.clone(), launch_name(m.launch).to_string()];
+        let mut row = vec![m.id.clone(), m.launch.name().to_string()];
         for field in &shown {
             let d = f.decimals(field.unit, field.decimals);
             let mut cell =

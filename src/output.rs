@@ -8,7 +8,7 @@
 use serde_json::{Map, Value, json};
 
 use crate::analysis::{Analysis, Assessed, OccupantAnalysis};
-use crate::case::{Launch, RestPosition, Side};
+use crate::case::{Launch, RestPosition};
 use crate::format::{Formatter, aligned_columns};
 use crate::quantity::{CANDIDATE_FIELDS, SUMMARY_KEYS, UnitKind, field};
 use crate::scenario::Span;
@@ -16,20 +16,6 @@ use crate::solver::Corner;
 
 /// The tool's name and version as written into outputs.
 pub const TOOL: &str = concat!("ejreport ", env!("CARGO_PKG_VERSION"));
-
-fn launch_name(l: Launch) -> &'static str {
-    match l {
-        Launch::Up => "up",
-        Launch::Down => "down",
-    }
-}
-
-fn side_name(s: Side) -> &'static str {
-    match s {
-        Side::Leading => "leading",
-        Side::Trailing => "trailing",
-    }
-}
 
 /// The CSV header for an analysis in its display units.
 pub fn csv_header(analysis: &Analysis) -> Vec<String> {
@@ -152,7 +138,7 @@ fn occupant_json(o: &OccupantAnalysis, units: crate::units::UnitSystem) -> Value
         .map(|s| {
             json!({
                 "scenario": s.scenario.name,
-                "launch": s.scenario.direction.map_or("up or down", launch_name),
+                "launch": s.scenario.direction.map_or("up or down", Launch::name),
                 "corners": s.scenario.corners.iter().map(|&c| o.corners[c].code()).collect::<Vec<_>>(),
                 "complete": s.scenario.complete,
                 "survives": s.survives,
@@ -170,7 +156,7 @@ fn occupant_json(o: &OccupantAnalysis, units: crate::units::UnitSystem) -> Value
         json!({
             "observed": {
                 "roll": v.observed.roll,
-                "launch": launch_name(v.observed.launch),
+                "launch": v.observed.launch.name(),
                 length.column("throw", units): v.observed.throw.map(|t| length.display(units, t)),
                 length.column("max_height", units): v.observed.max_height.map(|h| length.display(units, h)),
             },
@@ -193,7 +179,7 @@ fn occupant_json(o: &OccupantAnalysis, units: crate::units::UnitSystem) -> Value
     };
     json!({
         "id": o.occupant.id,
-        "side": side_name(o.occupant.side),
+        "side": o.occupant.side.name(),
         "portal_angle_deg": UnitKind::Angle.display(units, o.occupant.portal_angle),
         length.column("rest_position", units): rest,
         "notes": o.notes,
@@ -232,7 +218,7 @@ pub fn to_table(analysis: &Analysis) -> String {
         out.push_str(&format!(
             "\n{} ({} side, portal angle {}, rest position {}): {} candidates in {} corners, {} scenarios\n",
             occ.id,
-            side_name(occ.side),
+            occ.side.name(),
             f.value(UnitKind::Angle, occ.portal_angle, 0),
             rest,
             o.candidates.len(),
@@ -288,7 +274,7 @@ pub fn to_table(analysis: &Analysis) -> String {
             let actual = |x: Option<f64>| x.map_or("–".to_string(), |x| f.length(x));
             out.push_str(&format!(
                 "  validation (observed launch {}, roll {}): roll {} predicted {}; throw {} predicted {}; max height {} predicted {}\n",
-                launch_name(v.observed.launch),
+                v.observed.launch.name(),
                 f.plain(v.observed.roll, 2),
                 f.plain(v.observed.roll, 2),
                 range(&v.roll, UnitKind::Plain, 2),

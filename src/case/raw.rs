@@ -152,6 +152,26 @@ pub enum Launch {
     Down,
 }
 
+impl Side {
+    /// The name used in case files and outputs.
+    pub fn name(self) -> &'static str {
+        match self {
+            Side::Leading => "leading",
+            Side::Trailing => "trailing",
+        }
+    }
+}
+
+impl Launch {
+    /// The name used in case files and outputs.
+    pub fn name(self) -> &'static str {
+        match self {
+            Launch::Up => "up",
+            Launch::Down => "down",
+        }
+    }
+}
+
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CaseFile {

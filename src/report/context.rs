@@ -9,7 +9,7 @@
 use serde::Serialize;
 
 use crate::analysis::{Analysis, OccupantAnalysis};
-use crate::case::{Bracket, Launch, OpenedAt, RestPosition, Side};
+use crate::case::{Bracket, Launch, OpenedAt, RestPosition};
 use crate::format::Formatter;
 use crate::model::VehicleDynamics;
 use crate::quantity::UnitKind;
@@ -291,13 +291,6 @@ pub struct OccupantFigures {
     pub trajectory: String,
 }
 
-fn launch_name(l: Launch) -> &'static str {
-    match l {
-        Launch::Up => "up",
-        Launch::Down => "down",
-    }
-}
-
 /// The filter name that formats a unit kind.
 pub fn filter_for(kind: crate::quantity::UnitKind) -> &'static str {
     use crate::quantity::UnitKind::*;
@@ -524,7 +517,7 @@ fn occupant(index: usize, o: &OccupantAnalysis, format: &Formatter) -> OccupantI
             }
             ScenarioInfo {
                 name: s.scenario.name.clone(),
-                launch: s.scenario.direction.map_or("up or down", launch_name),
+                launch: s.scenario.direction.map_or("up or down", Launch::name),
                 corners: s.scenario.corners.iter().map(|&c| code(c)).collect(),
                 complete: s.scenario.complete,
                 missing_corners: o
@@ -551,17 +544,14 @@ fn occupant(index: usize, o: &OccupantAnalysis, format: &Formatter) -> OccupantI
     };
     OccupantInfo {
         id: occ.id.clone(),
-        side: match occ.side {
-            Side::Leading => "leading",
-            Side::Trailing => "trailing",
-        },
+        side: occ.side.name(),
         portal_angle: occ.portal_angle,
         portal: occ.portal.clone(),
         launch_radius: occ.launch_radius,
         slide_friction: occ.slide_friction,
         rest_x,
         rest_y,
-        launch: occ.launch.map(launch_name),
+        launch: occ.launch.map(Launch::name),
         constraints: occ
             .constraints
             .iter()
@@ -591,7 +581,7 @@ fn occupant(index: usize, o: &OccupantAnalysis, format: &Formatter) -> OccupantI
         scenarios,
         validation: o.validation.as_ref().map(|v| ValidationInfo {
             observed_roll: v.observed.roll,
-            observed_launch: launch_name(v.observed.launch),
+            observed_launch: v.observed.launch.name(),
             observed_throw: v.observed.throw,
             observed_max_height: v.observed.max_height,
             roll: v.roll,
