@@ -2,7 +2,9 @@
 //!
 //! The folder `OUTDIR/<case-stem>/` holds `report.typ`, `report.pdf`,
 //! `figures/*.svg`, `candidates.csv`, `results.json` and a copy of the case
-//! file. Everything is first written to a temporary folder beside it and
+//! file. A calibration file (a top-level `calibration:` list) gives the
+//! calibration report instead: `report.typ`, `report.pdf`,
+//! `calibration.csv`, `calibration.json` and the copy of the file. Everything is first written to a temporary folder beside it and
 //! typeset there; only when every step succeeded is the old folder swapped
 //! out for the new one. A failed build leaves the previous result untouched.
 //!
@@ -13,6 +15,7 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use crate::analysis::analyse;
+use crate::calibrate;
 use crate::case::CaseErrors;
 use crate::output;
 use crate::report::{self, Templates};
@@ -38,6 +41,9 @@ pub struct Built {
     /// Files written, relative to `dir`, sorted.
     pub files: Vec<PathBuf>,
     pub pdf: bool,
+    /// Values the report could not give (a calibration's error diagnostics,
+    /// as `file: occupant: message`); the report states them too.
+    pub warnings: Vec<String>,
 }
 
 /// Why a build failed.
@@ -47,9 +53,6 @@ pub enum BuildError {
     ReadCase(PathBuf, std::io::Error),
     #[error("{0}")]
     Case(#[from] CaseErrors),
-    /// A calibration file was given; calibration reports are not built yet.
-    #[error("{0} (`build` makes reports of cases only)")]
-    Calibration(String),
     #[error("{0}")]
     Render(#[from] report::RenderError),
     #[error("writing CSV: {0}")]
@@ -89,7 +92,7 @@ pub fn output_name(case_path: &Path) -> String {
         .unwrap_or_else(|| "case".to_string())
 }
 
-/// Builds one case.
+/// Builds one case, or the calibration report of a calibration file.
 pub fn build(case_path: &Path, options: &BuildOptions) -> Result<Built, BuildError> {
     let source = fs::read_to_string(case_path)
         .map_err(|e| BuildError::ReadCase(case_path.to_path_buf(), e))?;
@@ -97,47 +100,124 @@ pub fn build(case_path: &Path, options: &BuildOptions) -> Result<Built, BuildErr
         .file_name()
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_else(|| "case.yaml".to_string());
-    if crate::calibrate::is_calibration(&source) {
-        return Err(BuildError::Calibration(crate::calibrate::not_a_case(
-            &case_path.display().to_string(),
-        )));
-    }
-    let case = crate::case::parse(&source, &case_path.display().to_string())?;
-    let analysis = analyse(&case);
-    let rendered = report::render(&analysis, &file_name, &source, &options.templates)?;
-    let csv = output::to_csv(&analysis)?;
-    let json = output::to_json(&analysis);
+    let display = case_path.display().to_string();
+    let output = if calibrate::is_calibration(&source) {
+        calibration_output(&source, &display, &file_name, options)?
+    } else {
+        case_output(&source, &display, &file_name, options)?
+    };
+    write_output(case_path, output, options)
+}
 
-    let target = options.out_dir.join(output_name(case_path));
+/// Everything one build writes, before it is written.
+struct Output {
+    /// Files as (path relative to the output folder, text), `report.typ` among them.
+    files: Vec<(String, String)>,
+    /// Folders to create first, relative to the output folder.
+    dirs: Vec<&'static str>,
+    /// The PDF's date (Unix seconds).
+    timestamp: i64,
+    /// See [`Built::warnings`].
+    warnings: Vec<String>,
+}
+
+/// A case: `report.typ`, the figures, `candidates.csv`, `results.json` and the case file.
+fn case_output(
+    source: &str,
+    display: &str,
+    file_name: &str,
+    options: &BuildOptions,
+) -> Result<Output, BuildError> {
+    let case = crate::case::parse(source, display)?;
+    let analysis = analyse(&case);
+    let rendered = report::render(&analysis, file_name, source, &options.templates)?;
+    let mut files = vec![
+        ("report.typ".to_string(), rendered.typst),
+        ("candidates.csv".to_string(), output::to_csv(&analysis)?),
+        ("results.json".to_string(), output::to_json(&analysis)),
+        (file_name.to_string(), source.to_string()),
+    ];
+    files.extend(rendered.figures);
+    Ok(Output {
+        files,
+        dirs: vec!["figures"],
+        timestamp: case
+            .date
+            .map(|d| d.unix_timestamp())
+            .or(options.source_date_epoch)
+            .unwrap_or(0),
+        warnings: Vec::new(),
+    })
+}
+
+/// A calibration file: `report.typ`, `calibration.csv` and `calibration.json`
+/// (as `ejreport calibrate --format csv|json` prints them) and the file.
+fn calibration_output(
+    source: &str,
+    display: &str,
+    file_name: &str,
+    options: &BuildOptions,
+) -> Result<Output, BuildError> {
+    let calibration = calibrate::parse(source, display)?;
+    let calibrated = calibrate::calibrate(&calibration);
+    let rendered = report::render_calibration(&calibrated, file_name, source, &options.templates)?;
+    let mut files = vec![
+        ("report.typ".to_string(), rendered.typst),
+        (
+            "calibration.csv".to_string(),
+            calibrate::to_csv(&calibrated)?,
+        ),
+        (
+            "calibration.json".to_string(),
+            calibrate::to_json(&calibrated),
+        ),
+        (file_name.to_string(), source.to_string()),
+    ];
+    files.extend(rendered.figures);
+    let warnings = calibrated
+        .fits
+        .iter()
+        .flat_map(|f| {
+            f.diagnostics
+                .iter()
+                .filter(|d| d.severity == calibrate::Severity::Error)
+                .map(move |d| format!("{display}: {}: {}", f.id, d.message))
+        })
+        .collect();
+    Ok(Output {
+        files,
+        dirs: Vec::new(),
+        timestamp: options.source_date_epoch.unwrap_or(0),
+        warnings,
+    })
+}
+
+/// Writes `output` to a staging folder beside the target, typesets
+/// `report.typ` there and only then swaps the staging folder into place.
+fn write_output(
+    case_path: &Path,
+    output: Output,
+    options: &BuildOptions,
+) -> Result<Built, BuildError> {
+    let name = output_name(case_path);
+    let target = options.out_dir.join(&name);
     fs::create_dir_all(&options.out_dir).map_err(io(&options.out_dir))?;
     let staging = tempfile::Builder::new()
-        .prefix(&format!(".{}.building-", output_name(case_path)))
+        .prefix(&format!(".{name}.building-"))
         .tempdir_in(&options.out_dir)
         .map_err(io(&options.out_dir))?;
     let root = staging.path();
-    let mut files = vec![
-        PathBuf::from("report.typ"),
-        PathBuf::from("candidates.csv"),
-        PathBuf::from("results.json"),
-        PathBuf::from(&file_name),
-    ];
-    write(root, "report.typ", &rendered.typst)?;
-    write(root, "candidates.csv", &csv)?;
-    write(root, "results.json", &json)?;
-    write(root, &file_name, &source)?;
-    fs::create_dir_all(root.join("figures")).map_err(io(&root.join("figures")))?;
-    for (name, svg) in &rendered.figures {
-        write(root, name, svg)?;
-        files.push(PathBuf::from(name));
+    for dir in &output.dirs {
+        fs::create_dir_all(root.join(dir)).map_err(io(&root.join(dir)))?;
+    }
+    let mut files = Vec::new();
+    for (file, text) in &output.files {
+        write(root, file, text)?;
+        files.push(PathBuf::from(file));
     }
     let pdf = match &options.engine {
         Some(engine) => {
-            let timestamp = case
-                .date
-                .map(|d| d.unix_timestamp())
-                .or(options.source_date_epoch)
-                .unwrap_or(0);
-            let bytes = typeset::compile_pdf(engine, root, "report.typ", timestamp)?;
+            let bytes = typeset::compile_pdf(engine, root, "report.typ", output.timestamp)?;
             fs::write(root.join("report.pdf"), bytes).map_err(io(&root.join("report.pdf")))?;
             files.push(PathBuf::from("report.pdf"));
             true
@@ -150,6 +230,7 @@ pub fn build(case_path: &Path, options: &BuildOptions) -> Result<Built, BuildErr
         dir: target,
         files,
         pdf,
+        warnings: output.warnings,
     })
 }
 

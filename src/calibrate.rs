@@ -439,8 +439,8 @@ pub fn is_calibration(text: &str) -> bool {
     top_level_keys(text) == (true, false)
 }
 
-/// The message `solve`, `check` and `build` give for a calibration file
-/// called `file`.
+/// The message `solve` and `check` give for a calibration file called
+/// `file` (`build` makes a calibration report of it instead).
 pub fn not_a_case(file: &str) -> String {
     format!(
         "{file}: this is a calibration file (it lists `calibration:`, not `occupants:`); use \

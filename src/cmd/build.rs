@@ -9,7 +9,7 @@ use ejreport::typeset::Engine;
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// The case file (YAML).
+    /// The case file (YAML), or a calibration file for its calibration report.
     case: PathBuf,
     /// Parent folder of the output; the report goes to OUTDIR/<case-stem>/.
     #[arg(
@@ -52,6 +52,9 @@ pub fn run(args: Args) -> Result<(), Failure> {
     };
     match build(&args.case, &options) {
         Ok(built) => {
+            for warning in &built.warnings {
+                eprintln!("warning: {warning}");
+            }
             let pdf = built.dir.join("report.pdf");
             if built.pdf {
                 println!("wrote {} ({} files)", pdf.display(), built.files.len());

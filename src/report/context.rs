@@ -50,6 +50,16 @@ pub struct Tool {
     pub version: &'static str,
 }
 
+impl Tool {
+    /// This program.
+    pub fn current() -> Tool {
+        Tool {
+            name: "ejreport",
+            version: env!("CARGO_PKG_VERSION"),
+        }
+    }
+}
+
 #[derive(Debug, Serialize)]
 pub struct CaseInfo {
     pub title: String,
@@ -71,6 +81,23 @@ pub struct Units {
     pub acceleration: &'static str,
     /// Typst page size for this unit system.
     pub paper: &'static str,
+}
+
+impl Units {
+    /// The symbols and paper size of a unit system.
+    pub fn of(units: crate::units::UnitSystem) -> Units {
+        Units {
+            system: units.name(),
+            length: units.length().symbol,
+            radius: units.radius().symbol,
+            speed: units.speed().symbol,
+            acceleration: units.acceleration().symbol,
+            paper: match units {
+                crate::units::UnitSystem::Us => "us-letter",
+                crate::units::UnitSystem::Si => "a4",
+            },
+        }
+    }
 }
 
 #[derive(Debug, Serialize)]
@@ -410,10 +437,7 @@ pub fn build(analysis: &Analysis, file: &str, source: &str) -> ReportContext {
         .map(|(i, o)| occupant(i, o, &format))
         .collect();
     ReportContext {
-        tool: Tool {
-            name: "ejreport",
-            version: env!("CARGO_PKG_VERSION"),
-        },
+        tool: Tool::current(),
         case: CaseInfo {
             title: case.title.clone(),
             analyst: case.analyst.clone(),
@@ -421,17 +445,7 @@ pub fn build(analysis: &Analysis, file: &str, source: &str) -> ReportContext {
             file: file.to_string(),
             source: source.to_string(),
         },
-        units: Units {
-            system: units.name(),
-            length: units.length().symbol,
-            radius: units.radius().symbol,
-            speed: units.speed().symbol,
-            acceleration: units.acceleration().symbol,
-            paper: match units {
-                crate::units::UnitSystem::Us => "us-letter",
-                crate::units::UnitSystem::Si => "a4",
-            },
-        },
+        units: Units::of(units),
         gravity: case.gravity,
         vehicle: VehicleInfo {
             roll_distance: case.vehicle.roll_distance,

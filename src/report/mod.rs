@@ -5,6 +5,7 @@
 //! disk, typesetting the PDF and moving the result into place is
 //! [`crate::build`]'s job.
 
+pub mod calibration;
 pub mod context;
 pub mod figures;
 pub mod filters;
@@ -12,12 +13,23 @@ pub mod filters;
 use std::path::{Path, PathBuf};
 
 use crate::analysis::Analysis;
+use crate::units::UnitSystem;
+
+pub use calibration::render_calibration;
 
 /// The built-in templates, compiled into the binary from `templates/`.
 pub const BUILTIN_TEMPLATES: &[(&str, &str)] = &[
     (
         "report.typ.j2",
         include_str!("../../templates/report.typ.j2"),
+    ),
+    (
+        "preamble.typ.j2",
+        include_str!("../../templates/preamble.typ.j2"),
+    ),
+    (
+        "calibration.typ.j2",
+        include_str!("../../templates/calibration.typ.j2"),
     ),
     (
         "macros.typ.j2",
@@ -75,7 +87,25 @@ pub fn render(
     templates: &Templates,
 ) -> Result<Rendered, RenderError> {
     let ctx = context::build(analysis, file, source);
-    let mut env = filters::environment(analysis.case.units);
+    let env = environment(analysis.case.units, templates)?;
+    let typst = env.get_template(MAIN_TEMPLATE)?.render(&ctx)?;
+    let mut figures = Vec::new();
+    for (name, chart) in figures::all(analysis) {
+        let svg =
+            crate::figure::render_svg(&chart).map_err(|e| RenderError::Figure(name.clone(), e))?;
+        figures.push((name, svg));
+    }
+    Ok(Rendered { typst, figures })
+}
+
+/// The template environment for reports in `units`, loading from `templates`.
+/// A template folder must hold [`MAIN_TEMPLATE`]; every other name, the
+/// calibration report's included, falls back to the built-in one.
+fn environment(
+    units: UnitSystem,
+    templates: &Templates,
+) -> Result<minijinja::Environment<'static>, RenderError> {
+    let mut env = filters::environment(units);
     if let Templates::Dir(dir) = templates {
         if !dir.join(MAIN_TEMPLATE).is_file() {
             return Err(RenderError::TemplateDir(
@@ -88,14 +118,7 @@ pub fn render(
     } else {
         env.set_loader(|name| Ok(builtin(name).map(str::to_string)));
     }
-    let typst = env.get_template(MAIN_TEMPLATE)?.render(&ctx)?;
-    let mut figures = Vec::new();
-    for (name, chart) in figures::all(analysis) {
-        let svg =
-            crate::figure::render_svg(&chart).map_err(|e| RenderError::Figure(name.clone(), e))?;
-        figures.push((name, svg));
-    }
-    Ok(Rendered { typst, figures })
+    Ok(env)
 }
 
 fn builtin(name: &str) -> Option<&'static str> {
