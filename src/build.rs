@@ -174,16 +174,7 @@ fn calibration_output(
         (file_name.to_string(), source.to_string()),
     ];
     files.extend(rendered.figures);
-    let warnings = calibrated
-        .fits
-        .iter()
-        .flat_map(|f| {
-            f.diagnostics
-                .iter()
-                .filter(|d| d.severity == calibrate::Severity::Error)
-                .map(move |d| format!("{display}: {}: {}", f.id, d.message))
-        })
-        .collect();
+    let warnings = calibrated.error_messages(&display);
     Ok(Output {
         files,
         dirs: Vec::new(),

@@ -999,6 +999,20 @@ pub struct Calibrated {
 }
 
 impl Calibrated {
+    /// Every error diagnostic as `FILE: ID: message`, in file order: the
+    /// values that could not be computed.
+    pub fn error_messages(&self, file: &str) -> Vec<String> {
+        self.fits
+            .iter()
+            .flat_map(|f| {
+                f.diagnostics
+                    .iter()
+                    .filter(|d| d.severity == Severity::Error)
+                    .map(move |d| format!("{file}: {}: {}", f.id, d.message))
+            })
+            .collect()
+    }
+
     /// The occupants and fit pairs.
     pub fn pairs(&self) -> impl Iterator<Item = (&Measured, &Fit)> {
         self.calibration.occupants.iter().zip(&self.fits)

@@ -5,50 +5,18 @@
 //! and `results.json` of the validation case and of an evidence example; a
 //! change to any of them shows as a reviewable diff (`cargo insta review`).
 
-use std::fs;
-use std::path::{Path, PathBuf};
+mod common;
 
-use ejreport::build::{BuildOptions, build};
+use std::fs;
+use std::path::PathBuf;
+
+use common::{options, read, repo, snapshot_dir};
+use ejreport::build::build;
 use ejreport::report::Templates;
 use ejreport::typeset::Engine;
 
-fn repo(path: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
-}
-
-fn options(out: &Path, engine: Option<Engine>) -> BuildOptions {
-    BuildOptions {
-        out_dir: out.to_path_buf(),
-        templates: Templates::Builtin,
-        engine,
-        source_date_epoch: None,
-    }
-}
-
-fn read(dir: &Path, name: &str) -> String {
-    fs::read_to_string(dir.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
-}
-
-/// Every file of a folder with its bytes, sorted by path.
-fn snapshot_dir(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
-    let mut files: Vec<(PathBuf, Vec<u8>)> = walkdir::WalkDir::new(dir)
-        .sort_by_file_name()
-        .into_iter()
-        .filter_map(Result::ok)
-        .filter(|e| e.file_type().is_file())
-        .map(|e| {
-            (
-                e.path().strip_prefix(dir).unwrap().to_path_buf(),
-                fs::read(e.path()).unwrap(),
-            )
-        })
-        .collect();
-    files.sort();
-    files
-}
-
 fn pdf_text(pdf: &[u8]) -> String {
-    pdf_extract::extract_text_from_mem(pdf).expect("PDF text extracts")
+    common::pdf_text_raw(pdf)
 }
 
 fn page_count(pdf: &[u8]) -> usize {

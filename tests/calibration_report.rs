@@ -1,53 +1,20 @@
 //! `ejreport build` of a calibration file: the calibration report (eqs. 22
 //! to 25, Table 2), its data files, reproducibility and atomic output.
 
-use std::fs;
-use std::path::{Path, PathBuf};
+mod common;
 
-use ejreport::build::{BuildOptions, build};
+use std::fs;
+
+use common::{options, read, repo, snapshot_dir};
+use ejreport::build::build;
 use ejreport::calibrate;
-use ejreport::report::Templates;
 use ejreport::typeset::Engine;
 
 const FILE: &str = "cases/expedition-calibration.yaml";
 
-fn repo(path: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
-}
-
-fn options(out: &Path, engine: Option<Engine>) -> BuildOptions {
-    BuildOptions {
-        out_dir: out.to_path_buf(),
-        templates: Templates::Builtin,
-        engine,
-        source_date_epoch: None,
-    }
-}
-
-fn read(dir: &Path, name: &str) -> String {
-    fs::read_to_string(dir.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
-}
-
-/// Every file of a folder with its bytes, sorted by path.
-fn snapshot_dir(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
-    let mut files: Vec<(PathBuf, Vec<u8>)> = walkdir::WalkDir::new(dir)
-        .into_iter()
-        .filter_map(Result::ok)
-        .filter(|e| e.file_type().is_file())
-        .map(|e| {
-            (
-                e.path().strip_prefix(dir).unwrap().to_path_buf(),
-                fs::read(e.path()).unwrap(),
-            )
-        })
-        .collect();
-    files.sort();
-    files
-}
-
 /// PDF text with line breaks and runs of spaces collapsed to single spaces.
 fn pdf_text(pdf: &[u8]) -> String {
-    let text = pdf_extract::extract_text_from_mem(pdf).expect("PDF text extracts");
+    let text = common::pdf_text_raw(pdf);
     text.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 

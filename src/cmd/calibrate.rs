@@ -33,17 +33,7 @@ pub fn run(args: Args) -> Result<(), Failure> {
         Format::Json => calibrate::to_json(&results),
     };
     super::emit(&out)?;
-    let name = name.as_str();
-    let errors: Vec<String> = results
-        .fits
-        .iter()
-        .flat_map(|f| {
-            f.diagnostics
-                .iter()
-                .filter(|d| d.severity == calibrate::Severity::Error)
-                .map(move |d| format!("{name}: {}: {}", f.id, d.message))
-        })
-        .collect();
+    let errors = results.error_messages(&name);
     if errors.is_empty() {
         Ok(())
     } else {

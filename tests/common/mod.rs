@@ -1,0 +1,52 @@
+//! Helpers shared by the build tests: paths in the repository, build
+//! options, and reading output folders and PDFs.
+#![allow(dead_code)] // each test crate uses its own subset
+
+use std::fs;
+use std::path::{Path, PathBuf};
+
+use ejreport::build::BuildOptions;
+use ejreport::report::Templates;
+use ejreport::typeset::Engine;
+
+/// A path inside the repository.
+pub fn repo(path: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
+}
+
+/// Built-in templates, no SOURCE_DATE_EPOCH.
+pub fn options(out: &Path, engine: Option<Engine>) -> BuildOptions {
+    BuildOptions {
+        out_dir: out.to_path_buf(),
+        templates: Templates::Builtin,
+        engine,
+        source_date_epoch: None,
+    }
+}
+
+/// A text file of an output folder.
+pub fn read(dir: &Path, name: &str) -> String {
+    fs::read_to_string(dir.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+/// Every file of a folder with its bytes, sorted by path.
+pub fn snapshot_dir(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
+    let mut files: Vec<(PathBuf, Vec<u8>)> = walkdir::WalkDir::new(dir)
+        .into_iter()
+        .filter_map(Result::ok)
+        .filter(|e| e.file_type().is_file())
+        .map(|e| {
+            (
+                e.path().strip_prefix(dir).unwrap().to_path_buf(),
+                fs::read(e.path()).unwrap(),
+            )
+        })
+        .collect();
+    files.sort();
+    files
+}
+
+/// The text of a PDF as pdf-extract reads it.
+pub fn pdf_text_raw(pdf: &[u8]) -> String {
+    pdf_extract::extract_text_from_mem(pdf).expect("PDF text extracts")
+}
