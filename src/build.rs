@@ -174,7 +174,7 @@ fn calibration_output(
         (file_name.to_string(), source.to_string()),
     ];
     files.extend(rendered.figures);
-    let warnings = calibrated.error_messages(&display);
+    let warnings = calibrated.error_messages(display);
     Ok(Output {
         files,
         dirs: Vec::new(),
