@@ -269,3 +269,39 @@ fn dates_are_checked() {
     .unwrap();
     assert_eq!(ok.date.unwrap().unix_timestamp(), 1_176_681_600);
 }
+
+#[test]
+fn evidence_roll_numbers_beyond_the_total_roll_are_errors() {
+    let e = fails(
+        "title: Test case\n",
+        "title: Test case\nevidence:\n  min_roll: 4.5\n",
+    );
+    assert_error(
+        &e,
+        "evidence.min_roll",
+        3,
+        13,
+        "beyond the total roll of 4.00 rolls",
+    );
+    let text = GOOD.replace("title: Test case\n", "title: Test case\nevidence:\n  glazing:\n    - {portal: left front window, opened_at: 4.2 rolls}\n")
+        .replace("    side: leading\n", "    side: leading\n    portal: left front window\n");
+    let e = parse(&text, "case.yaml").unwrap_err();
+    assert_error(
+        &e,
+        "evidence.glazing[0].opened_at",
+        4,
+        46,
+        "after the vehicle stopped rolling",
+    );
+    // Exactly the total roll is allowed.
+    assert!(
+        parse(
+            &GOOD.replace(
+                "title: Test case\n",
+                "title: Test case\nevidence:\n  min_roll: 4\n"
+            ),
+            "c"
+        )
+        .is_ok()
+    );
+}

@@ -538,6 +538,9 @@ impl<'a> Checker<'a> {
         if let Some(raw_evidence) = &raw.evidence {
             self.cross_check_portals(&raw_evidence.glazing, &raw.occupants);
         }
+        if let (Some(vehicle), Some(evidence)) = (&vehicle, &evidence) {
+            self.cross_check_rolls(vehicle, evidence);
+        }
         Some(Case {
             title,
             analyst: raw.analyst.map(|a| a.trim().to_string()),
@@ -769,6 +772,35 @@ impl<'a> Checker<'a> {
             Err(_) => {
                 self.error(path, format!("`{text}`: {EXPECTED}"));
                 None
+            }
+        }
+    }
+
+    /// Roll numbers in the evidence beyond the vehicle's total roll would
+    /// exclude every candidate (or none): almost certainly a mistake.
+    fn cross_check_rolls(&mut self, vehicle: &Vehicle, evidence: &Evidence) {
+        let rolls = vehicle.total_roll / TAU;
+        let total = crate::format::fixed(rolls, 2);
+        if evidence.min_roll > rolls {
+            self.error(
+                "evidence.min_roll",
+                format!(
+                    "the quarter-turn cutoff {} is beyond the total roll of {total} rolls: it would exclude every candidate",
+                    crate::format::fixed(evidence.min_roll, 2)
+                ),
+            );
+        }
+        for (i, g) in evidence.glazing.iter().enumerate() {
+            if let OpenedAt::Roll(r) = g.opened_at
+                && r > rolls
+            {
+                self.error(
+                    &format!("evidence.glazing[{i}].opened_at"),
+                    format!(
+                        "opens at {} rolls, after the vehicle stopped rolling ({total} rolls)",
+                        crate::format::fixed(r, 2)
+                    ),
+                );
             }
         }
     }
