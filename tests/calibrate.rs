@@ -13,6 +13,9 @@
 //! | 1R, 615 deg/s | 0.67 / 0.672 | 48 / 47.7 |
 //! | 2R | 0.73 / 0.725 | 46 / 44.8 |
 //! | 3R | 1.24 / 1.238 | 41 / 40.8 |
+mod common;
+
+use common::assert_error;
 
 use std::process::Command;
 
@@ -319,30 +322,6 @@ fn fails(from: &str, to: &str) -> CaseErrors {
         Ok(_) => panic!("expected an error for {to:?}"),
         Err(e) => e,
     }
-}
-
-fn assert_error(errors: &CaseErrors, path: &str, line: usize, column: usize, needle: &str) {
-    let e = errors
-        .errors
-        .iter()
-        .find(|e| e.path == path)
-        .unwrap_or_else(|| panic!("no error at {path}: {errors}"));
-    let p = e.position.expect("error has a position");
-    assert_eq!(
-        (p.line, p.column),
-        (line, column),
-        "position of {path}: {errors}"
-    );
-    assert!(
-        e.message.contains(needle),
-        "message for {path} lacks {needle:?}: {}",
-        e.message
-    );
-    let shown = errors.to_string();
-    assert!(
-        shown.contains(&format!("cal.yaml:{line}:{column}: {path}: ")),
-        "{shown}"
-    );
 }
 
 fn good_with(from: &str, to: &str) -> Calibrated {

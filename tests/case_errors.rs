@@ -1,6 +1,9 @@
 //! Bad case files: every rule gets a clear error naming the field, its line
 //! and column, and what was expected. Never a panic, never a clamp.
 
+mod common;
+
+use common::assert_error;
 use ejreport::case::{CaseErrors, parse};
 
 const GOOD: &str = "\
@@ -25,31 +28,6 @@ fn fails(from: &str, to: &str) -> CaseErrors {
         Ok(_) => panic!("expected an error for {to:?}"),
         Err(e) => e,
     }
-}
-
-/// Asserts one error at `path`, `line`:`column` whose message contains `needle`.
-fn assert_error(errors: &CaseErrors, path: &str, line: usize, column: usize, needle: &str) {
-    let e = errors
-        .errors
-        .iter()
-        .find(|e| e.path == path)
-        .unwrap_or_else(|| panic!("no error at {path}: {errors}"));
-    let p = e.position.expect("error has a position");
-    assert_eq!(
-        (p.line, p.column),
-        (line, column),
-        "position of {path}: {errors}"
-    );
-    assert!(
-        e.message.contains(needle),
-        "message for {path} lacks {needle:?}: {}",
-        e.message
-    );
-    let shown = errors.to_string();
-    assert!(
-        shown.contains(&format!("case.yaml:{line}:{column}: {path}: ")),
-        "{shown}"
-    );
 }
 
 #[test]

@@ -6,6 +6,7 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use ejreport::build::BuildOptions;
+use ejreport::case::CaseErrors;
 use ejreport::report::Templates;
 use ejreport::typeset::Engine;
 
@@ -49,4 +50,30 @@ pub fn snapshot_dir(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
 /// The text of a PDF as pdf-extract reads it.
 pub fn pdf_text_raw(pdf: &[u8]) -> String {
     pdf_extract::extract_text_from_mem(pdf).expect("PDF text extracts")
+}
+
+/// Asserts an error at `path`, `line`:`column` whose message contains
+/// `needle`, and that its display reads `FILE:LINE:COLUMN: PATH: …`.
+pub fn assert_error(errors: &CaseErrors, path: &str, line: usize, column: usize, needle: &str) {
+    let e = errors
+        .errors
+        .iter()
+        .find(|e| e.path == path)
+        .unwrap_or_else(|| panic!("no error at {path}: {errors}"));
+    let p = e.position.expect("error has a position");
+    assert_eq!(
+        (p.line, p.column),
+        (line, column),
+        "position of {path}: {errors}"
+    );
+    assert!(
+        e.message.contains(needle),
+        "message for {path} lacks {needle:?}: {}",
+        e.message
+    );
+    let shown = errors.to_string();
+    assert!(
+        shown.contains(&format!("{}:{line}:{column}: {path}: ", errors.file)),
+        "{shown}"
+    );
 }
