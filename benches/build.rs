@@ -34,6 +34,7 @@ fn bench(c: &mut Criterion) {
         templates: Templates::Builtin,
         engine: Some(Engine::Embedded),
         source_date_epoch: None,
+        command: vec!["bench".to_string()],
     };
     group.bench_function("whole build with PDF", |b| {
         b.iter(|| build(black_box(&case_path), &options).expect("builds"))

@@ -4,7 +4,12 @@
 //! `figures/*.svg`, `candidates.csv`, `results.json` and a copy of the case
 //! file. A calibration file (a top-level `calibration:` list) gives the
 //! calibration report instead: `report.typ`, `report.pdf`,
-//! `calibration.csv`, `calibration.json` and the copy of the file. Everything is first written to a temporary folder beside it and
+//! `calibration.csv`, `calibration.json` and the copy of the file. Both kinds
+//! also get a copy of any user templates under `templates/`, and last the
+//! reproduction record, `ro-crate-metadata.json` and `manifest.json`
+//! ([`crate::manifest`]).
+//!
+//! Everything is first written to a temporary folder beside the target and
 //! typeset there; only when every step succeeded is the old folder swapped
 //! out for the new one. A failed build leaves the previous result untouched.
 //!
@@ -16,7 +21,8 @@ use std::path::{Path, PathBuf};
 
 use crate::analysis::analyse;
 use crate::calibrate;
-use crate::case::CaseErrors;
+use crate::case::{CaseDate, CaseErrors};
+use crate::manifest::{self, Kind, Provenance};
 use crate::output;
 use crate::report::{self, Templates};
 use crate::typeset::{self, Engine};
@@ -31,6 +37,8 @@ pub struct BuildOptions {
     pub engine: Option<Engine>,
     /// `SOURCE_DATE_EPOCH`, used as the PDF date when the case has no `date`.
     pub source_date_epoch: Option<i64>,
+    /// The command line that asked for the build, recorded in the manifest.
+    pub command: Vec<String>,
 }
 
 /// What a successful build wrote.
@@ -38,8 +46,8 @@ pub struct BuildOptions {
 pub struct Built {
     /// The output folder.
     pub dir: PathBuf,
-    /// Files written, relative to `dir`, sorted.
-    pub files: Vec<PathBuf>,
+    /// Files written, relative to `dir` with `/` separators, sorted.
+    pub files: Vec<String>,
     pub pdf: bool,
     /// Values the report could not give (a calibration's error diagnostics,
     /// as `file: occupant: message`); the report states them too.
@@ -64,6 +72,8 @@ pub enum BuildError {
     },
     #[error("typesetting the PDF failed; the previous output is unchanged:\n{0}")]
     Typeset(#[from] typeset::TypesetError),
+    #[error("the PDF date {0} (Unix seconds) is outside the years 0 to 9999")]
+    Date(i64),
 }
 
 impl BuildError {
@@ -71,7 +81,10 @@ impl BuildError {
     pub fn is_bad_input(&self) -> bool {
         matches!(
             self,
-            BuildError::Case(_) | BuildError::ReadCase(..) | BuildError::Render(_)
+            BuildError::Case(_)
+                | BuildError::ReadCase(..)
+                | BuildError::Render(_)
+                | BuildError::Date(_)
         )
     }
 }
@@ -117,6 +130,11 @@ struct Output {
     dirs: Vec<&'static str>,
     /// The PDF's date (Unix seconds).
     timestamp: i64,
+    kind: Kind,
+    /// The report's title, for the RO-Crate.
+    title: String,
+    /// The case file's name in the folder.
+    input: String,
     /// See [`Built::warnings`].
     warnings: Vec<String>,
 }
@@ -141,6 +159,9 @@ fn case_output(
     Ok(Output {
         files,
         dirs: vec!["figures"],
+        kind: Kind::Case,
+        title: case.title.clone(),
+        input: file_name.to_string(),
         timestamp: case
             .date
             .map(|d| d.unix_timestamp())
@@ -178,6 +199,9 @@ fn calibration_output(
     Ok(Output {
         files,
         dirs: Vec::new(),
+        kind: Kind::Calibration,
+        title: calibration.title.clone(),
+        input: file_name.to_string(),
         timestamp: options.source_date_epoch.unwrap_or(0),
         warnings,
     })
@@ -192,6 +216,9 @@ fn write_output(
 ) -> Result<Built, BuildError> {
     let name = output_name(case_path);
     let target = options.out_dir.join(&name);
+    let date = CaseDate::from_unix(output.timestamp)
+        .filter(|d| (0..=9999).contains(&d.year))
+        .ok_or(BuildError::Date(output.timestamp))?;
     fs::create_dir_all(&options.out_dir).map_err(io(&options.out_dir))?;
     let staging = tempfile::Builder::new()
         .prefix(&format!(".{name}.building-"))
@@ -201,21 +228,34 @@ fn write_output(
     for dir in &output.dirs {
         fs::create_dir_all(root.join(dir)).map_err(io(&root.join(dir)))?;
     }
-    let mut files = Vec::new();
     for (file, text) in &output.files {
         write(root, file, text)?;
-        files.push(PathBuf::from(file));
     }
     let pdf = match &options.engine {
         Some(engine) => {
             let bytes = typeset::compile_pdf(engine, root, "report.typ", output.timestamp)?;
             fs::write(root.join("report.pdf"), bytes).map_err(io(&root.join("report.pdf")))?;
-            files.push(PathBuf::from("report.pdf"));
             true
         }
         None => false,
     };
-    files.sort();
+    if let Templates::Dir(dir) = &options.templates {
+        copy_templates(dir, &root.join(manifest::TEMPLATES_DIR))?;
+    }
+    manifest::write(
+        root,
+        &Provenance {
+            kind: output.kind,
+            title: &output.title,
+            date: date.to_string(),
+            input: &output.input,
+            engine: options.engine.as_ref(),
+            command: &options.command,
+            source_date_epoch: options.source_date_epoch,
+        },
+    )
+    .map_err(io(root))?;
+    let files = manifest::list_files(root).map_err(io(root))?;
     replace_dir(staging, &target)?;
     Ok(Built {
         dir: target,
@@ -223,6 +263,29 @@ fn write_output(
         pdf,
         warnings: output.warnings,
     })
+}
+
+/// Copies every file of a user template folder (hidden ones excepted) into
+/// the build, so the folder can be rebuilt without the original templates.
+fn copy_templates(from: &Path, to: &Path) -> Result<(), BuildError> {
+    let walker = walkdir::WalkDir::new(from)
+        .sort_by_file_name()
+        .into_iter()
+        .filter_entry(|e| e.depth() == 0 || !e.file_name().to_string_lossy().starts_with('.'));
+    for entry in walker {
+        let entry = entry.map_err(|e| BuildError::Io {
+            path: from.to_path_buf(),
+            source: e.into(),
+        })?;
+        let relative = entry.path().strip_prefix(from).unwrap_or(entry.path());
+        let destination = to.join(relative);
+        if entry.file_type().is_dir() {
+            fs::create_dir_all(&destination).map_err(io(&destination))?;
+        } else if entry.file_type().is_file() {
+            fs::copy(entry.path(), &destination).map_err(io(entry.path()))?;
+        }
+    }
+    Ok(())
 }
 
 fn write(root: &Path, name: &str, text: &str) -> Result<(), BuildError> {

@@ -23,8 +23,17 @@ enum Command {
     Solve(cmd::solve::Args),
     /// Validate a case file without solving it.
     Check(cmd::check::Args),
-    /// Build the engineering report (Typst and PDF) of a case.
+    /// Write a commented case-file template, cases/NAME.yaml.
+    Init(cmd::init::Args),
+    /// Build the engineering report (Typst and PDF) of a case, or of every case under a folder.
     Build(cmd::build::Args),
+    /// Rebuild the report on every save of the case or its templates.
+    Watch(cmd::watch::Args),
+    /// Zip a build folder deterministically, for sending to a reviewer.
+    Package(cmd::package::Args),
+    /// Rebuild a build folder or package and compare every file with its manifest.
+    #[command(after_long_help = cmd::verify::EXIT_HELP)]
+    Verify(cmd::verify::Args),
     /// Fit sliding friction and launch radius to measured trajectories (eqs. 22 to 25, Table 2).
     Calibrate(cmd::calibrate::Args),
 }
@@ -34,7 +43,14 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Solve(args) => cmd::solve::run(args),
         Command::Check(args) => cmd::check::run(args),
+        Command::Init(args) => cmd::init::run(args),
         Command::Build(args) => cmd::build::run(args),
+        Command::Watch(args) => cmd::watch::run(args),
+        Command::Package(args) => cmd::package::run(args),
+        Command::Verify(args) => match cmd::verify::run(args) {
+            Ok(code) => return ExitCode::from(code),
+            Err(failure) => Err(failure),
+        },
         Command::Calibrate(args) => cmd::calibrate::run(args),
     };
     match result {

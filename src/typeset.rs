@@ -681,27 +681,16 @@ mod embedded {
     }
 
     impl CivilTime {
-        /// Converts Unix seconds to the proleptic Gregorian calendar (UTC).
-        ///
-        /// Implemented here (Howard Hinnant's `civil_from_days`) rather than
-        /// pulling in a date crate for a dozen lines of arithmetic. Returns
-        /// `None` if the year does not fit an `i32`.
+        /// Converts Unix seconds to the proleptic Gregorian calendar (UTC),
+        /// the date by [`crate::case::CaseDate::from_unix`]. Returns `None` if
+        /// the year does not fit an `i32`.
         pub(super) fn from_unix(timestamp: i64) -> Option<Self> {
-            let days = timestamp.div_euclid(86_400);
+            let date = crate::case::CaseDate::from_unix(timestamp)?;
             let secs = timestamp.rem_euclid(86_400);
-            let z = days + 719_468;
-            let era = z.div_euclid(146_097);
-            let doe = z.rem_euclid(146_097); // day of era, [0, 146096]
-            let yoe = (doe - doe / 1_460 + doe / 36_524 - doe / 146_096) / 365; // [0, 399]
-            let doy = doe - (365 * yoe + yoe / 4 - yoe / 100); // [0, 365]
-            let mp = (5 * doy + 2) / 153; // March-based month, [0, 11]
-            let day = doy - (153 * mp + 2) / 5 + 1; // [1, 31]
-            let month = if mp < 10 { mp + 3 } else { mp - 9 }; // [1, 12]
-            let year = yoe + era * 400 + i64::from(month <= 2);
             Some(Self {
-                year: i32::try_from(year).ok()?,
-                month: u8::try_from(month).ok()?,
-                day: u8::try_from(day).ok()?,
+                year: date.year,
+                month: u8::try_from(date.month).ok()?,
+                day: u8::try_from(date.day).ok()?,
                 hour: u8::try_from(secs / 3_600).ok()?,
                 minute: u8::try_from(secs % 3_600 / 60).ok()?,
                 second: u8::try_from(secs % 60).ok()?,

@@ -67,12 +67,10 @@ fn output_folder_has_every_file() {
     )
     .unwrap();
     assert_eq!(built.dir, out.path().join("expedition-dolly"));
-    let names: Vec<String> = built
-        .files
-        .iter()
-        .map(|p| p.display().to_string())
-        .collect();
+    let names = &built.files;
     for expected in [
+        "manifest.json",
+        "ro-crate-metadata.json",
         "report.typ",
         "candidates.csv",
         "results.json",

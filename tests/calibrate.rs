@@ -15,9 +15,7 @@
 //! | 3R | 1.24 / 1.238 | 41 / 40.8 |
 mod common;
 
-use common::assert_error;
-
-use std::process::Command;
+use common::{assert_error, ejreport};
 
 use ejreport::calibrate::{
     self, Calibrated, Exclusion, FrictionError, Measured, Published, Severity,
@@ -560,14 +558,6 @@ fn si_units_name_their_columns() {
         table.contains("r (cm)") && table.contains("h_max (m)"),
         "{table}"
     );
-}
-
-fn ejreport(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_ejreport"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("runs ejreport")
 }
 
 #[test]

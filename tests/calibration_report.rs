@@ -26,19 +26,16 @@ fn calibration_report_builds_reproducibly_with_table_2() {
     let second = build(&file, &options(b.path(), Some(Engine::Embedded))).unwrap();
     assert!(first.pdf);
     assert_eq!(first.dir, a.path().join("expedition-calibration"));
-    let names: Vec<String> = first
-        .files
-        .iter()
-        .map(|p| p.display().to_string())
-        .collect();
     assert_eq!(
-        names,
+        first.files,
         [
             "calibration.csv",
             "calibration.json",
             "expedition-calibration.yaml",
+            "manifest.json",
             "report.pdf",
-            "report.typ"
+            "report.typ",
+            "ro-crate-metadata.json"
         ]
     );
     assert_eq!(

@@ -1,19 +1,9 @@
 //! The command line: exit codes, messages and formats, run as a user would.
 
 use std::path::Path;
-use std::process::{Command, Output};
 
-fn ejreport(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_ejreport"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("the binary runs")
-}
-
-fn text(bytes: &[u8]) -> String {
-    String::from_utf8_lossy(bytes).into_owned()
-}
+mod common;
+use common::{ejreport, text};
 
 #[test]
 fn version_and_help() {

@@ -101,6 +101,26 @@ impl CaseDate {
         let doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
         (era * 146_097 + doe - 719_468) * 86_400
     }
+
+    /// The UTC calendar date of the instant `timestamp` (Unix seconds), the
+    /// inverse of [`CaseDate::unix_timestamp`] (Hinnant's civil-from-days).
+    /// `None` if the year does not fit an `i32`.
+    pub fn from_unix(timestamp: i64) -> Option<CaseDate> {
+        let z = timestamp.div_euclid(86_400) + 719_468;
+        let era = z.div_euclid(146_097);
+        let doe = z.rem_euclid(146_097); // day of era, [0, 146096]
+        let yoe = (doe - doe / 1_460 + doe / 36_524 - doe / 146_096) / 365; // [0, 399]
+        let doy = doe - (365 * yoe + yoe / 4 - yoe / 100); // [0, 365]
+        let mp = (5 * doy + 2) / 153; // March-based month, [0, 11]
+        let day = doy - (153 * mp + 2) / 5 + 1; // [1, 31]
+        let month = if mp < 10 { mp + 3 } else { mp - 9 }; // [1, 12]
+        let year = yoe.checked_add(era.checked_mul(400)?)? + i64::from(month <= 2);
+        Some(CaseDate {
+            year: i32::try_from(year).ok()?,
+            month: u32::try_from(month).ok()?,
+            day: u32::try_from(day).ok()?,
+        })
+    }
 }
 
 impl std::fmt::Display for CaseDate {

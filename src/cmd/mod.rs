@@ -3,7 +3,11 @@
 pub mod build;
 pub mod calibrate;
 pub mod check;
+pub mod init;
+pub mod package;
 pub mod solve;
+pub mod verify;
+pub mod watch;
 
 use std::fmt;
 use std::path::Path;

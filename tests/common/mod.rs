@@ -4,6 +4,7 @@
 
 use std::fs;
 use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
 
 use ejreport::build::BuildOptions;
 use ejreport::case::CaseErrors;
@@ -22,7 +23,30 @@ pub fn options(out: &Path, engine: Option<Engine>) -> BuildOptions {
         templates: Templates::Builtin,
         engine,
         source_date_epoch: None,
+        command: vec!["ejreport-test".to_string()],
     }
+}
+
+/// Runs the `ejreport` binary in `dir`, with no `SOURCE_DATE_EPOCH` or
+/// `TYPST` from the caller's environment to change its output.
+pub fn ejreport_in(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_ejreport"))
+        .args(args)
+        .current_dir(dir)
+        .env_remove("SOURCE_DATE_EPOCH")
+        .env_remove("TYPST")
+        .output()
+        .expect("the binary runs")
+}
+
+/// Runs the `ejreport` binary in the repository.
+pub fn ejreport(args: &[&str]) -> Output {
+    ejreport_in(&repo(""), args)
+}
+
+/// A program's output as text.
+pub fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
 }
 
 /// A text file of an output folder.

@@ -1,0 +1,85 @@
+//! `ejreport init NAME [--dir DIR] [--force]`: write a commented case-file
+//! template, DIR/NAME.yaml (DIR defaults to `cases`). The text is
+//! [`ejreport::init::template`]; this file only checks the name and writes
+//! the file atomically, never over an existing one without `--force`.
+
+use std::io::{ErrorKind, Write};
+use std::path::{Path, PathBuf};
+
+use super::{Failure, emit};
+use ejreport::init;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// The case name: the file is DIR/NAME.yaml and its title starts with NAME.
+    name: String,
+    /// The folder to write NAME.yaml into (created if missing).
+    #[arg(long, value_name = "DIR", default_value = "cases")]
+    dir: PathBuf,
+    /// Overwrite DIR/NAME.yaml if it exists.
+    #[arg(long)]
+    force: bool,
+}
+
+pub fn run(args: Args) -> Result<(), Failure> {
+    init::validate_name(&args.name).map_err(|e| Failure::BadInput(e.to_string()))?;
+    let path = args.dir.join(init::file_name(&args.name));
+    let exists = || {
+        Failure::BadInput(format!(
+            "{} already exists: not overwriting it (use --force to replace it)",
+            path.display()
+        ))
+    };
+    // `symlink_metadata`: a dangling link is there too and would be replaced.
+    if !args.force && path.symlink_metadata().is_ok() {
+        return Err(exists());
+    }
+    write_atomically(&args.dir, &path, &init::template(&args.name), args.force).map_err(
+        |e| match e.kind() {
+            ErrorKind::AlreadyExists if !args.force => exists(),
+            _ => Failure::Other(format!("cannot write {}: {e}", path.display())),
+        },
+    )?;
+    let shown = path.display().to_string();
+    emit(&format!(
+        "wrote {shown}\nedit it, then: ejreport check {}\n",
+        shell_word(&shown)
+    ))
+}
+
+/// Writes `text` to a temporary file in `dir` and moves it to `path` in one
+/// step, so that `path` is never seen half written; without `replace`, the
+/// move fails (`AlreadyExists`) rather than replace a file that appeared
+/// meanwhile.
+fn write_atomically(dir: &Path, path: &Path, text: &str, replace: bool) -> std::io::Result<()> {
+    std::fs::create_dir_all(dir)?;
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(".ejreport-init-").suffix(".tmp");
+    // A case file is an ordinary file: read-write as the umask allows, not
+    // the owner-only mode of a temporary file.
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        builder.permissions(std::fs::Permissions::from_mode(0o666));
+    }
+    let mut staging = builder.tempfile_in(dir)?;
+    staging.write_all(text.as_bytes())?;
+    staging.as_file().sync_all()?;
+    if replace {
+        staging.persist(path).map_err(|e| e.error)?;
+    } else {
+        staging.persist_noclobber(path).map_err(|e| e.error)?;
+    }
+    Ok(())
+}
+
+/// `word` as one shell word: as it is when it holds only safe characters,
+/// else single-quoted, so that the printed hint can be pasted as it is.
+fn shell_word(word: &str) -> String {
+    let safe = |c: char| c.is_ascii_alphanumeric() || "-_./+=:,@%".contains(c);
+    if !word.is_empty() && word.chars().all(safe) {
+        word.to_string()
+    } else {
+        format!("'{}'", word.replace('\'', r"'\''"))
+    }
+}

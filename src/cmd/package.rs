@@ -1,0 +1,38 @@
+//! `ejreport package CASE|OUTDIR -o FILE.zip`: a build folder as a zip for sending.
+
+use std::path::PathBuf;
+
+use super::Failure;
+use ejreport::package::{self, PackageError};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// A build folder (holding manifest.json), or a case file whose build folder
+    /// under --out is packaged.
+    input: PathBuf,
+    /// The zip to write [default: the build folder's path with `.zip`].
+    #[arg(short = 'o', long = "output", value_name = "FILE.zip")]
+    output: Option<PathBuf>,
+    /// Where a case file's build folder is looked for.
+    #[arg(long = "out", value_name = "OUTDIR", default_value = "out")]
+    out_dir: PathBuf,
+}
+
+fn failure(e: PackageError) -> Failure {
+    match e {
+        PackageError::Io { .. } => Failure::Other(e.to_string()),
+        _ => Failure::BadInput(e.to_string()),
+    }
+}
+
+pub fn run(args: Args) -> Result<(), Failure> {
+    let dir = package::locate(&args.input, &args.out_dir).map_err(failure)?;
+    let zip = args.output.unwrap_or_else(|| dir.with_extension("zip"));
+    let packaged = package::package(&dir, &zip).map_err(failure)?;
+    super::emit(&format!(
+        "wrote {} ({} files from {})\n",
+        packaged.zip.display(),
+        packaged.files,
+        dir.display()
+    ))
+}

@@ -1,0 +1,44 @@
+//! `ejreport verify OUTDIR|FILE.zip`: rebuild and compare with the manifest.
+
+use std::path::PathBuf;
+
+use super::Failure;
+use ejreport::typeset::Engine;
+use ejreport::verify::{self, Verdict, VerifyError};
+
+/// Exit codes, shown in `verify --help`.
+pub const EXIT_HELP: &str = "\
+Exit codes: 0 reproduced (every file identical); 1 not reproduced (a file
+missing, edited after the build, added, or rebuilt differently; the list says
+which); 2 the input is not a build folder or package; 3 every data file
+identical but report.pdf rebuilt differently on another platform or Typst
+engine, which Typst does not promise to reproduce byte for byte.";
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// A build folder (holding manifest.json) or a zip made by `ejreport package`.
+    input: PathBuf,
+    /// Typeset the rebuild with this external `typst` program instead of the embedded compiler.
+    #[arg(long, value_name = "PATH", env = "TYPST")]
+    typst: Option<PathBuf>,
+}
+
+/// What `verify` ended with: its verdict's exit code, or a failure to run.
+pub fn run(args: Args) -> Result<u8, Failure> {
+    let engine = match args.typst {
+        Some(program) => Engine::External { program },
+        None => Engine::Embedded,
+    };
+    let verification = verify::verify(&args.input, &engine).map_err(|e| match e {
+        VerifyError::Io { .. } => Failure::Other(e.to_string()),
+        _ => Failure::BadInput(e.to_string()),
+    })?;
+    let verdict = verification.verdict();
+    let summary = verification.summary();
+    if verdict == Verdict::Reproduced {
+        super::emit(&summary)?;
+    } else {
+        eprint!("{summary}");
+    }
+    Ok(verdict.exit_code())
+}

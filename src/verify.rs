@@ -1,0 +1,325 @@
+//! `verify`: rebuild a build folder (or its zip) from the case it carries
+//! and compare every file with the manifest.
+//!
+//! Two comparisons, reported apart: the folder against its manifest (a file
+//! missing, edited after the build, or added), and the rebuild against the
+//! manifest (a file the same inputs no longer produce). Typst does not
+//! promise byte-identical PDFs across platforms or engines, so a difference
+//! in `report.pdf` alone, with every data file identical, is its own verdict.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use crate::build::{BuildError, BuildOptions, build};
+use crate::manifest::{self, Departure, EngineRecord, Manifest, ManifestError};
+use crate::package::{self, PackageError};
+use crate::report::Templates;
+use crate::typeset::Engine;
+
+/// The file whose rebuild may differ across platforms without the data differing.
+pub const PDF: &str = "report.pdf";
+
+/// A file the rebuild does not reproduce.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Difference {
+    /// Rebuilt with other contents than the manifest records.
+    Differs(String),
+    /// Listed in the manifest, not produced by the rebuild.
+    NotProduced(String),
+    /// Produced by the rebuild, not in the manifest.
+    Extra(String),
+}
+
+impl std::fmt::Display for Difference {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Difference::Differs(p) => write!(
+                f,
+                "differs: {p} (the rebuild gives other bytes than the manifest records)"
+            ),
+            Difference::NotProduced(p) => write!(
+                f,
+                "not rebuilt: {p} (in the manifest, not produced by the rebuild)"
+            ),
+            Difference::Extra(p) => write!(
+                f,
+                "extra: {p} (produced by the rebuild, not in the manifest)"
+            ),
+        }
+    }
+}
+
+/// The verdict of a verification; [`Verdict::exit_code`] is the command's.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Verdict {
+    /// Every file identical to the manifest, in the folder and in the rebuild.
+    Reproduced,
+    /// Every data file identical; only `report.pdf` rebuilt differently, on
+    /// another platform or with another Typst engine than the build's.
+    PdfOnly,
+    /// Something is missing, edited, added or not reproduced.
+    Failed,
+}
+
+impl Verdict {
+    pub fn exit_code(self) -> u8 {
+        match self {
+            Verdict::Reproduced => 0,
+            Verdict::Failed => 1,
+            Verdict::PdfOnly => 3,
+        }
+    }
+}
+
+/// Everything a verification found.
+#[derive(Debug, Clone)]
+pub struct Verification {
+    /// The folder verified (inside a temporary folder for a zip).
+    pub dir: PathBuf,
+    pub manifest: Manifest,
+    /// The engine of the rebuild; `None` when the build had no PDF.
+    pub engine: Option<EngineRecord>,
+    /// The folder against its manifest.
+    pub departures: Vec<Departure>,
+    /// The rebuild against the manifest.
+    pub differences: Vec<Difference>,
+    /// Why there was no rebuild, if there was none.
+    pub rebuild_error: Option<String>,
+}
+
+impl Verification {
+    /// Files of the manifest identical in the folder and, for outputs, in the rebuild.
+    pub fn identical(&self) -> usize {
+        let bad: std::collections::BTreeSet<&str> = self
+            .departures
+            .iter()
+            .map(|d| match d {
+                Departure::Missing(p) | Departure::Edited(p) | Departure::Unlisted(p) => p.as_str(),
+            })
+            .chain(self.differences.iter().map(|d| match d {
+                Difference::Differs(p) | Difference::NotProduced(p) | Difference::Extra(p) => {
+                    p.as_str()
+                }
+            }))
+            .collect();
+        let rebuilt_ok = self.rebuild_error.is_none();
+        self.manifest
+            .files()
+            .filter(|f| !bad.contains(f.path.as_str()))
+            .filter(|f| rebuilt_ok || self.manifest.outputs.iter().all(|o| o.path != f.path))
+            .count()
+    }
+
+    /// True when the rebuild ran somewhere the PDF may legitimately differ.
+    fn other_platform_or_engine(&self) -> bool {
+        self.manifest.platform != manifest::platform()
+            || self.manifest.engine.as_ref().map(|e| &e.version)
+                != self.engine.as_ref().map(|e| &e.version)
+    }
+
+    pub fn verdict(&self) -> Verdict {
+        if !self.departures.is_empty() || self.rebuild_error.is_some() {
+            return Verdict::Failed;
+        }
+        match self.differences.as_slice() {
+            [] => Verdict::Reproduced,
+            [Difference::Differs(p)] if p == PDF && self.other_platform_or_engine() => {
+                Verdict::PdfOnly
+            }
+            _ => Verdict::Failed,
+        }
+    }
+
+    /// Notes on what differs between the build and this verification.
+    pub fn notes(&self) -> Vec<String> {
+        let mut notes = Vec::new();
+        let tool = &self.manifest.tool;
+        if tool.name != manifest::TOOL_NAME || tool.version != manifest::TOOL_VERSION {
+            notes.push(format!(
+                "this package was made by {} {} and is verified by {} {}: files may differ because the tool changed, not the case. Verify it with {} {} (`cargo install {} --version {}`).",
+                tool.name,
+                tool.version,
+                manifest::TOOL_NAME,
+                manifest::TOOL_VERSION,
+                tool.name,
+                tool.version,
+                tool.name,
+                tool.version
+            ));
+        }
+        if self.manifest.platform != manifest::platform() {
+            notes.push(format!(
+                "built on {}, rebuilt on {}",
+                self.manifest.platform,
+                manifest::platform()
+            ));
+        }
+        if let (Some(then), Some(now)) = (&self.manifest.engine, &self.engine)
+            && then.version != now.version
+        {
+            notes.push(format!(
+                "typeset by {}, rebuilt with {}",
+                then.version, now.version
+            ));
+        }
+        notes
+    }
+
+    /// The report `verify` prints: notes, every problem, and the verdict line.
+    pub fn summary(&self) -> String {
+        let mut out = String::new();
+        for note in self.notes() {
+            let _ = writeln!(out, "note: {note}");
+        }
+        for departure in &self.departures {
+            let _ = writeln!(out, "{departure}");
+        }
+        if let Some(error) = &self.rebuild_error {
+            let _ = writeln!(out, "rebuild failed: {error}");
+        }
+        for difference in &self.differences {
+            let _ = writeln!(out, "{difference}");
+        }
+        let n = self.identical();
+        let files = |n: usize| if n == 1 { "file" } else { "files" };
+        let _ = match self.verdict() {
+            Verdict::Reproduced => writeln!(out, "reproduced: {n} {} identical", files(n)),
+            Verdict::PdfOnly => writeln!(
+                out,
+                "data reproduced, PDF not: {n} {} identical; only {PDF} differs, which Typst does not promise to reproduce byte for byte on another platform or engine",
+                files(n)
+            ),
+            Verdict::Failed => {
+                let data_ok = self.departures.is_empty()
+                    && self.rebuild_error.is_none()
+                    && self.differences == [Difference::Differs(PDF.to_string())];
+                if data_ok {
+                    writeln!(
+                        out,
+                        "NOT reproduced: the data files are identical but {PDF} differs on the same platform and engine"
+                    )
+                } else {
+                    let problems = self.departures.len()
+                        + self.differences.len()
+                        + usize::from(self.rebuild_error.is_some());
+                    writeln!(
+                        out,
+                        "NOT reproduced: {problems} problem{}; {n} {} identical",
+                        if problems == 1 { "" } else { "s" },
+                        files(n)
+                    )
+                }
+            }
+        };
+        out
+    }
+}
+
+/// Why a verification could not run at all.
+#[derive(Debug, thiserror::Error)]
+pub enum VerifyError {
+    #[error(transparent)]
+    Manifest(#[from] ManifestError),
+    #[error(transparent)]
+    Package(#[from] PackageError),
+    #[error("{}: {source}", path.display())]
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+}
+
+/// Verifies a build folder or a zip made by [`package::package`]. `engine`
+/// typesets the rebuild's PDF when the build had one.
+pub fn verify(input: &Path, engine: &Engine) -> Result<Verification, VerifyError> {
+    let io = |path: &Path| {
+        let path = path.to_path_buf();
+        move |source| VerifyError::Io { path, source }
+    };
+    let scratch = tempfile::Builder::new()
+        .prefix("ejreport-verify-")
+        .tempdir()
+        .map_err(io(&std::env::temp_dir()))?;
+    let dir = if input.is_dir() {
+        input.to_path_buf()
+    } else {
+        let unpacked = scratch.path().join("package");
+        std::fs::create_dir(&unpacked).map_err(io(&unpacked))?;
+        package::unpack(input, &unpacked)?
+    };
+    let recorded = manifest::read(&dir)?;
+    let departures = manifest::check_folder(&dir, &recorded).map_err(io(&dir))?;
+    let engine = recorded.engine.as_ref().map(|_| engine.clone());
+    let mut verification = Verification {
+        dir: dir.clone(),
+        engine: engine.as_ref().map(EngineRecord::of),
+        manifest: recorded,
+        departures,
+        differences: Vec::new(),
+        rebuild_error: None,
+    };
+    let input_ok = !verification.departures.iter().any(|d| match d {
+        Departure::Missing(p) | Departure::Edited(p) => *p == verification.manifest.input.path,
+        Departure::Unlisted(_) => false,
+    });
+    if !input_ok {
+        verification.rebuild_error = Some(format!(
+            "the case file {} is not the one the manifest records, so a rebuild would not test the build",
+            verification.manifest.input.path
+        ));
+        return Ok(verification);
+    }
+    let rebuild_root = scratch.path().join("rebuild");
+    match rebuild(&dir, &verification.manifest, engine, &rebuild_root) {
+        Ok(rebuilt) => {
+            verification.differences =
+                compare(&verification.manifest, &rebuilt).map_err(io(&rebuilt))?;
+        }
+        Err(e) => verification.rebuild_error = Some(e.to_string()),
+    }
+    Ok(verification)
+}
+
+/// Builds the folder's case again into `out_dir`, as the manifest says it was built.
+fn rebuild(
+    dir: &Path,
+    recorded: &Manifest,
+    engine: Option<Engine>,
+    out_dir: &Path,
+) -> Result<PathBuf, BuildError> {
+    let templates = if recorded.templates.is_empty() {
+        Templates::Builtin
+    } else {
+        Templates::Dir(dir.join(manifest::TEMPLATES_DIR))
+    };
+    let options = BuildOptions {
+        out_dir: out_dir.to_path_buf(),
+        templates,
+        engine,
+        source_date_epoch: recorded.source_date_epoch,
+        command: vec!["verify".to_string()],
+    };
+    Ok(build(&dir.join(&recorded.input.path), &options)?.dir)
+}
+
+/// The rebuild's outputs against the manifest's.
+fn compare(recorded: &Manifest, rebuilt: &Path) -> std::io::Result<Vec<Difference>> {
+    let mut differences = Vec::new();
+    for file in &recorded.outputs {
+        let path = rebuilt.join(&file.path);
+        if !path.is_file() {
+            differences.push(Difference::NotProduced(file.path.clone()));
+            continue;
+        }
+        if !file.matches(&path)? {
+            differences.push(Difference::Differs(file.path.clone()));
+        }
+    }
+    for name in manifest::list_files(rebuilt)? {
+        let listed = name == manifest::MANIFEST || recorded.files().any(|f| f.path == name);
+        if !listed {
+            differences.push(Difference::Extra(name));
+        }
+    }
+    Ok(differences)
+}

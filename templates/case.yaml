@@ -1,0 +1,224 @@
+## ejreport case file: one rollover, its evidence and its ejected occupants.
+## Written by `ejreport init`; fill it in, then run `ejreport check` on it,
+## then `ejreport build`. The model is J. R. Funk's, "Trajectory Model of
+## Occupants Ejected in Rollover Crashes".
+##
+## HOW TO READ THIS FILE. Every line is one of four kinds:
+##   key: value     YAML the case needs (a required field). The values are an
+##                  EXAMPLE, the paper's validation case (its Table 1, a 1998
+##                  Ford Expedition dolly rollover test): replace them with
+##                  your case's values.
+##   ## text        an explanation (like this one), at any indentation.
+##   # key: value   an optional field, commented out. To use it, delete the
+##                  first two characters of the line ("# "): the indentation
+##                  that is left is already right. Uncomment a section's
+##                  header line (like "# evidence:") together with its fields.
+##                  Uncommenting every such line at once gives a valid case.
+##   #|key: value   another form of the field on the nearest line above it:
+##                  use one form or the other, never both (delete that line,
+##                  then the first two characters, "#|", of this one).
+## A "#" after a value on the same line starts a note that YAML ignores.
+##
+## UNITS. Every dimensional value carries its unit after the number:
+##   lengths         ft, in, m, cm, mm          e.g. 106 ft, 48 in, 1.22 m
+##   speeds          mph, km/h, ft/s, m/s       e.g. 20 mph
+##   angles          deg, rad                   e.g. 130 deg
+##   times           s, ms                      e.g. 0.45 s
+##   accelerations   ft/s^2, m/s^2, g           (1 g = 9.80665 m/s^2)
+## A bare number in a dimensional field is an error; units may be mixed
+## freely (conversions are exact). Drag factor, friction and roll numbers
+## are plain numbers without a unit; the only place the unit "rolls" is
+## written is a glazing entry's opened_at.
+##
+## RANGES. A field marked "one value or [low, high]" takes a single value or
+## a two-value list with low <= high; the analysis solves every combination
+## of the ends of drag_factor, launch_radius and slide_friction (up to 8
+## corners per occupant). Unknown keys, misspelt keys and missing required
+## fields are errors, reported with their line and column.
+
+## ---------------------------------------------------------------- the case
+## title (required): the report's title, any non-empty text. Keep it quoted
+## if it contains ": " or " #".
+title: "@TITLE@"
+## analyst (optional): who did the analysis, printed under the title.
+# analyst: "A. Reconstructionist, P.E."
+## date (optional): the case date, YYYY-MM-DD, 1970-01-01 or later; also
+## the PDF's creation date (so the same file gives the same PDF).
+## Default: none (the PDF is dated from SOURCE_DATE_EPOCH, or 1970-01-01).
+# date: 2007-04-16
+## units (optional): the units the report and tables SHOW values in,
+## whatever units the values in this file are written in: us (ft, in, mph,
+## deg) or si (m, cm, km/h, deg). Default: us.
+# units: us
+## gravity (optional): the acceleration of gravity g, an acceleration
+## greater than zero (ft/s^2, m/s^2, g). Default: 32.2 ft/s^2, the paper's.
+# gravity: 32.2 ft/s^2
+
+## ------------------------------------------------------------- the vehicle
+## vehicle (required): the generalized vehicle dynamics model (the paper's
+## eqs. 1 to 7): a constant deceleration over the roll distance and a
+## prescribed roll rate. Example values: the paper's Table 1 (example:
+## replace with your case's values).
+vehicle:
+  ## roll_distance (required): d_roll, the distance the vehicle's CG travels
+  ## from roll initiation (the trip point) to rest; a length greater than
+  ## zero (ft, in, m, cm, mm). Table 1: 106 ft.
+  roll_distance: 106 ft
+  ## rolls (required, unless roll_angle is given): the total roll over the
+  ## roll distance, in revolutions; a plain number greater than zero.
+  ## Table 1: 4 rolls.
+  rolls: 4
+  ## roll_angle (optional, instead of rolls): the same total roll as an
+  ## angle greater than zero (deg, rad). Give exactly one of rolls and
+  ## roll_angle. Table 1: 1440 deg.
+#|  roll_angle: 1440 deg
+  ## drag_factor (required): f_d, the vehicle's drag factor over the roll
+  ## distance; a plain number greater than zero, one value or [low, high].
+  ## Table 1: 0.3 to 0.5.
+  drag_factor: [0.3, 0.5]
+  ## heading_change (optional): a curving path. The yaw over the roll
+  ## distance, an angle of any sign (deg, rad), positive turning left; the
+  ## CG then follows a constant-curvature arc. Give occupants' rest
+  ## positions in plan ({x, y}) with it. Default: 0 deg (a straight path).
+#   heading_change: 20 deg
+
+## ------------------------------------------------------------ the evidence
+## evidence (optional): what rules candidate ejections out or flags them
+## (the paper's Discussion). Leave it out and only the default quarter-turn
+## cutoff (min_roll 0.25) applies. The values below are illustrative.
+# evidence:
+  ## min_roll (optional): the quarter-turn cutoff; candidates ejected at a
+  ## roll number below it are excluded. A plain number of rolls, zero or
+  ## more (0 disables it) and at most the vehicle's total roll.
+  ## Default: 0.25.
+#   min_roll: 0.25
+  ## forward_release_only (optional): true excludes backward releases, a
+  ## release angle (roll angle + portal angle, modulo 360 deg) outside 0 to
+  ## 180 deg (the paper's test saw none). true or false. Default: false.
+#   forward_release_only: true
+  ## direction_tolerance (optional): for an occupant whose rest_position is
+  ## a plan position {x, y} (a curving path, heading_change), a candidate is
+  ## excluded when the vehicle's heading at ejection is more than this off
+  ## the direction from the CG at ejection to the rest position; an angle
+  ## from 0 to 180 deg (deg, rad). Default: 10 deg.
+#   direction_tolerance: 10 deg
+  ## glazing (optional): when each portal stopped holding an occupant in;
+  ## an ejection through a portal before it opened is excluded. A list, one
+  ## entry per portal (each portal once):
+  ##   portal (required): the portal's name, exactly as an occupant's
+  ##     `portal:` gives it (an entry no occupant names is an error).
+  ##   opened_at (required): `open` (window down, no glass), a roll number
+  ##     with the unit rolls (e.g. 0.6 rolls; zero or more, at most the
+  ##     total roll), or a time after roll initiation, zero or more (s, ms).
+  ## A portal an occupant names that is not listed is treated as open.
+#   glazing:
+#     - portal: left front window
+#       opened_at: 0.6 rolls
+#|      opened_at: 0.45 s
+#     - portal: right front window
+#       opened_at: open
+  ## obstacles (optional): objects the occupant can neither fly through nor
+  ## slide through; a candidate whose flight is at or below an obstacle's
+  ## height over it, or whose slide crosses it, is excluded. A list:
+  ##   name (required): what it is, any non-empty text.
+  ##   from (required): where it starts, a length of any sign measured along
+  ##     the path like roll_distance (the along-path coordinate).
+  ##   to (required): where it ends, a length, not before from.
+  ##   height (required): its height above the ground, a length > 0.
+#   obstacles:
+#     - name: wire fence
+#       from: 150 ft
+#       to: 151 ft
+#       height: 5 ft
+
+## ----------------------------------------------------------- the occupants
+## occupants (required): a list of the ejected occupants, at least one.
+## Example: dummy 1L of the paper's test, with Table 1's parameters and
+## Table 2's rest position (example: replace with your case's values).
+occupants:
+    ## id (required): the occupant's name, unique in the case, e.g. 1L or
+    ## driver. A bare number is read as a number (1.0 becomes 1): quote an id
+    ## that looks like one, e.g. "1.0".
+  - id: 1L
+    ## side (required): leading or trailing, the occupant's side of the
+    ## vehicle relative to the roll. It sets the default portal angle:
+    ## leading 130 deg (the roof rail), trailing 35 deg (the beltline).
+    side: leading
+    ## portal_angle (optional): phi, the ejection portal angle; overrides the
+    ## default of side. An angle of any sign (deg, rad). Table 1: leading
+    ## 130 deg, trailing 35 deg.
+#     portal_angle: 130 deg
+    ## portal (optional): the name of the portal (window, door) the occupant
+    ## left through, any text; matched exactly against evidence glazing.
+#     portal: left front window
+    ## launch_radius (required): r, the distance from the vehicle's CG to the
+    ## perimeter where the occupant is launched; a length greater than zero
+    ## (ft, in, m, cm, mm), one value or [low, high]. Table 1: leading 48 to
+    ## 54 in (roof rail), trailing 41 to 47 in (beltline).
+    launch_radius: [48 in, 54 in]
+    ## slide_friction (required): mu_slide, the occupant's sliding
+    ## coefficient of friction on the ground; a plain number greater than
+    ## zero, one value or [low, high]. Table 1: 0.5 to 0.7.
+    slide_friction: [0.5, 0.7]
+    ## rest_position (required): where the occupant came to rest. Either a
+    ## length of any sign (ft, in, m, cm, mm) along the vehicle's path from
+    ## roll initiation, as here, or a plan position {x, y} (the next line):
+    ##   x (required): a length along the initial heading, any sign.
+    ##   y (required): a length to the left of it, any sign.
+    ## Use the plan form on a curving path or for a rest off the path line.
+    ## Table 2: 1L came to rest at 191 ft.
+    rest_position: 191 ft
+#|    rest_position: {x: 191 ft, y: 0 ft}
+    ## launch (optional): the launch direction, when the evidence fixes it:
+    ## up or down (candidates launched the other way are excluded).
+#     launch: up
+    ## constraints (optional): injury and scene bounds on a predicted
+    ## quantity; a candidate outside them is excluded. A list:
+    ##   quantity (required): one of max_height (a length), landing_speed
+    ##     (a speed), slide (a length), throw (a length), roll (a plain
+    ##     roll number) or time_in_air (a time).
+    ##   min (optional): the lowest allowed value, in the quantity's units.
+    ##   max (optional): the highest allowed value, not below min. Give min,
+    ##     max or both.
+    ##   because (optional): the reason, any text, quoted in the report.
+#     constraints:
+#       - quantity: max_height
+#         max: 20 ft
+#         because: "no injuries consistent with a fall from more than 20 ft"
+#       - quantity: landing_speed
+#         min: 20 mph
+#         because: "pelvic fracture indicates a severe landing"
+    ## observed (optional): values measured in a test or validation case
+    ## (the paper's Table 2); the report compares the model with them. Leave
+    ## it out for a real case. Table 2 and Table 3's values for 1L:
+    ##   roll (required): the roll number at ejection, a plain number, zero
+    ##     or more.
+    ##   launch (required): the observed launch direction, up or down.
+    ##   throw (optional): the throw distance, a length of any sign.
+    ##   max_height (optional): the equivalent maximum height, a length,
+    ##     zero or more.
+    ##   published (optional): ranges predicted elsewhere (e.g. the paper's
+    ##     Table 3), printed next to ejreport's:
+    ##     throw (optional): a length, one value or [low, high].
+    ##     max_height (optional): a length, one value or [low, high].
+    ##     roll (optional): a plain roll number, one value or [low, high].
+    ##     source (optional): where the values come from, any text.
+#     observed:
+#       roll: 1.76
+#       launch: up
+#       throw: 100 ft
+#       max_height: 14 ft
+#       published:
+#         throw: [77 ft, 136 ft]
+#         max_height: [12 ft, 38 ft]
+#         roll: [1.65, 1.80]
+#         source: "Funk, Table 3"
+
+    ## More occupants: one list entry each, with the same fields. Example:
+    ## dummy 1R of the paper's test, on the trailing side (Table 1, Table 2).
+#   - id: 1R
+#     side: trailing
+#     portal: right front window
+#     launch_radius: [41 in, 47 in]
+#     slide_friction: [0.5, 0.7]
+#     rest_position: 143 ft

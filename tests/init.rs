@@ -1,0 +1,681 @@
+//! `ejreport init NAME`: the template it writes is a valid case, names every
+//! key of the case-file schema (read from `src/case/raw.rs`, so a new field
+//! without a template line fails here), and its commented-out examples are
+//! valid too. Plus the command's behaviour: names, `--force`, `--dir`,
+//! determinism.
+//!
+//! The template's line convention (documented at its top):
+//! * `## text` (at any indentation): an explanation;
+//! * `# yaml` (column 0, hash and one space): an optional field; deleting the
+//!   first two characters uncomments it, and uncommenting all at once must
+//!   still give a valid case;
+//! * `#|yaml` (column 0): another form of the nearest YAML or optional line
+//!   above it, at the same indentation, to be used instead of it;
+//! * anything else not starting with `#`: YAML as written.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::Path;
+
+use serde_yaml_ng::Value;
+
+mod common;
+use common::{ejreport_in as ejreport, text};
+
+/// The serde shape of a case file, as written in its source.
+const RAW_SOURCE: &str = include_str!("../src/case/raw.rs");
+/// The validator, for the names of the constrained quantities.
+const CASE_SOURCE: &str = include_str!("../src/case/mod.rs");
+
+/// Files in a folder, sorted (to see that no temporary file is left).
+fn listing(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+// ---------------------------------------------------------------- the command
+
+#[test]
+fn init_writes_a_valid_case_titled_by_its_name() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = ejreport(dir.path(), &["init", "smith-2027"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    assert_eq!(
+        text(&out.stdout),
+        "wrote cases/smith-2027.yaml\nedit it, then: ejreport check cases/smith-2027.yaml\n"
+    );
+    let written = std::fs::read_to_string(dir.path().join("cases/smith-2027.yaml")).unwrap();
+    assert_eq!(written, ejreport::init::template("smith-2027"));
+    assert_eq!(listing(&dir.path().join("cases")), ["smith-2027.yaml"]);
+
+    let case = ejreport::case::parse(&written, "smith-2027.yaml").expect("a valid case");
+    assert_eq!(case.title, "smith-2027 – replace with the case title");
+
+    let out = ejreport(dir.path(), &["check", "cases/smith-2027.yaml"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert_eq!(
+        text(&out.stdout),
+        "cases/smith-2027.yaml: ok (1 occupant, units us)\n"
+    );
+    let out = ejreport(dir.path(), &["solve", "cases/smith-2027.yaml"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert!(text(&out.stdout).contains("smith-2027 – replace with the case title"));
+
+    // The whole report, PDF included, builds from the file as written.
+    let out = ejreport(dir.path(), &["build", "cases/smith-2027.yaml", "-o", "out"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let report = dir.path().join("out/smith-2027");
+    assert!(report.join("report.pdf").is_file());
+    let typ = std::fs::read_to_string(report.join("report.typ")).unwrap();
+    assert!(typ.contains("smith-2027"));
+}
+
+#[test]
+fn any_name_gives_its_title_back_exactly() {
+    let dir = tempfile::tempdir().unwrap();
+    let name = r#"O'Brien "v." Doe: 2027 #1 – [draft] {a} & *b"#;
+    let out = ejreport(dir.path(), &["init", name]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let file = format!("cases/{name}.yaml");
+    // The hint quotes the path for the shell.
+    assert!(
+        text(&out.stdout).contains(r"ejreport check 'cases/O'\''Brien "),
+        "{}",
+        text(&out.stdout)
+    );
+    let out = ejreport(dir.path(), &["check", &file]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let written = std::fs::read_to_string(dir.path().join(&file)).unwrap();
+    let case = ejreport::case::parse(&written, &file).unwrap();
+    assert_eq!(case.title, format!("{name} – replace with the case title"));
+}
+
+#[test]
+fn an_existing_file_is_replaced_only_with_force() {
+    let dir = tempfile::tempdir().unwrap();
+    let cases = dir.path().join("cases");
+    assert!(ejreport(dir.path(), &["init", "x"]).status.success());
+    let path = cases.join("x.yaml");
+    std::fs::write(&path, "my edits\n").unwrap();
+
+    let out = ejreport(dir.path(), &["init", "x"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("cases/x.yaml") && err.contains("--force"),
+        "{err}"
+    );
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), "my edits\n");
+    assert!(text(&out.stdout).is_empty());
+
+    let out = ejreport(dir.path(), &["init", "x", "--force"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert_eq!(
+        std::fs::read_to_string(&path).unwrap(),
+        ejreport::init::template("x")
+    );
+    assert_eq!(listing(&cases), ["x.yaml"], "no temporary file is left");
+}
+
+#[test]
+fn dir_chooses_the_folder_and_creates_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = ejreport(dir.path(), &["init", "x", "--dir", "work/new cases"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert_eq!(
+        text(&out.stdout),
+        "wrote work/new cases/x.yaml\nedit it, then: ejreport check 'work/new cases/x.yaml'\n"
+    );
+    assert!(dir.path().join("work/new cases/x.yaml").is_file());
+    assert!(!dir.path().join("cases").exists());
+}
+
+#[test]
+fn bad_names_exit_2_with_a_message_and_write_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    for (name, expected) in [
+        ("", "the case name is empty"),
+        ("   ", "the case name is empty"),
+        (" x", "starts or ends with a space"),
+        ("a\tb", "control character"),
+        ("a/b", "contains `/` or `\\`"),
+        ("a\\b", "contains `/` or `\\`"),
+        ("../x", "contains `/` or `\\`"),
+        ("..", "contains `..`"),
+        ("a..b", "contains `..`"),
+        (".hidden", "starts with `.`"),
+        ("smith.yaml", "ends in `.yaml`: give it without, as `smith`"),
+        ("smith.yml", "ends in `.yml`: give it without, as `smith`"),
+        ("Smith.YAML", "ends in `.YAML`: give it without, as `Smith`"),
+    ] {
+        let out = ejreport(dir.path(), &["init", name]);
+        assert_eq!(out.status.code(), Some(2), "{name:?}");
+        let err = text(&out.stderr);
+        assert!(err.starts_with("error: the case name"), "{name:?}: {err}");
+        assert!(err.contains(expected), "{name:?}: {err}");
+        assert!(!err.contains("panicked"), "{name:?}: {err}");
+        assert!(text(&out.stdout).is_empty(), "{name:?}");
+    }
+    assert!(listing(dir.path()).is_empty(), "nothing is written");
+}
+
+#[test]
+fn two_runs_give_byte_identical_files() {
+    let (a, b) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    for dir in [&a, &b] {
+        assert!(ejreport(dir.path(), &["init", "same"]).status.success());
+    }
+    let read = |dir: &tempfile::TempDir| std::fs::read(dir.path().join("cases/same.yaml")).unwrap();
+    let first = read(&a);
+    assert_eq!(first, read(&b));
+    assert!(
+        ejreport(a.path(), &["init", "same", "--force"])
+            .status
+            .success()
+    );
+    assert_eq!(first, read(&a));
+}
+
+// ------------------------------------------------------- the line convention
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    Blank,
+    Prose,
+    Yaml,
+    Optional,
+    Alternative,
+}
+
+/// The kind of each line; a line that follows none of the conventions is an
+/// error naming it.
+fn kinds(template: &str) -> Result<Vec<Kind>, String> {
+    template
+        .lines()
+        .enumerate()
+        .map(|(i, line)| {
+            let trimmed = line.trim_start();
+            let yaml_after_marker = || {
+                let rest = line[2..].trim_start();
+                !rest.is_empty() && !rest.starts_with('#')
+            };
+            if trimmed.is_empty() {
+                Ok(Kind::Blank)
+            } else if trimmed == "##" || trimmed.starts_with("## ") {
+                Ok(Kind::Prose)
+            } else if line.starts_with("#|") && yaml_after_marker() {
+                Ok(Kind::Alternative)
+            } else if line.starts_with("# ") && yaml_after_marker() {
+                Ok(Kind::Optional)
+            } else if trimmed.starts_with('#') {
+                Err(format!(
+                    "line {}: a comment that is neither `## text`, `# yaml` nor `#|yaml`: {line:?}",
+                    i + 1
+                ))
+            } else {
+                Ok(Kind::Yaml)
+            }
+        })
+        .collect()
+}
+
+/// The documents the template stands for: every optional line uncommented,
+/// and that with each alternative used instead of the line it stands for.
+fn variants(template: &str) -> Result<Vec<(String, String)>, String> {
+    let kinds = kinds(template)?;
+    let lines: Vec<&str> = template.lines().collect();
+    let all: Vec<&str> = lines
+        .iter()
+        .zip(&kinds)
+        .map(|(line, kind)| match kind {
+            Kind::Optional => &line[2..],
+            _ => line,
+        })
+        .collect();
+    let indent = |line: &str| line.len() - line.trim_start().len();
+    let mut documents = vec![(
+        "every optional line uncommented".to_string(),
+        all.join("\n"),
+    )];
+    for (i, kind) in kinds.iter().enumerate() {
+        if *kind != Kind::Alternative {
+            continue;
+        }
+        let alternative = &lines[i][2..];
+        let anchor = (0..i)
+            .rev()
+            .find(|&j| matches!(kinds[j], Kind::Yaml | Kind::Optional))
+            .ok_or(format!("line {}: an alternative to nothing", i + 1))?;
+        if indent(all[anchor]) != indent(alternative) {
+            return Err(format!(
+                "line {}: the alternative {alternative:?} is not indented like line {}, {:?}",
+                i + 1,
+                anchor + 1,
+                all[anchor]
+            ));
+        }
+        let mut document = all.clone();
+        document[anchor] = alternative;
+        documents.push((
+            format!("line {} used instead of line {}", i + 1, anchor + 1),
+            document.join("\n"),
+        ));
+    }
+    Ok(documents)
+}
+
+#[test]
+fn every_line_follows_the_convention_and_every_example_is_valid() {
+    let template = ejreport::init::template("convention");
+    let kinds = kinds(&template).unwrap();
+    let count = |k: Kind| kinds.iter().filter(|&&x| x == k).count();
+    assert!(
+        count(Kind::Optional) >= 40,
+        "optional lines: {}",
+        count(Kind::Optional)
+    );
+    assert!(count(Kind::Alternative) >= 3);
+    // The convention is explained at the top, for the user.
+    let head: String = template.lines().take(40).collect::<Vec<_>>().join("\n");
+    for marker in ["## text", "# key: value", "#|key: value"] {
+        assert!(head.contains(marker), "the header explains `{marker}`");
+    }
+
+    let documents = variants(&template).unwrap();
+    assert!(documents.len() >= 4);
+    for (label, document) in &documents {
+        if let Err(errors) = ejreport::case::parse(document, label) {
+            panic!("{label}:\n{errors}\n---\n{document}");
+        }
+    }
+    // Uncommenting did bring in the optional sections.
+    let case = ejreport::case::parse(&documents[0].1, "all").unwrap();
+    assert_eq!(case.occupants.len(), 2);
+    assert_eq!(case.evidence.glazing.len(), 2);
+    assert_eq!(case.evidence.obstacles.len(), 1);
+    assert!(case.evidence.forward_release_only);
+    assert_ne!(case.vehicle.heading_change, 0.0);
+    let first = &case.occupants[0];
+    assert!(
+        first
+            .observed
+            .as_ref()
+            .is_some_and(|o| o.published.is_some())
+    );
+    assert_eq!(first.constraints.len(), 2);
+    assert!(first.launch.is_some() && first.portal.is_some());
+    assert!(case.analyst.is_some() && case.date.is_some());
+}
+
+// ------------------------------------------------------ the schema's keys
+
+/// The case file's schema read from `src/case/raw.rs`: for each struct that
+/// derives `Deserialize`, its keys (with `#[serde(rename = "…")]` applied)
+/// and their Rust types; for each enum, the types its variants hold (the
+/// case file's enums are read by custom visitors that try each variant).
+struct Schema {
+    structs: BTreeMap<String, Vec<(String, String)>>,
+    enums: BTreeMap<String, Vec<String>>,
+    /// The values of the unit-variant enums, as written in a case file.
+    words: BTreeMap<String, Vec<String>>,
+}
+
+fn identifier(text: &str) -> String {
+    text.chars()
+        .take_while(|c| c.is_alphanumeric() || *c == '_')
+        .collect()
+}
+
+fn quoted_after<'a>(attribute: &'a str, key: &str) -> Option<&'a str> {
+    let start = attribute.find(&format!("{key} = \""))? + key.len() + 4;
+    let end = attribute[start..].find('"')? + start;
+    Some(&attribute[start..end])
+}
+
+fn schema(source: &str) -> Schema {
+    let mut schema = Schema {
+        structs: BTreeMap::new(),
+        enums: BTreeMap::new(),
+        words: BTreeMap::new(),
+    };
+    let mut attributes: Vec<String> = Vec::new();
+    let mut lines = source.lines();
+    while let Some(line) = lines.next() {
+        let t = line.trim();
+        if t.starts_with("#[") {
+            assert!(
+                t.ends_with(']'),
+                "multi-line attribute, update this test: {t}"
+            );
+            attributes.push(t.to_string());
+            continue;
+        }
+        if t.starts_with("//") || t.is_empty() {
+            continue;
+        }
+        let item = std::mem::take(&mut attributes);
+        let deserialize = item
+            .iter()
+            .any(|a| a.starts_with("#[derive") && a.contains("Deserialize"));
+        let rename_all = item.iter().find_map(|a| quoted_after(a, "rename_all"));
+        if let Some(rest) = t.strip_prefix("pub struct ") {
+            let name = identifier(rest);
+            assert!(
+                rest.ends_with('{'),
+                "struct {name}: only braced structs are understood, update this test"
+            );
+            assert!(
+                rename_all.is_none() || !deserialize,
+                "struct {name}: `rename_all`, update this test"
+            );
+            let mut fields = Vec::new();
+            let mut field_attributes: Vec<String> = Vec::new();
+            for line in lines.by_ref() {
+                let t = line.trim();
+                if t == "}" {
+                    break;
+                }
+                if t.starts_with("#[") {
+                    field_attributes.push(t.to_string());
+                    continue;
+                }
+                if t.starts_with("//") || t.is_empty() {
+                    continue;
+                }
+                let attrs = std::mem::take(&mut field_attributes);
+                let t = t.strip_prefix("pub(crate) ").unwrap_or(t);
+                let t = t.strip_prefix("pub ").unwrap_or(t);
+                let (field, ty) = t.split_once(':').expect("a `name: Type,` field");
+                assert!(
+                    !attrs.iter().any(|a| a.contains("flatten")),
+                    "{name}.{field}: `flatten`, update this test"
+                );
+                if attrs.iter().any(|a| a.contains("skip")) {
+                    continue;
+                }
+                let key = attrs
+                    .iter()
+                    .find_map(|a| quoted_after(a, "rename"))
+                    .unwrap_or(field.trim());
+                let ty = ty.trim().trim_end_matches(',').trim();
+                fields.push((key.to_string(), ty.to_string()));
+            }
+            if deserialize {
+                schema.structs.insert(name, fields);
+            }
+        } else if let Some(rest) = t.strip_prefix("pub enum ") {
+            let name = identifier(rest);
+            let mut payloads = Vec::new();
+            let mut words = Vec::new();
+            for line in lines.by_ref() {
+                let t = line.trim();
+                if t == "}" {
+                    break;
+                }
+                if t.starts_with("//") || t.starts_with("#[") || t.is_empty() {
+                    continue;
+                }
+                let variant = identifier(t);
+                let rest = &t[variant.len()..];
+                if let Some(payload) = rest.strip_prefix('(') {
+                    assert!(
+                        !deserialize,
+                        "enum {name}: a derived Deserialize with data, update this test"
+                    );
+                    payloads.push(
+                        payload
+                            .trim_end_matches(',')
+                            .trim_end_matches(')')
+                            .to_string(),
+                    );
+                } else {
+                    assert!(rest == "," || rest.is_empty(), "enum {name}: {t}");
+                    let word = match rename_all {
+                        Some("lowercase") => variant.to_lowercase(),
+                        None => variant.clone(),
+                        Some(other) => panic!("enum {name}: rename_all {other}, update this test"),
+                    };
+                    words.push(word);
+                }
+            }
+            schema.enums.insert(name.clone(), payloads);
+            if deserialize && !words.is_empty() {
+                schema.words.insert(name, words);
+            }
+        }
+    }
+    schema
+}
+
+fn join(path: &str, key: &str) -> String {
+    if path.is_empty() {
+        key.to_string()
+    } else {
+        format!("{path}.{key}")
+    }
+}
+
+fn generic<'a>(ty: &'a str, wrapper: &str) -> Option<&'a str> {
+    ty.strip_prefix(wrapper)?
+        .strip_prefix('<')?
+        .strip_suffix('>')
+}
+
+/// Every key path a case file may hold, like `occupants[].rest_position.x`.
+fn expected_paths(schema: &Schema, ty: &str, path: &str, out: &mut BTreeSet<String>, depth: usize) {
+    assert!(depth < 16, "the schema nests too deep at {path}");
+    let ty = ty.trim();
+    if let Some(inner) = generic(ty, "Option") {
+        expected_paths(schema, inner, path, out, depth + 1);
+    } else if let Some(inner) = generic(ty, "Vec") {
+        expected_paths(schema, inner, &format!("{path}[]"), out, depth + 1);
+    } else {
+        let name = ty.rsplit("::").next().unwrap_or(ty);
+        if let Some(fields) = schema.structs.get(name) {
+            for (key, field_type) in fields {
+                let path = join(path, key);
+                out.insert(path.clone());
+                expected_paths(schema, field_type, &path, out, depth + 1);
+            }
+        } else if let Some(payloads) = schema.enums.get(name) {
+            for payload in payloads {
+                expected_paths(schema, payload, path, out, depth + 1);
+            }
+        }
+    }
+}
+
+/// Every key path a YAML document holds.
+fn actual_paths(value: &Value, path: &str, out: &mut BTreeSet<String>) {
+    match value {
+        Value::Mapping(map) => {
+            for (key, value) in map {
+                let key = key.as_str().expect("string keys");
+                let path = join(path, key);
+                out.insert(path.clone());
+                actual_paths(value, &path, out);
+            }
+        }
+        Value::Sequence(items) => {
+            for item in items {
+                actual_paths(item, &format!("{path}[]"), out);
+            }
+        }
+        _ => {}
+    }
+}
+
+fn case_schema() -> (Schema, BTreeSet<String>) {
+    let schema = schema(RAW_SOURCE);
+    assert!(
+        schema.structs.contains_key("CaseFile"),
+        "the case file's root struct is `CaseFile`; update this test if it was renamed"
+    );
+    let mut expected = BTreeSet::new();
+    expected_paths(&schema, "CaseFile", "", &mut expected, 0);
+    (schema, expected)
+}
+
+/// What the template lacks: schema key paths found in none of its documents
+/// (as written, all optional lines uncommented, each alternative used), keys
+/// without a `## key (required…` / `## key (optional…` explanation, and any
+/// document that is not YAML.
+fn gaps(template: &str) -> Vec<String> {
+    let (_, expected) = case_schema();
+    let mut gaps = Vec::new();
+    let mut documents = match variants(template) {
+        Ok(documents) => documents,
+        Err(e) => return vec![e],
+    };
+    documents.push(("as written".to_string(), template.to_string()));
+    let mut found = BTreeSet::new();
+    for (label, document) in &documents {
+        match serde_yaml_ng::from_str::<Value>(document) {
+            Ok(value) => actual_paths(&value, "", &mut found),
+            Err(e) => gaps.push(format!("{label}: not YAML: {e}")),
+        }
+    }
+    gaps.extend(
+        expected
+            .difference(&found)
+            .map(|path| format!("no `{path}` in the template")),
+    );
+    gaps.extend(
+        found
+            .difference(&expected)
+            .map(|path| format!("`{path}` is not in the schema")),
+    );
+    let documented: BTreeSet<String> = template
+        .lines()
+        .filter_map(|line| line.trim_start().strip_prefix("##"))
+        .filter_map(|text| {
+            let text = text.trim_start();
+            let key = identifier(text);
+            let rest = &text[key.len()..];
+            (rest.starts_with(" (required") || rest.starts_with(" (optional")).then_some(key)
+        })
+        .collect();
+    let keys: BTreeSet<&str> = expected
+        .iter()
+        .map(|path| path.rsplit(['.', ']']).next().unwrap())
+        .collect();
+    gaps.extend(
+        keys.iter()
+            .filter(|key| !documented.contains(**key))
+            .map(|key| format!("no `## {key} (required…)` or `## {key} (optional…)` line")),
+    );
+    gaps
+}
+
+#[test]
+fn the_schema_is_read_from_the_source() {
+    let (schema, expected) = case_schema();
+    for path in [
+        "title",
+        "vehicle.roll_angle",
+        "evidence.direction_tolerance",
+        "evidence.glazing[].opened_at",
+        "evidence.obstacles[].height",
+        "occupants[].rest_position",
+        "occupants[].rest_position.x",
+        "occupants[].rest_position.y",
+        "occupants[].constraints[].because",
+        "occupants[].observed.published.source",
+    ] {
+        assert!(expected.contains(path), "{path} in {expected:#?}");
+    }
+    assert!(expected.len() >= 45, "{} paths", expected.len());
+    assert_eq!(schema.words["Side"], ["leading", "trailing"]);
+    assert_eq!(schema.words["Launch"], ["up", "down"]);
+}
+
+#[test]
+fn the_template_has_every_key_of_the_schema() {
+    let template = ejreport::init::template("keys");
+    let gaps = gaps(&template);
+    assert!(gaps.is_empty(), "{gaps:#?}");
+}
+
+#[test]
+fn the_template_names_every_value_of_the_word_fields() {
+    let template = ejreport::init::template("words");
+    let (schema, _) = case_schema();
+    let quantities: Vec<&str> = CASE_SOURCE
+        .lines()
+        .filter_map(|line| {
+            let rest = line.trim().strip_prefix("(\"")?;
+            let (name, after) = rest.split_once('"')?;
+            after.contains("ConstrainedQuantity::").then_some(name)
+        })
+        .collect();
+    assert_eq!(quantities.len(), 6, "{quantities:?}");
+    let words = schema.words.values().flatten().map(String::as_str);
+    for word in quantities
+        .into_iter()
+        .chain(words)
+        .chain(["us", "si", "open"])
+    {
+        let is_word = |c: char| !(c.is_alphanumeric() || c == '_');
+        assert!(
+            template.split(is_word).any(|w| w == word),
+            "`{word}` is not mentioned"
+        );
+    }
+}
+
+/// True when `line` (of any kind) has `key` as a YAML key.
+fn has_key(line: &str, key: &str) -> bool {
+    let body = if line.starts_with("#|") || line.starts_with("# ") {
+        &line[2..]
+    } else {
+        line
+    };
+    let body = body.trim_start();
+    if body.starts_with('#') {
+        return false;
+    }
+    let body = body.strip_prefix("- ").unwrap_or(body);
+    body.starts_with(&format!("{key}:"))
+        || body.contains(&format!("{{{key}:"))
+        || body.contains(&format!(", {key}:"))
+}
+
+/// The coverage check is not vacuous: deleting the lines of any one key
+/// from the template makes it report a gap.
+#[test]
+fn dropping_any_key_from_the_template_is_noticed() {
+    let template = ejreport::init::template("mutation");
+    let (_, expected) = case_schema();
+    let keys: BTreeSet<&str> = expected
+        .iter()
+        .map(|path| path.rsplit(['.', ']']).next().unwrap())
+        .collect();
+    for key in keys {
+        let lines: Vec<&str> = template.lines().collect();
+        let kept: Vec<&str> = lines
+            .iter()
+            .copied()
+            .filter(|line| !has_key(line, key))
+            .collect();
+        assert!(kept.len() < lines.len(), "no line has the key `{key}`");
+        let gaps = gaps(&kept.join("\n"));
+        assert!(!gaps.is_empty(), "deleting `{key}` went unnoticed");
+    }
+    // And an explanation line alone is checked too.
+    let undocumented: String = template
+        .lines()
+        .filter(|line| {
+            !line
+                .trim_start()
+                .starts_with("## heading_change (optional)")
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    assert_eq!(
+        gaps(&undocumented),
+        ["no `## heading_change (required…)` or `## heading_change (optional…)` line"]
+    );
+}
