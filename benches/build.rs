@@ -1,5 +1,6 @@
 //! Building the validation report. Targets: the whole build with the PDF
-//! under 1.5 s; figures and templating under 100 ms of that.
+//! under 1.5 s; figures and templating under 100 ms of that. Also what the
+//! reproduction record costs: checking a folder, packaging and verifying it.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -38,6 +39,22 @@ fn bench(c: &mut Criterion) {
     };
     group.bench_function("whole build with PDF", |b| {
         b.iter(|| build(black_box(&case_path), &options).expect("builds"))
+    });
+    // What a reviewer's `verify` and an engineer's `package` add to a build.
+    let dir = build(&case_path, &options).expect("builds").dir;
+    group.bench_function("manifest check of the build folder", |b| {
+        let manifest = ejreport::manifest::read(&dir).expect("manifest");
+        b.iter(|| ejreport::manifest::check_folder(black_box(&dir), &manifest).expect("checks"))
+    });
+    let zip = out.path().join("package.zip");
+    group.bench_function("package the build folder", |b| {
+        b.iter(|| ejreport::package::package(black_box(&dir), &zip).expect("packages"))
+    });
+    group.bench_function("verify the package (rebuild with PDF)", |b| {
+        b.iter(|| {
+            let v = ejreport::verify::verify(black_box(&zip), &Engine::Embedded).expect("runs");
+            assert_eq!(v.verdict(), ejreport::verify::Verdict::Reproduced);
+        })
     });
     group.finish();
 }

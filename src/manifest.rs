@@ -129,6 +129,11 @@ pub fn platform() -> String {
     format!("{}-{}", std::env::consts::OS, std::env::consts::ARCH)
 }
 
+/// Lowercase hex SHA-256 of `bytes`, as `sha256sum` prints it.
+pub fn sha256_hex(bytes: &[u8]) -> String {
+    format!("{:x}", Sha256::digest(bytes))
+}
+
 /// Size and lowercase hex SHA-256 of a file, read in blocks.
 pub fn hash_file(path: &Path) -> io::Result<(u64, String)> {
     let mut file = fs::File::open(path)?;

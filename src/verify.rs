@@ -136,15 +136,13 @@ impl Verification {
         let tool = &self.manifest.tool;
         if tool.name != manifest::TOOL_NAME || tool.version != manifest::TOOL_VERSION {
             notes.push(format!(
-                "this package was made by {} {} and is verified by {} {}: files may differ because the tool changed, not the case. Verify it with {} {} (`cargo install {} --version {}`).",
+                "this package was made by {} {} and is verified by {} {}: files may differ because the tool changed, not the case. Verify it with {} {}.",
                 tool.name,
                 tool.version,
                 manifest::TOOL_NAME,
                 manifest::TOOL_VERSION,
                 tool.name,
                 tool.version,
-                tool.name,
-                tool.version
             ));
         }
         if self.manifest.platform != manifest::platform() {

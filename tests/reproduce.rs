@@ -118,6 +118,21 @@ fn the_manifest_lists_every_file_with_its_size_and_sha256() {
 }
 
 #[test]
+fn the_report_names_the_sha256_of_its_case_file() {
+    let out = tempfile::tempdir().unwrap();
+    let dir = built(out.path(), "smith");
+    let expected = sha256_hex(&fs::read(repo("cases/smith.yaml")).unwrap());
+    let m = read_json(&dir.join("manifest.json"));
+    assert_eq!(m["input"]["sha256"], expected);
+    let text = common::pdf_text_raw(&fs::read(dir.join("report.pdf")).unwrap());
+    let squeezed: String = text.split_whitespace().collect();
+    assert!(
+        squeezed.contains(&format!("SHA-256{expected}")),
+        "the first page states the case file's hash"
+    );
+}
+
+#[test]
 fn the_ro_crate_names_the_case_as_input_the_report_as_result_and_the_tool() {
     let out = tempfile::tempdir().unwrap();
     let dir = built(out.path(), "smith");
@@ -353,8 +368,13 @@ fn a_package_from_another_version_says_so() {
         "{summary}"
     );
     assert!(
-        summary.contains("cargo install ejreport --version 0.0.1"),
+        summary.contains("Verify it with ejreport 0.0.1."),
         "{summary}"
+    );
+    assert_eq!(
+        v.verdict(),
+        Verdict::Reproduced,
+        "the files themselves match"
     );
 }
 

@@ -57,6 +57,8 @@ pub struct FileInfo {
     pub file: String,
     /// The calibration file's text, verbatim.
     pub source: String,
+    /// SHA-256 of the calibration file's bytes.
+    pub sha256: String,
 }
 
 /// One result quantity.
@@ -378,6 +380,7 @@ pub fn build(c: &Calibrated, file: &str, source: &str) -> CalibrationContext {
             title: c.calibration.title.clone(),
             file: file.to_string(),
             source: source.to_string(),
+            sha256: crate::manifest::sha256_hex(source.as_bytes()),
         },
         units: Units::of(units),
         gravity: c.calibration.gravity,

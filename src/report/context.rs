@@ -69,6 +69,8 @@ pub struct CaseInfo {
     pub file: String,
     /// The case file's text, verbatim.
     pub source: String,
+    /// SHA-256 of the case file's bytes, tying the report to the exact file.
+    pub sha256: String,
 }
 
 /// Display unit symbols.
@@ -444,6 +446,7 @@ pub fn build(analysis: &Analysis, file: &str, source: &str) -> ReportContext {
             date: case.date.map(|d| d.to_string()),
             file: file.to_string(),
             source: source.to_string(),
+            sha256: crate::manifest::sha256_hex(source.as_bytes()),
         },
         units: Units::of(units),
         gravity: case.gravity,
