@@ -543,7 +543,7 @@ fn read_entry(checker: &mut Checker, path: &str, raw: &raw::Entry) -> Option<Mea
         Kind::Of(Dimension::Speed),
         Sign::NonNegative,
     );
-    let roll = checker.value(&at("roll"), &raw.roll, Kind::Plain, Sign::NonNegative);
+    let roll = checker.value(&at("roll"), &raw.roll, Kind::Rolls, Sign::NonNegative);
     let roll_rate = checker.value(
         &at("roll_rate"),
         &raw.roll_rate,

@@ -26,9 +26,10 @@
 ##   times           s, ms                      e.g. 0.45 s
 ##   accelerations   ft/s^2, m/s^2, g           (1 g = 9.80665 m/s^2)
 ## A bare number in a dimensional field is an error; units may be mixed
-## freely (conversions are exact). Drag factor, friction and roll numbers
-## are plain numbers without a unit; the only place the unit "rolls" is
-## written is a glazing entry's opened_at.
+## freely (conversions are exact). Drag factor and friction are plain
+## numbers without a unit. Roll numbers (revolutions) are plain numbers or
+## carry the unit "rolls" (4 or 4 rolls, 0.25 or 0.25 rolls); a glazing
+## entry's opened_at must carry it, since a time is allowed there too.
 ##
 ## RANGES. A field marked "one value or [low, high]" takes a single value or
 ## a two-value list with low <= high; the analysis solves every combination
@@ -65,7 +66,7 @@ vehicle:
   ## zero (ft, in, m, cm, mm). Table 1: 106 ft.
   roll_distance: 106 ft
   ## rolls (required, unless roll_angle is given): the total roll over the
-  ## roll distance, in revolutions; a plain number greater than zero.
+  ## roll distance, in revolutions (rolls); greater than zero.
   ## Table 1: 4 rolls.
   rolls: 4
   ## roll_angle (optional, instead of rolls): the same total roll as an
@@ -88,8 +89,8 @@ vehicle:
 ## cutoff (min_roll 0.25) applies. The values below are illustrative.
 # evidence:
   ## min_roll (optional): the quarter-turn cutoff; candidates ejected at a
-  ## roll number below it are excluded. A plain number of rolls, zero or
-  ## more (0 disables it) and at most the vehicle's total roll.
+  ## roll number below it are excluded. A number of rolls, zero or more
+  ## (0 disables it) and at most the vehicle's total roll.
   ## Default: 0.25.
 #   min_roll: 0.25
   ## forward_release_only (optional): true excludes backward releases, a
@@ -175,8 +176,8 @@ occupants:
     ## constraints (optional): injury and scene bounds on a predicted
     ## quantity; a candidate outside them is excluded. A list:
     ##   quantity (required): one of max_height (a length), landing_speed
-    ##     (a speed), slide (a length), throw (a length), roll (a plain
-    ##     roll number) or time_in_air (a time).
+    ##     (a speed), slide (a length), throw (a length), roll (a roll
+    ##     number, rolls) or time_in_air (a time).
     ##   min (optional): the lowest allowed value, in the quantity's units.
     ##   max (optional): the highest allowed value, not below min. Give min,
     ##     max or both.
@@ -191,7 +192,7 @@ occupants:
     ## observed (optional): values measured in a test or validation case
     ## (the paper's Table 2); the report compares the model with them. Leave
     ## it out for a real case. Table 2 and Table 3's values for 1L:
-    ##   roll (required): the roll number at ejection, a plain number, zero
+    ##   roll (required): the roll number at ejection (rolls), zero
     ##     or more.
     ##   launch (required): the observed launch direction, up or down.
     ##   throw (optional): the throw distance, a length of any sign.
@@ -201,7 +202,7 @@ occupants:
     ##     Table 3), printed next to ejreport's:
     ##     throw (optional): a length, one value or [low, high].
     ##     max_height (optional): a length, one value or [low, high].
-    ##     roll (optional): a plain roll number, one value or [low, high].
+    ##     roll (optional): a roll number, one value or [low, high].
     ##     source (optional): where the values come from, any text.
 #     observed:
 #       roll: 1.76

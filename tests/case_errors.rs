@@ -283,3 +283,32 @@ fn evidence_roll_numbers_beyond_the_total_roll_are_errors() {
         .is_ok()
     );
 }
+
+#[test]
+fn roll_numbers_may_carry_their_unit() {
+    let plain = parse(GOOD, "case.yaml").unwrap();
+    let text = GOOD.replace("rolls: 4", "rolls: 4 rolls").replace(
+        "title: Test case\n",
+        "title: Test case\nevidence:\n  min_roll: 0.5 rolls\n",
+    );
+    let with_unit = parse(&text, "case.yaml").unwrap();
+    assert_eq!(with_unit.vehicle.total_roll, plain.vehicle.total_roll);
+    assert_eq!(with_unit.evidence.min_roll, 0.5);
+    let one = parse(&GOOD.replace("rolls: 4", "rolls: 1 roll"), "case.yaml").unwrap();
+    assert_eq!(one.vehicle.total_roll, std::f64::consts::TAU);
+    // Another unit, or none that parses, is an error naming the forms allowed.
+    assert_error(
+        &fails("  rolls: 4\n", "  rolls: 4 deg\n"),
+        "vehicle.rolls",
+        4,
+        10,
+        "expected a roll number like `0.25` or `0.25 rolls`, found `4 deg`",
+    );
+    assert_error(
+        &fails("  rolls: 4\n", "  rolls: rolls\n"),
+        "vehicle.rolls",
+        4,
+        10,
+        "found `rolls`",
+    );
+}

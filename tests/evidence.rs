@@ -1173,7 +1173,7 @@ fn bare_numbers_where_units_are_required() {
         where_is(&text, "direction_tolerance", "10"),
         "has no unit",
     );
-    // A plain quantity takes a plain number.
+    // A roll constraint takes a roll number (`2` or `2 rolls`), not a length.
     let (text, e) = fails(
         "quantity: max_height\n        max: 20 ft",
         "quantity: roll\n        max: 2 ft",
@@ -1182,7 +1182,7 @@ fn bare_numbers_where_units_are_required() {
         &e,
         "occupants[0].constraints[0].max",
         where_is(&text, "max: 2", "2 ft"),
-        "plain number",
+        "expected a roll number like `0.25` or `0.25 rolls`",
     );
     // And a landing speed a speed.
     let (text, e) = fails("quantity: max_height", "quantity: landing_speed");

@@ -372,11 +372,22 @@ pub fn deserialize_document<T: serde::de::DeserializeOwned>(
     })
 }
 
+/// The number of a roll count written with its unit (`0.6 rolls`,
+/// `1 roll`), trimmed; `None` without the unit.
+fn strip_rolls(text: &str) -> Option<&str> {
+    let text = text.trim();
+    text.strip_suffix("rolls")
+        .or_else(|| text.strip_suffix("roll"))
+        .map(str::trim)
+}
+
 /// What kind of number a field holds.
 #[derive(Debug, Clone, Copy)]
 pub enum Kind {
-    /// A plain number (drag factor, friction, rolls).
+    /// A plain number (drag factor, friction).
     Plain,
+    /// A roll number (revolutions): plain, or with its unit, `0.25 rolls`.
+    Rolls,
     /// A dimensional value that must carry a unit.
     Of(Dimension),
 }
@@ -443,6 +454,22 @@ impl<'a> Checker<'a> {
                     return None;
                 }
             },
+            (Kind::Rolls, Scalar::Number(n)) => *n,
+            (Kind::Rolls, Scalar::Text(text)) => {
+                let number = strip_rolls(text).unwrap_or(text.trim());
+                match number.parse::<f64>() {
+                    Ok(n) => n,
+                    Err(_) => {
+                        self.error(
+                            path,
+                            format!(
+                                "expected a roll number like `0.25` or `0.25 rolls`, found `{text}`"
+                            ),
+                        );
+                        return None;
+                    }
+                }
+            }
             (Kind::Of(dim), Scalar::Number(n)) => {
                 self.error(
                     path,
@@ -625,7 +652,7 @@ impl<'a> Checker<'a> {
         );
         let total_roll = match (&raw.rolls, &raw.roll_angle) {
             (Some(rolls), None) => self
-                .value("vehicle.rolls", rolls, Kind::Plain, Sign::Positive)
+                .value("vehicle.rolls", rolls, Kind::Rolls, Sign::Positive)
                 .map(|r| r * TAU),
             (None, Some(angle)) => self.value(
                 "vehicle.roll_angle",
@@ -673,7 +700,7 @@ impl<'a> Checker<'a> {
 
     fn evidence(&mut self, raw: &raw::Evidence) -> Option<Evidence> {
         let min_roll = match &raw.min_roll {
-            Some(m) => self.value("evidence.min_roll", m, Kind::Plain, Sign::NonNegative),
+            Some(m) => self.value("evidence.min_roll", m, Kind::Rolls, Sign::NonNegative),
             None => Some(DEFAULT_MIN_ROLL),
         };
         let direction_tolerance = match &raw.direction_tolerance {
@@ -768,11 +795,8 @@ impl<'a> Checker<'a> {
         if text == "open" {
             return Some(OpenedAt::Open);
         }
-        if let Some(number) = text
-            .strip_suffix("rolls")
-            .or_else(|| text.strip_suffix("roll"))
-        {
-            return match number.trim().parse::<f64>() {
+        if let Some(number) = strip_rolls(text) {
+            return match number.parse::<f64>() {
                 Ok(r) if r.is_finite() && r >= 0.0 => Some(OpenedAt::Roll(r)),
                 _ => {
                     self.error(path, format!("`{text}`: {EXPECTED}"));
@@ -934,7 +958,7 @@ impl<'a> Checker<'a> {
         let roll = self.value(
             &format!("{path}.roll"),
             &raw.roll,
-            Kind::Plain,
+            Kind::Rolls,
             Sign::NonNegative,
         );
         let throw = match &raw.throw {
@@ -958,7 +982,7 @@ impl<'a> Checker<'a> {
                 };
                 let throw = range("throw", &p.throw, length);
                 let max_height = range("max_height", &p.max_height, length);
-                let roll = range("roll", &p.roll, Kind::Plain);
+                let roll = range("roll", &p.roll, Kind::Rolls);
                 Some(Published {
                     throw: throw?,
                     max_height: max_height?,
@@ -994,7 +1018,8 @@ impl<'a> Checker<'a> {
             );
             return None;
         };
-        let kind = quantity.dimension().map_or(Kind::Plain, Kind::Of);
+        // `roll` is the one dimensionless quantity.
+        let kind = quantity.dimension().map_or(Kind::Rolls, Kind::Of);
         let min = raw
             .min
             .as_ref()
