@@ -11,6 +11,8 @@
 //! applied directly, with obstacle heights found by dense sampling rather
 //! than by the concavity argument); its output is pasted below as tables.
 
+mod common;
+
 use std::f64::consts::{PI, TAU};
 
 use ejreport::analysis::{Analysis, OccupantAnalysis, analyse};
@@ -879,26 +881,10 @@ fn where_is(text: &str, anchor: &str, needle: &str) -> (usize, usize) {
     (line, column)
 }
 
-/// Asserts an error at `path` at `(line, column)` whose message contains
-/// `needle`, and that the displayed error shows all three.
+/// [`common::assert_error`] with the position as a `(line, column)` pair,
+/// as [`where_is`] gives it.
 fn assert_error(errors: &CaseErrors, path: &str, at: (usize, usize), needle: &str) {
-    let e = errors
-        .errors
-        .iter()
-        .find(|e| e.path == path)
-        .unwrap_or_else(|| panic!("no error at {path}:\n{errors}"));
-    let p = e.position.expect("error has a position");
-    assert_eq!((p.line, p.column), at, "position of {path}:\n{errors}");
-    assert!(
-        e.message.contains(needle),
-        "message for {path} lacks {needle:?}: {}",
-        e.message
-    );
-    let shown = errors.to_string();
-    assert!(
-        shown.contains(&format!("x.yaml:{}:{}: {path}: ", at.0, at.1)),
-        "{shown}"
-    );
+    common::assert_error(errors, path, at.0, at.1, needle);
 }
 
 #[test]

@@ -6,6 +6,7 @@ mod common;
 
 use std::fs;
 use std::path::{Path, PathBuf};
+use std::process::Command;
 
 use common::{ejreport_in as ejreport, options, repo, text};
 use ejreport::build::build;
@@ -661,4 +662,38 @@ fn two_cases_for_one_output_folder_are_refused_before_building() {
     let run = ejreport(work.path(), &["build", "cases", "--jobs", "0"]);
     assert_eq!(run.status.code(), Some(2));
     assert!(text(&run.stderr).contains("--jobs must be at least 1"));
+}
+
+#[test]
+fn bad_build_arguments_are_refused_with_their_name() {
+    let work = tempfile::tempdir().unwrap();
+    let run = ejreport(
+        &repo(""),
+        &["build", "cases/smith.yaml", "--jobs", "2", "--no-pdf"],
+    );
+    assert_eq!(run.status.code(), Some(2));
+    assert!(
+        text(&run.stderr).contains("--jobs applies to building a folder"),
+        "{}",
+        text(&run.stderr)
+    );
+    // A PDF date no calendar year 0 to 9999 holds is refused, not wrapped.
+    let mut opts = options(work.path(), None);
+    opts.source_date_epoch = Some(300_000_000_000);
+    let err = build(&repo("cases/expedition-calibration.yaml"), &opts).unwrap_err();
+    assert!(err.is_bad_input());
+    assert_eq!(
+        err.to_string(),
+        "the PDF date 300000000000 (Unix seconds) is outside the years 0 to 9999"
+    );
+    assert!(!work.path().join("expedition-calibration").exists());
+    let run = Command::new(env!("CARGO_BIN_EXE_ejreport"))
+        .args(["build", "cases/smith.yaml", "--no-pdf", "-o"])
+        .arg(work.path())
+        .current_dir(repo(""))
+        .env("SOURCE_DATE_EPOCH", "yesterday")
+        .output()
+        .unwrap();
+    assert_eq!(run.status.code(), Some(2));
+    assert!(text(&run.stderr).contains("SOURCE_DATE_EPOCH must be whole seconds since 1970"));
 }
