@@ -119,6 +119,17 @@ impl Watcher {
         });
     }
 
+    /// Reads lines until none has come for `quiet` (within [`REBUILD`]), so
+    /// that a check of silence starts with no rebuild still pending: one save
+    /// may give two rebuilds under load, e.g. when notify adds the watch of a
+    /// folder created just before (see `src/watch.rs`).
+    fn settle(&self, quiet: Duration) {
+        let deadline = Instant::now() + REBUILD;
+        while self.lines.recv_timeout(quiet).is_ok() {
+            assert!(Instant::now() < deadline, "ejreport watch never settled");
+        }
+    }
+
     /// Asserts that nothing is printed for `quiet`.
     fn quiet_for(&self, quiet: Duration, after: &str) {
         if let Ok(line) = self.lines.recv_timeout(quiet) {
@@ -217,6 +228,7 @@ fn watch_rebuilds_on_every_save_and_keeps_the_last_good_report() {
     );
 
     // Unrelated files in the same folder change nothing.
+    w.settle(Duration::from_millis(800));
     fs::write(tmp.path().join("notes.txt"), "call the police department").unwrap();
     fs::write(tmp.path().join("other.yaml"), "title: another case").unwrap();
     w.quiet_for(Duration::from_millis(1500), "an unrelated file");
@@ -252,7 +264,8 @@ fn watch_follows_the_template_folder() {
             .contains("Second draft.")
     );
 
-    // Editing the part in the subfolder.
+    // Editing the part in the subfolder (once the new folder's events are in).
+    w.settle(Duration::from_millis(800));
     fs::write(templates.join("parts/extra.typ.j2"), "Third draft.\n").unwrap();
     w.wrote("rebuild after editing the part");
     assert!(
@@ -262,6 +275,7 @@ fn watch_follows_the_template_folder() {
     );
 
     // Editors' swap files in the template folder change nothing.
+    w.settle(Duration::from_millis(800));
     fs::write(templates.join(".report.typ.j2.swp"), "swap").unwrap();
     fs::write(templates.join("parts/extra.typ.j2~"), "backup").unwrap();
     w.quiet_for(Duration::from_millis(1500), "a swap file");
