@@ -6,7 +6,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use std::path::Path;
 
-use ejreport::build::{BuildOptions, build};
+use ejreport::folder::build::{BuildOptions, build};
 use ejreport::report::{Templates, render};
 use ejreport::typeset::Engine;
 
@@ -43,17 +43,17 @@ fn bench(c: &mut Criterion) {
     // What a reviewer's `verify` and an engineer's `package` add to a build.
     let dir = build(&case_path, &options).expect("builds").dir;
     group.bench_function("manifest check of the build folder", |b| {
-        let manifest = ejreport::manifest::read(&dir).expect("manifest");
-        b.iter(|| ejreport::manifest::check_folder(black_box(&dir), &manifest).expect("checks"))
+        let manifest = ejreport::folder::manifest::read(&dir).expect("manifest");
+        b.iter(|| ejreport::folder::manifest::check_folder(black_box(&dir), &manifest).expect("checks"))
     });
     let zip = out.path().join("package.zip");
     group.bench_function("package the build folder", |b| {
-        b.iter(|| ejreport::package::package(black_box(&dir), &zip).expect("packages"))
+        b.iter(|| ejreport::folder::package::package(black_box(&dir), &zip).expect("packages"))
     });
     group.bench_function("verify the package (rebuild with PDF)", |b| {
         b.iter(|| {
-            let v = ejreport::verify::verify(black_box(&zip), &Engine::Embedded).expect("runs");
-            assert_eq!(v.verdict(), ejreport::verify::Verdict::Reproduced);
+            let v = ejreport::folder::verify::verify(black_box(&zip), &Engine::Embedded).expect("runs");
+            assert_eq!(v.verdict(), ejreport::folder::verify::Verdict::Reproduced);
         })
     });
     group.finish();

@@ -6,17 +6,17 @@
 
 use crate::case::{Case, Occupant};
 use crate::format::Formatter;
-use crate::quantity::CANDIDATE_FIELDS;
-use crate::scenario::{self, Scenario, Span};
-use crate::solver::{self, Candidate, Corner};
-use crate::validation::{self, Validation};
+use crate::solve::scenario::{self, Scenario, ScenarioId, Spans};
+use crate::motion::{self, SharedMotion, VehicleCorner};
+use crate::solve::{self, Candidate, Corner, CornerSolution};
+use crate::verdict::validation::{self, Validation};
 use crate::verdict::{self, Verdict};
 
 /// A candidate with its scenario name and verdict.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Assessed {
     pub candidate: Candidate,
-    pub scenario: String,
+    pub scenario: ScenarioId,
     pub verdict: Verdict,
 }
 
@@ -26,17 +26,19 @@ pub struct AssessedScenario {
     pub scenario: Scenario,
     /// True when at least one member is kept.
     pub survives: bool,
-    /// Spans over the kept members, in [`CANDIDATE_FIELDS`] order (`None` if none is kept).
-    pub kept_spans: Option<Vec<Span>>,
+    /// Spans over the kept members (`None` if none is kept).
+    pub kept_spans: Option<Spans>,
     /// Members that are kept, by index into the occupant's candidates.
     pub kept_members: Vec<usize>,
 }
 
 /// Everything computed for one occupant.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct OccupantAnalysis {
     pub occupant: Occupant,
     pub corners: Vec<Corner>,
+    /// Each corner's model and the residual the search sampled, by corner.
+    pub solutions: Vec<CornerSolution>,
     /// Sorted by corner, then time.
     pub candidates: Vec<Assessed>,
     pub scenarios: Vec<AssessedScenario>,
@@ -46,9 +48,11 @@ pub struct OccupantAnalysis {
 }
 
 /// The analysis of a whole case.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct Analysis {
     pub case: Case,
+    /// The vehicle's motion at each of its corners (one per drag-factor end).
+    pub vehicle: Vec<(VehicleCorner, SharedMotion)>,
     pub occupants: Vec<OccupantAnalysis>,
 }
 
@@ -59,17 +63,26 @@ pub fn analyse(case: &Case) -> Analysis {
         .iter()
         .map(|o| analyse_occupant(case, o))
         .collect();
+    let vehicle = solve::corner::vehicle_corners(case)
+        .into_iter()
+        .map(|corner| {
+            let motion = motion::for_corner(&case.vehicle, &corner, case.gravity);
+            (corner, motion)
+        })
+        .collect();
     Analysis {
         case: case.clone(),
+        vehicle,
         occupants,
     }
 }
 
 fn analyse_occupant(case: &Case, occupant: &Occupant) -> OccupantAnalysis {
-    let (corners, candidates) = solver::solve_occupant(case, occupant);
-    let names = scenario::scenario_names(&candidates, occupant.portal_angle);
-    let scenarios = scenario::group(&candidates, &names, corners.len());
-    let format = Formatter::new(case.units);
+    let (solutions, candidates) = solve::solve_occupant(case, occupant);
+    let corners: Vec<Corner> = solutions.iter().map(|s| s.model.corner).collect();
+    let ids = scenario::scenario_ids(&candidates, occupant.portal_angle);
+    let scenarios = scenario::group(&candidates, &ids, corners.len());
+    let _format = Formatter::new(case.units);
     let glazing = occupant
         .portal
         .as_ref()
@@ -86,7 +99,7 @@ fn analyse_occupant(case: &Case, occupant: &Occupant) -> OccupantAnalysis {
         glazing,
         roll_distance: case.vehicle.roll_distance,
         gravity: case.gravity,
-        format: &format,
+
     };
     let validation = occupant
         .observed
@@ -94,10 +107,9 @@ fn analyse_occupant(case: &Case, occupant: &Occupant) -> OccupantAnalysis {
         .map(|o| validation::compare(o, &candidates, corners.len()));
     let assessed: Vec<Assessed> = candidates
         .into_iter()
-        .zip(names)
+        .zip(ids)
         .map(|(candidate, scenario)| {
-            let radius = corners[candidate.corner].launch_radius;
-            let verdict = verdict::assess(&candidate, radius, &context);
+            let verdict = verdict::assess(&candidate, &context);
             Assessed {
                 candidate,
                 scenario,
@@ -114,14 +126,7 @@ fn analyse_occupant(case: &Case, occupant: &Occupant) -> OccupantAnalysis {
                 .copied()
                 .filter(|&i| assessed[i].verdict.kept())
                 .collect();
-            let kept_spans = (!kept_members.is_empty()).then(|| {
-                CANDIDATE_FIELDS
-                    .iter()
-                    .filter_map(|f| {
-                        Span::of(f, kept_members.iter().map(|&i| &assessed[i].candidate))
-                    })
-                    .collect()
-            });
+            let kept_spans = Spans::of(kept_members.iter().map(|&i| &assessed[i].candidate));
             AssessedScenario {
                 survives: !kept_members.is_empty(),
                 scenario,
@@ -133,6 +138,7 @@ fn analyse_occupant(case: &Case, occupant: &Occupant) -> OccupantAnalysis {
     OccupantAnalysis {
         occupant: occupant.clone(),
         corners,
+        solutions,
         candidates: assessed,
         scenarios,
         notes,

@@ -6,7 +6,7 @@
 //! use it.) Rounding is Rust's correctly rounded decimal formatting; a
 //! negative value that rounds to zero prints as `0`, never `-0`.
 
-use crate::quantity::UnitKind;
+use crate::units::Kind;
 use crate::units::UnitSystem;
 
 /// The range separator: an en dash with spaces, as in `77 – 136 ft`.
@@ -42,7 +42,7 @@ impl Formatter {
     }
 
     /// An SI value of the given kind in display units, with its unit symbol.
-    pub fn value(&self, kind: UnitKind, si: f64, decimals: usize) -> String {
+    pub fn value(&self, kind: Kind, si: f64, decimals: usize) -> String {
         let number = fixed(kind.display(self.units, si), decimals);
         match kind.unit(self.units) {
             Some(unit) => format!("{number} {unit}"),
@@ -51,12 +51,12 @@ impl Formatter {
     }
 
     /// The number alone, in display units.
-    pub fn number(&self, kind: UnitKind, si: f64, decimals: usize) -> String {
+    pub fn number(&self, kind: Kind, si: f64, decimals: usize) -> String {
         fixed(kind.display(self.units, si), decimals)
     }
 
     /// A range `low – high unit`; a single value when both ends print the same.
-    pub fn range(&self, kind: UnitKind, low: f64, high: f64, decimals: usize) -> String {
+    pub fn range(&self, kind: Kind, low: f64, high: f64, decimals: usize) -> String {
         let (a, b) = (
             self.number(kind, low, decimals),
             self.number(kind, high, decimals),
@@ -75,7 +75,7 @@ impl Formatter {
     /// Two values of one kind to compare in a reason ("0.24 < 0.25"), with
     /// as many more decimals as it takes (up to six more) for values that
     /// differ to print differently, so a reason never reads "0.25 < 0.25".
-    pub fn distinct(&self, kind: UnitKind, a: f64, b: f64, decimals: usize) -> (String, String) {
+    pub fn distinct(&self, kind: Kind, a: f64, b: f64, decimals: usize) -> (String, String) {
         let mut d = decimals;
         while a != b && d < decimals + 6 && self.number(kind, a, d) == self.number(kind, b, d) {
             d += 1;
@@ -85,12 +85,12 @@ impl Formatter {
 
     /// A length with the default decimals (whole feet or metres to 0.1).
     pub fn length(&self, si: f64) -> String {
-        self.value(UnitKind::Length, si, self.length_decimals())
+        self.value(Kind::Length, si, self.length_decimals())
     }
 
     /// A length range with the default decimals.
     pub fn length_range(&self, low: f64, high: f64) -> String {
-        self.range(UnitKind::Length, low, high, self.length_decimals())
+        self.range(Kind::Length, low, high, self.length_decimals())
     }
 
     /// Decimals for lengths: whole feet, or tenths of a metre.
@@ -103,11 +103,21 @@ impl Formatter {
 
     /// Decimals for a quantity of `kind` in this unit system (SI lengths need
     /// one more decimal than feet to carry the same information).
-    pub fn decimals(&self, kind: UnitKind, default: usize) -> usize {
+    pub fn decimals(&self, kind: Kind, default: usize) -> usize {
         match (self.units, kind) {
-            (UnitSystem::Si, UnitKind::Length) => default + 1,
+            (UnitSystem::Si, Kind::Length) => default + 1,
             _ => default,
         }
+    }
+}
+
+/// A published value as written: its display value without trailing zeros.
+pub fn as_written(kind: Kind, units: UnitSystem, si: f64) -> String {
+    let text = fixed(kind.display(units, si), 3);
+    if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        text
     }
 }
 
@@ -161,15 +171,15 @@ mod tests {
     fn distinct_values_never_print_the_same() {
         let f = Formatter::new(UnitSystem::Us);
         assert_eq!(
-            f.distinct(UnitKind::Plain, 0.2499, 0.25, 2),
+            f.distinct(Kind::Plain, 0.2499, 0.25, 2),
             ("0.2499".into(), "0.2500".into())
         );
         assert_eq!(
-            f.distinct(UnitKind::Plain, 0.1, 0.25, 2),
+            f.distinct(Kind::Plain, 0.1, 0.25, 2),
             ("0.10".into(), "0.25".into())
         );
         assert_eq!(
-            f.distinct(UnitKind::Length, 20.0 * FOOT, 20.0 * FOOT, 1),
+            f.distinct(Kind::Length, 20.0 * FOOT, 20.0 * FOOT, 1),
             ("20.0 ft".into(), "20.0 ft".into())
         );
     }
@@ -178,14 +188,14 @@ mod tests {
     fn ranges_with_units() {
         let f = Formatter::new(UnitSystem::Us);
         assert_eq!(
-            f.range(UnitKind::Length, 77.0 * FOOT, 136.0 * FOOT, 0),
+            f.range(Kind::Length, 77.0 * FOOT, 136.0 * FOOT, 0),
             "77 – 136 ft"
         );
         assert_eq!(
-            f.range(UnitKind::Length, 77.2 * FOOT, 76.9 * FOOT, 0),
+            f.range(Kind::Length, 77.2 * FOOT, 76.9 * FOOT, 0),
             "77 ft"
         );
-        assert_eq!(f.range(UnitKind::Plain, 1.65, 1.8, 2), "1.65 – 1.80");
+        assert_eq!(f.range(Kind::Plain, 1.65, 1.8, 2), "1.65 – 1.80");
         let si = Formatter::new(UnitSystem::Si);
         assert_eq!(si.length(10.0 * FOOT), "3.0 m");
     }

@@ -1,50 +1,43 @@
 //! ejreport: occupant-ejection trajectory analysis for rollover crashes, after
 //! J. R. Funk, "Trajectory Model of Occupants Ejected in Rollover Crashes".
 //!
-//! The flow, one module per stage:
+//! The flow, one folder per stage, each using only the stages above it:
 //!
 //! | stage | module |
 //! |---|---|
-//! | case file → validated model inputs | [`case`] (units in [`units`]) |
-//! | a commented case template | [`init`] |
-//! | the paper's equations | [`model`] |
-//! | every ejection time matching the rest position | [`solver`] (numerics in [`roots`]) |
-//! | scenarios and bracketed ranges | [`scenario`] |
-//! | evidence → verdicts | [`verdict`] |
-//! | validation against observed values (Table 3) | [`validation`] |
-//! | the whole pipeline | [`analysis`] |
-//! | outputs of `solve` | [`output`] |
-//! | report context, templates and figures | [`report`] (charts in [`figure`]) |
+//! | case file → validated model inputs (SI) | [`case`] |
+//! | vehicle motion x_cg(t), v_cg(t), θ(t), ω(t) (eqs. 1 to 8) | [`motion`] |
+//! | occupant ejection model (eqs. 9 to 21; inverse, eqs. 22 to 25) | [`occupant`] |
+//! | corners, every root, candidates and scenarios | [`solve`] |
+//! | evidence → verdicts; validation against Table 3 | [`verdict`] |
+//! | the whole pure pipeline of a case | [`analysis`] |
+//! | calibration of friction and launch radius (Table 2) | [`calibrate`] |
+//! | tables, CSV and JSON of `solve` and `calibrate` | [`export`] |
+//! | report context, figures and templates | [`report`] (charts in [`chart`]) |
 //! | Typst → PDF | [`typeset`] |
-//! | one case → one atomic output folder | [`build`] |
-//! | the folder's manifest and RO-Crate | [`manifest`] |
-//! | every case under a folder, in parallel | [`batch`] |
-//! | a build folder ↔ a deterministic zip | [`package`] |
-//! | rebuild and compare with the manifest | [`verify`] |
-//! | rebuild on every save | [`watch`] |
+//! | the output folder: build, manifest, batch, package, verify, watch | [`folder`] |
 //!
-//! Everything up to [`analysis`] is pure: values in, values out.
+//! Shared by all: [`units`] (the one unit system and the kinds of
+//! quantity), [`format`] (the one number-formatting layer), [`tool`] (the
+//! tool's identity and its output file names), [`error`] (the error
+//! classes and their exit codes).
+//!
+//! Everything above [`folder`] is pure: values in, values out. Only
+//! [`folder`] and the command line touch the file system.
 
 pub mod analysis;
-pub mod batch;
-pub mod build;
 pub mod calibrate;
 pub mod case;
-pub mod figure;
+pub mod chart;
+pub mod error;
+pub mod export;
+pub mod folder;
 pub mod format;
-pub mod init;
-pub mod manifest;
-pub mod model;
-pub mod output;
-pub mod package;
-pub mod quantity;
+pub mod motion;
+pub mod occupant;
 pub mod report;
-pub mod roots;
-pub mod scenario;
-pub mod solver;
+pub mod solve;
+pub mod tool;
 pub mod typeset;
 pub mod units;
-pub mod validation;
 pub mod verdict;
-pub mod verify;
-pub mod watch;

@@ -4,7 +4,7 @@
 //! owns the two boundaries where other units appear: *parsing* a case-file
 //! value such as `106 ft` or `467 deg/s` into an SI number, and the *display
 //! system* (`us` or `si`) that says which unit each kind of quantity is shown
-//! in. Every conversion factor is exact by definition (1 ft = 0.3048 m,
+//! in, both by the one [`Kind`] enum. Every conversion factor is exact by definition (1 ft = 0.3048 m,
 //! 1 in = 0.0254 m, 1 mph = 0.44704 m/s, 1 g = 9.80665 m/s²).
 //!
 //! Number formatting (decimals, range dashes) is not here: see [`crate::format`].
@@ -27,51 +27,70 @@ pub const STANDARD_GRAVITY: f64 = 9.80665;
 /// The paper's value of g, 32.2 ft/s², in m/s²: the default gravity of a case.
 pub const PAPER_GRAVITY: f64 = 32.2 * FOOT;
 
-/// The kind of a dimensional quantity, which fixes the units it may be written in.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Dimension {
+/// The physical kind of a quantity: what it may be written in, and what
+/// it is shown in. The one such enum: case files are parsed with it, and
+/// tables, CSV columns and reports display with it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Kind {
+    /// Distances and positions (shown in ft or m).
     Length,
+    /// Launch radii: a length shown in in or cm.
+    Radius,
+    /// Speeds (mph or km/h).
     Speed,
+    /// Angles (deg).
     Angle,
-    AngularRate,
+    /// Roll rates (deg/s).
+    RollRate,
+    /// Times (s).
     Time,
+    /// Accelerations (ft/s² or m/s²).
     Acceleration,
+    /// Roll numbers (revolutions): written bare or with their unit, `0.25 rolls`.
+    Rolls,
+    /// Dimensionless numbers (friction, drag factor), written bare.
+    Plain,
 }
 
-impl Dimension {
-    /// The units accepted for this dimension and their factor to SI.
+impl Kind {
+    /// The units accepted for this kind and their factor to SI (none for
+    /// roll numbers and plain numbers).
     fn units(self) -> &'static [(&'static str, f64)] {
         match self {
-            Dimension::Length => &[
+            Kind::Length | Kind::Radius => &[
                 ("ft", FOOT),
                 ("in", INCH),
                 ("m", 1.0),
                 ("cm", 0.01),
                 ("mm", 0.001),
             ],
-            Dimension::Speed => &[("mph", MPH), ("km/h", KMH), ("ft/s", FOOT), ("m/s", 1.0)],
-            Dimension::Angle => &[("deg", DEGREE), ("rad", 1.0)],
-            Dimension::AngularRate => &[("deg/s", DEGREE), ("rad/s", 1.0)],
-            Dimension::Time => &[("s", 1.0), ("ms", 0.001)],
-            Dimension::Acceleration => &[
+            Kind::Speed => &[("mph", MPH), ("km/h", KMH), ("ft/s", FOOT), ("m/s", 1.0)],
+            Kind::Angle => &[("deg", DEGREE), ("rad", 1.0)],
+            Kind::RollRate => &[("deg/s", DEGREE), ("rad/s", 1.0)],
+            Kind::Time => &[("s", 1.0), ("ms", 0.001)],
+            Kind::Acceleration => &[
                 ("ft/s^2", FOOT),
                 ("ft/s²", FOOT),
                 ("m/s^2", 1.0),
                 ("m/s²", 1.0),
                 ("g", STANDARD_GRAVITY),
             ],
+            Kind::Rolls | Kind::Plain => &[],
         }
     }
 
     /// What the user should have written, e.g. "a length with its unit, like `106 ft` (units: ft, in, m, cm, mm)".
     pub fn expected(self) -> String {
         let (noun, example) = match self {
-            Dimension::Length => ("a length", "106 ft"),
-            Dimension::Speed => ("a speed", "43 mph"),
-            Dimension::Angle => ("an angle", "130 deg"),
-            Dimension::AngularRate => ("a roll rate", "467 deg/s"),
-            Dimension::Time => ("a time", "0.9 s"),
-            Dimension::Acceleration => ("an acceleration", "32.2 ft/s^2"),
+            Kind::Length => ("a length", "106 ft"),
+            Kind::Radius => ("a length", "48 in"),
+            Kind::Speed => ("a speed", "43 mph"),
+            Kind::Angle => ("an angle", "130 deg"),
+            Kind::RollRate => ("a roll rate", "467 deg/s"),
+            Kind::Time => ("a time", "0.9 s"),
+            Kind::Acceleration => ("an acceleration", "32.2 ft/s^2"),
+            Kind::Rolls => return "a roll number like `0.25` or `0.25 rolls`".to_string(),
+            Kind::Plain => return "a plain number".to_string(),
         };
         let names: Vec<&str> = self
             .units()
@@ -85,7 +104,13 @@ impl Dimension {
         )
     }
 
-    /// Parses `"<number> <unit>"` into an SI value.
+    /// True for kinds written with a unit (`106 ft`); roll numbers and
+    /// plain numbers are written bare.
+    pub fn has_unit(self) -> bool {
+        !self.units().is_empty()
+    }
+
+    /// Parses `"<number> <unit>"` into an SI value (for a kind with units).
     pub fn parse(self, text: &str) -> Result<f64, String> {
         let text = text.trim();
         let split = text
@@ -112,6 +137,44 @@ impl Dimension {
                 "unknown unit `{unit}` in `{text}`: expected {}",
                 self.expected()
             )),
+        }
+    }
+    /// The display unit in `units`, or `None` for plain numbers.
+    pub fn unit(self, units: UnitSystem) -> Option<DisplayUnit> {
+        match self {
+            Kind::Length => Some(units.length()),
+            Kind::Radius => Some(units.radius()),
+            Kind::Speed => Some(units.speed()),
+            Kind::Angle => Some(DEG),
+            Kind::RollRate => Some(DEG_PER_S),
+            Kind::Time => Some(SECOND),
+            Kind::Acceleration => Some(units.acceleration()),
+            Kind::Rolls | Kind::Plain => None,
+        }
+    }
+
+    /// Converts an SI value into the display unit.
+    pub fn display(self, units: UnitSystem, si: f64) -> f64 {
+        self.unit(units).map_or(si, |u| u.from_si(si))
+    }
+
+    /// The column name for a quantity called `key`, e.g. `throw_ft`, `roll`.
+    pub fn column(self, key: &str, units: UnitSystem) -> String {
+        match self.unit(units) {
+            Some(unit) => format!("{key}_{}", unit.column),
+            None => key.to_string(),
+        }
+    }
+
+    /// Decimals shown in tables and reports (CSV and JSON keep full precision).
+    pub fn decimals(self) -> usize {
+        match self {
+            Kind::Length
+            | Kind::Radius
+            | Kind::Speed
+            | Kind::Angle
+            | Kind::RollRate => 0,
+            Kind::Time | Kind::Acceleration | Kind::Rolls | Kind::Plain => 2,
         }
     }
 }
@@ -252,37 +315,37 @@ mod tests {
 
     #[test]
     fn parses_every_unit_exactly() {
-        assert_eq!(Dimension::Length.parse("106 ft"), Ok(106.0 * 0.3048));
-        assert_eq!(Dimension::Length.parse("48 in"), Ok(48.0 * 0.0254));
-        assert_eq!(Dimension::Length.parse("122 cm"), Ok(1.22));
-        assert_eq!(Dimension::Speed.parse("43 mph"), Ok(43.0 * 0.44704));
-        assert_eq!(Dimension::Speed.parse("36 km/h"), Ok(10.0));
-        assert_eq!(Dimension::Speed.parse("10 ft/s"), Ok(3.048));
-        assert_eq!(Dimension::Angle.parse("180 deg"), Ok(PI));
-        assert_eq!(Dimension::AngularRate.parse("8.2 rad/s"), Ok(8.2));
-        assert_eq!(Dimension::Time.parse("250 ms"), Ok(0.25));
-        assert_eq!(Dimension::Acceleration.parse("1 g"), Ok(9.80665));
+        assert_eq!(Kind::Length.parse("106 ft"), Ok(106.0 * 0.3048));
+        assert_eq!(Kind::Length.parse("48 in"), Ok(48.0 * 0.0254));
+        assert_eq!(Kind::Length.parse("122 cm"), Ok(1.22));
+        assert_eq!(Kind::Speed.parse("43 mph"), Ok(43.0 * 0.44704));
+        assert_eq!(Kind::Speed.parse("36 km/h"), Ok(10.0));
+        assert_eq!(Kind::Speed.parse("10 ft/s"), Ok(3.048));
+        assert_eq!(Kind::Angle.parse("180 deg"), Ok(PI));
+        assert_eq!(Kind::RollRate.parse("8.2 rad/s"), Ok(8.2));
+        assert_eq!(Kind::Time.parse("250 ms"), Ok(0.25));
+        assert_eq!(Kind::Acceleration.parse("1 g"), Ok(9.80665));
         assert_eq!(
-            Dimension::Acceleration.parse("32.2 ft/s^2"),
+            Kind::Acceleration.parse("32.2 ft/s^2"),
             Ok(PAPER_GRAVITY)
         );
-        assert_eq!(Dimension::Length.parse("1e2 m"), Ok(100.0));
-        assert_eq!(Dimension::Length.parse("-3 ft"), Ok(-3.0 * FOOT));
+        assert_eq!(Kind::Length.parse("1e2 m"), Ok(100.0));
+        assert_eq!(Kind::Length.parse("-3 ft"), Ok(-3.0 * FOOT));
     }
 
     #[test]
     fn rejects_missing_wrong_or_unknown_units() {
-        let err = Dimension::Length.parse("106").unwrap_err();
+        let err = Kind::Length.parse("106").unwrap_err();
         assert!(
             err.contains("has no unit") && err.contains("106 ft"),
             "{err}"
         );
-        let err = Dimension::Length.parse("106 mph").unwrap_err();
+        let err = Kind::Length.parse("106 mph").unwrap_err();
         assert!(err.contains("unknown unit `mph`"), "{err}");
-        let err = Dimension::Speed.parse("fast mph").unwrap_err();
+        let err = Kind::Speed.parse("fast mph").unwrap_err();
         assert!(err.contains("is not a speed"), "{err}");
-        assert!(Dimension::Length.parse("NaN ft").is_err());
-        assert!(Dimension::Length.parse("inf ft").is_err());
+        assert!(Kind::Length.parse("NaN ft").is_err());
+        assert!(Kind::Length.parse("inf ft").is_err());
     }
 
     #[test]

@@ -11,7 +11,7 @@ use std::fs;
 use std::path::PathBuf;
 
 use common::{options, read, repo, snapshot_dir};
-use ejreport::build::build;
+use ejreport::folder::build::build;
 use ejreport::report::Templates;
 use ejreport::typeset::Engine;
 

@@ -22,7 +22,7 @@ use ejreport::calibrate::{
     equivalent_max_height, launch_height_for, slide_friction,
 };
 use ejreport::case::{CaseErrors, Launch};
-use ejreport::model::ejection::{
+use ejreport::occupant::{
     landing_vertical_speed, launch_position, launch_velocity, max_height, slide_distance,
     throw_distance, time_in_air,
 };

@@ -6,7 +6,7 @@ mod common;
 use std::fs;
 
 use common::{options, read, repo, snapshot_dir};
-use ejreport::build::build;
+use ejreport::folder::build::build;
 use ejreport::calibrate;
 use ejreport::typeset::Engine;
 

@@ -22,8 +22,8 @@ use ejreport::case::{
 };
 use ejreport::format::Formatter;
 use ejreport::model::{Ejection, OccupantParams, VehicleDynamics, eject};
-use ejreport::quantity::CANDIDATE_FIELDS;
-use ejreport::solver::{Candidate, solve_occupant};
+use ejreport::solve::quantity::CANDIDATE_FIELDS;
+use ejreport::solve::{Candidate, solve_occupant};
 use ejreport::units::{DEGREE, FOOT, INCH, MPH, UnitSystem};
 use ejreport::verdict::{
     Context, Effect, Reason, Rule, assess, constraint_check, direction, forward_release, glazing,
@@ -1483,7 +1483,7 @@ fn check_expected(case: &Case, analysis: &Analysis, expected: &[Expected]) {
         );
         for (a, w) in o.candidates.iter().zip(want) {
             let c = &a.candidate;
-            let code = o.corners[c.corner].code();
+            let code = c.corner.code();
             assert_eq!(code, w.1, "{}", o.occupant.id);
             assert!(
                 (c.ejection.time - w.2).abs() < 1e-9,
@@ -1529,7 +1529,7 @@ fn reason_of<'a>(o: &'a OccupantAnalysis, code: &str, scenario: &str, rule: Rule
     let a = o
         .candidates
         .iter()
-        .find(|a| o.corners[a.candidate.corner].code() == code && a.scenario == scenario)
+        .find(|a| a.candidate.corner.code() == code && a.scenario == scenario)
         .unwrap_or_else(|| panic!("{} has no {code} {scenario}", o.occupant.id));
     &a.verdict
         .reasons
@@ -1590,7 +1590,7 @@ fn example_glazing_case_verdicts() {
         .candidates
         .iter()
         .filter(|a| a.verdict.kept())
-        .map(|a| r3.corners[a.candidate.corner].code())
+        .map(|a| a.candidate.corner.code())
         .collect();
     assert_eq!(kept, ["LLH", "LHL", "LHH", "HLH", "HHH"]);
 }

@@ -48,7 +48,7 @@ fn init_writes_a_valid_case_titled_by_its_name() {
         "wrote cases/smith-2027.yaml\nedit it, then: ejreport check cases/smith-2027.yaml\n"
     );
     let written = std::fs::read_to_string(dir.path().join("cases/smith-2027.yaml")).unwrap();
-    assert_eq!(written, ejreport::init::template("smith-2027"));
+    assert_eq!(written, ejreport::case::template::template("smith-2027"));
     assert_eq!(listing(&dir.path().join("cases")), ["smith-2027.yaml"]);
 
     let case = ejreport::case::parse(&written, "smith-2027.yaml").expect("a valid case");
@@ -115,7 +115,7 @@ fn an_existing_file_is_replaced_only_with_force() {
     assert!(out.status.success(), "{}", text(&out.stderr));
     assert_eq!(
         std::fs::read_to_string(&path).unwrap(),
-        ejreport::init::template("x")
+        ejreport::case::template::template("x")
     );
     assert_eq!(listing(&cases), ["x.yaml"], "no temporary file is left");
 }
@@ -269,7 +269,7 @@ fn variants(template: &str) -> Result<Vec<(String, String)>, String> {
 
 #[test]
 fn every_line_follows_the_convention_and_every_example_is_valid() {
-    let template = ejreport::init::template("convention");
+    let template = ejreport::case::template::template("convention");
     let kinds = kinds(&template).unwrap();
     let count = |k: Kind| kinds.iter().filter(|&&x| x == k).count();
     assert!(
@@ -594,14 +594,14 @@ fn the_schema_is_read_from_the_source() {
 
 #[test]
 fn the_template_has_every_key_of_the_schema() {
-    let template = ejreport::init::template("keys");
+    let template = ejreport::case::template::template("keys");
     let gaps = gaps(&template);
     assert!(gaps.is_empty(), "{gaps:#?}");
 }
 
 #[test]
 fn the_template_names_every_value_of_the_word_fields() {
-    let template = ejreport::init::template("words");
+    let template = ejreport::case::template::template("words");
     let (schema, _) = case_schema();
     let quantities: Vec<&str> = CASE_SOURCE
         .lines()
@@ -647,7 +647,7 @@ fn has_key(line: &str, key: &str) -> bool {
 /// from the template makes it report a gap.
 #[test]
 fn dropping_any_key_from_the_template_is_noticed() {
-    let template = ejreport::init::template("mutation");
+    let template = ejreport::case::template::template("mutation");
     let (_, expected) = case_schema();
     let keys: BTreeSet<&str> = expected
         .iter()

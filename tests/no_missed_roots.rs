@@ -10,7 +10,7 @@
 
 use ejreport::case::RestPosition;
 use ejreport::model::{OccupantParams, PlanPath, VehicleDynamics};
-use ejreport::solver::{Residual, find_roots};
+use ejreport::solve::{Residual, find_roots};
 
 /// A small deterministic generator (SplitMix64), so failures reproduce.
 struct Rng(u64);

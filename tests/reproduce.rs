@@ -9,12 +9,12 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use common::{ejreport_in as ejreport, options, repo, text};
-use ejreport::build::build;
-use ejreport::manifest::{self, Departure};
-use ejreport::package::{self, PackageError};
+use ejreport::folder::build::build;
+use ejreport::folder::manifest::{self, Departure};
+use ejreport::folder::package::{self, PackageError};
 use ejreport::report::Templates;
 use ejreport::typeset::Engine;
-use ejreport::verify::{self, Difference, Verdict, VerifyError};
+use ejreport::folder::verify::{self, Difference, Verdict, VerifyError};
 use serde_json::Value;
 use sha2::Digest;
 

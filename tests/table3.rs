@@ -173,7 +173,7 @@ fn figure_6_dummy_2r_has_eight_candidates() {
             .map(|c| {
                 o.candidates
                     .iter()
-                    .filter(|a| a.candidate.corner == c)
+                    .filter(|a| a.candidate.corner.index == c)
                     .count()
             })
             .collect();

@@ -11,6 +11,7 @@
 mod error;
 mod locate;
 pub mod raw;
+pub mod template;
 
 use std::collections::BTreeSet;
 use std::f64::consts::TAU;
@@ -19,7 +20,7 @@ pub use error::{CaseError, CaseErrors};
 pub use locate::{Position, SourceMap};
 pub use raw::{Launch, Side};
 
-use crate::units::{DEGREE, Dimension, PAPER_GRAVITY, UnitSystem};
+use crate::units::{DEGREE, Kind, PAPER_GRAVITY, UnitSystem};
 use raw::{Param, Scalar};
 
 /// Nominal ejection portal angle φ for a leading-side occupant loaded by the
@@ -256,15 +257,15 @@ impl ConstrainedQuantity {
             .map_or("?", |(name, _)| name)
     }
 
-    /// The dimension of its bounds (`None`: a plain number).
-    pub fn dimension(self) -> Option<Dimension> {
+    /// The kind of its bounds.
+    pub fn kind(self) -> Kind {
         match self {
             ConstrainedQuantity::MaxHeight
             | ConstrainedQuantity::Slide
-            | ConstrainedQuantity::Throw => Some(Dimension::Length),
-            ConstrainedQuantity::LandingSpeed => Some(Dimension::Speed),
-            ConstrainedQuantity::TimeInAir => Some(Dimension::Time),
-            ConstrainedQuantity::Roll => None,
+            | ConstrainedQuantity::Throw => Kind::Length,
+            ConstrainedQuantity::LandingSpeed => Kind::Speed,
+            ConstrainedQuantity::TimeInAir => Kind::Time,
+            ConstrainedQuantity::Roll => Kind::Rolls,
         }
     }
 }
@@ -381,17 +382,6 @@ fn strip_rolls(text: &str) -> Option<&str> {
         .map(str::trim)
 }
 
-/// What kind of number a field holds.
-#[derive(Debug, Clone, Copy)]
-pub enum Kind {
-    /// A plain number (drag factor, friction).
-    Plain,
-    /// A roll number (revolutions): plain, or with its unit, `0.25 rolls`.
-    Rolls,
-    /// A dimensional value that must carry a unit.
-    Of(Dimension),
-}
-
 /// Which values a field accepts.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Sign {
@@ -470,14 +460,14 @@ impl<'a> Checker<'a> {
                     }
                 }
             }
-            (Kind::Of(dim), Scalar::Number(n)) => {
+            (dim, Scalar::Number(n)) => {
                 self.error(
                     path,
                     format!("`{n}` has no unit: expected {}", dim.expected()),
                 );
                 return None;
             }
-            (Kind::Of(dim), Scalar::Text(text)) => match dim.parse(text) {
+            (dim, Scalar::Text(text)) => match dim.parse(text) {
                 Ok(v) => v,
                 Err(message) => {
                     self.error(path, message);
@@ -555,7 +545,7 @@ impl<'a> Checker<'a> {
             Some(g) => self.value(
                 "gravity",
                 g,
-                Kind::Of(Dimension::Acceleration),
+                Kind::Acceleration,
                 Sign::Positive,
             ),
             None => Some(PAPER_GRAVITY),
@@ -647,7 +637,7 @@ impl<'a> Checker<'a> {
         let roll_distance = self.value(
             "vehicle.roll_distance",
             &raw.roll_distance,
-            Kind::Of(Dimension::Length),
+            Kind::Length,
             Sign::Positive,
         );
         let total_roll = match (&raw.rolls, &raw.roll_angle) {
@@ -657,7 +647,7 @@ impl<'a> Checker<'a> {
             (None, Some(angle)) => self.value(
                 "vehicle.roll_angle",
                 angle,
-                Kind::Of(Dimension::Angle),
+                Kind::Angle,
                 Sign::Positive,
             ),
             (Some(_), Some(_)) => {
@@ -685,7 +675,7 @@ impl<'a> Checker<'a> {
             Some(h) => self.value(
                 "vehicle.heading_change",
                 h,
-                Kind::Of(Dimension::Angle),
+                Kind::Angle,
                 Sign::Any,
             ),
             None => Some(0.0),
@@ -708,7 +698,7 @@ impl<'a> Checker<'a> {
                 .value(
                     "evidence.direction_tolerance",
                     t,
-                    Kind::Of(Dimension::Angle),
+                    Kind::Angle,
                     Sign::NonNegative,
                 )
                 .filter(|&t| {
@@ -745,7 +735,7 @@ impl<'a> Checker<'a> {
         let mut obstacles = Vec::new();
         for (i, o) in raw.obstacles.iter().enumerate() {
             let path = format!("evidence.obstacles[{i}]");
-            let length = Kind::Of(Dimension::Length);
+            let length = Kind::Length;
             let from = self.value(&format!("{path}.from"), &o.from, length, Sign::Any);
             let to = self.value(&format!("{path}.to"), &o.to, length, Sign::Any);
             let height = self.value(&format!("{path}.height"), &o.height, length, Sign::Positive);
@@ -804,7 +794,7 @@ impl<'a> Checker<'a> {
                 }
             };
         }
-        match Dimension::Time.parse(text) {
+        match Kind::Time.parse(text) {
             Ok(t) if t >= 0.0 => Some(OpenedAt::Time(t)),
             Ok(_) => {
                 self.error(
@@ -885,7 +875,7 @@ impl<'a> Checker<'a> {
             Some(a) => self.value(
                 &format!("{path}.portal_angle"),
                 a,
-                Kind::Of(Dimension::Angle),
+                Kind::Angle,
                 Sign::Any,
             ),
             None => Some(
@@ -898,7 +888,7 @@ impl<'a> Checker<'a> {
         let launch_radius = self.bracket(
             &format!("{path}.launch_radius"),
             &raw.launch_radius,
-            Kind::Of(Dimension::Length),
+            Kind::Length,
             Sign::Positive,
         );
         let slide_friction = self.bracket(
@@ -908,7 +898,7 @@ impl<'a> Checker<'a> {
             Sign::Positive,
         );
         let rest_path = format!("{path}.rest_position");
-        let length = Kind::Of(Dimension::Length);
+        let length = Kind::Length;
         let rest_position = match &raw.rest_position {
             raw::RestPosition::Along(s) => self
                 .value(&rest_path, s, length, Sign::Any)
@@ -954,7 +944,7 @@ impl<'a> Checker<'a> {
     }
 
     fn observed(&mut self, path: &str, raw: &raw::Observed) -> Option<Option<Observed>> {
-        let length = Kind::Of(Dimension::Length);
+        let length = Kind::Length;
         let roll = self.value(
             &format!("{path}.roll"),
             &raw.roll,
@@ -1019,7 +1009,7 @@ impl<'a> Checker<'a> {
             return None;
         };
         // `roll` is the one dimensionless quantity.
-        let kind = quantity.dimension().map_or(Kind::Rolls, Kind::Of);
+        let kind = quantity.kind();
         let min = raw
             .min
             .as_ref()

@@ -5,9 +5,10 @@ use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
 use super::Failure;
-use ejreport::batch::{self, Outcome};
-use ejreport::build::{BuildError, BuildOptions, Built, build};
+use ejreport::folder::batch::{self, Outcome};
+use ejreport::folder::build::{BuildError, BuildOptions, Built, build};
 use ejreport::report::Templates;
+use ejreport::error::{Classify, ErrorClass};
 use ejreport::typeset::Engine;
 
 #[derive(clap::Args)]
@@ -72,7 +73,7 @@ impl BuildFlags {
 fn source_date_epoch() -> Result<Option<i64>, Failure> {
     match std::env::var("SOURCE_DATE_EPOCH") {
         Ok(text) => Ok(Some(text.trim().parse::<i64>().map_err(|_| {
-            Failure::BadInput(format!(
+            Failure::bad_input(format!(
                 "SOURCE_DATE_EPOCH must be whole seconds since 1970, found {text:?}"
             ))
         })?)),
@@ -82,11 +83,7 @@ fn source_date_epoch() -> Result<Option<i64>, Failure> {
 
 /// A build error as a command failure.
 pub fn failure(e: BuildError) -> Failure {
-    if e.is_bad_input() {
-        Failure::BadInput(e.to_string())
-    } else {
-        Failure::Other(e.to_string())
-    }
+    Failure::from(e)
 }
 
 /// The line printed for a finished build.
@@ -112,7 +109,7 @@ pub fn run(args: Args) -> Result<(), Failure> {
         return run_batch(&args.input, &options, args.jobs);
     }
     if args.jobs.is_some() {
-        return Err(Failure::BadInput(
+        return Err(Failure::bad_input(
             "--jobs applies to building a folder; the input is a single file".to_string(),
         ));
     }
@@ -126,14 +123,14 @@ pub fn run(args: Args) -> Result<(), Failure> {
 /// Builds every case file under `dir`, reporting each as it finishes.
 fn run_batch(dir: &Path, options: &BuildOptions, jobs: Option<usize>) -> Result<(), Failure> {
     let jobs = match jobs {
-        Some(0) => return Err(Failure::BadInput("--jobs must be at least 1".to_string())),
+        Some(0) => return Err(Failure::bad_input("--jobs must be at least 1".to_string())),
         Some(n) => n,
         None => std::thread::available_parallelism().map_or(1, usize::from),
     };
     let plan =
-        batch::discover(dir, &options.out_dir).map_err(|e| Failure::BadInput(e.to_string()))?;
+        batch::discover(dir, &options.out_dir).map_err(|e| Failure::bad_input(e.to_string()))?;
     if plan.is_empty() {
-        return Err(Failure::BadInput(format!(
+        return Err(Failure::bad_input(format!(
             "{} holds no case files (.yaml or .yml)",
             dir.display()
         )));
@@ -161,7 +158,7 @@ fn run_batch(dir: &Path, options: &BuildOptions, jobs: Option<usize>) -> Result<
             Err(_) => format!("{}: FAILED", outcome.case.display()),
         })
     })
-    .map_err(|e| Failure::Other(e.to_string()))?;
+    .map_err(|e| Failure::other(e.to_string()))?;
     if let Some(bar) = &bar {
         bar.finish_and_clear();
     }
@@ -202,10 +199,14 @@ fn summarise(outcomes: &[Outcome]) -> Result<(), Failure> {
     // Bad input only (every failure a case or template error) exits 2, as one bad case does.
     if failed
         .iter()
-        .all(|o| o.result.as_ref().is_err_and(BuildError::is_bad_input))
+        .all(|o| {
+            o.result
+                .as_ref()
+                .is_err_and(|e| e.class() == ErrorClass::BadInput)
+        })
     {
-        Err(Failure::BadInput(message))
+        Err(Failure::bad_input(message))
     } else {
-        Err(Failure::Other(message))
+        Err(Failure::other(message))
     }
 }

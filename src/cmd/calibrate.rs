@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use super::Failure;
 use super::solve::Format;
-use ejreport::calibrate;
+use ejreport::{calibrate, export};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -22,21 +22,21 @@ pub struct Args {
 pub fn run(args: Args) -> Result<(), Failure> {
     let name = args.file.display().to_string();
     let text = std::fs::read_to_string(&args.file)
-        .map_err(|e| Failure::BadInput(format!("cannot read calibration file {name}: {e}")))?;
+        .map_err(|e| Failure::bad_input(format!("cannot read calibration file {name}: {e}")))?;
     let calibration = calibrate::parse(&text, &name)?;
     let results = calibrate::calibrate(&calibration);
     let out = match args.format {
-        Format::Table => calibrate::to_table(&results),
+        Format::Table => export::calibration::to_table(&results),
         Format::Csv => {
-            calibrate::to_csv(&results).map_err(|e| Failure::Other(format!("writing CSV: {e}")))?
+            export::calibration::to_csv(&results).map_err(|e| Failure::other(format!("writing CSV: {e}")))?
         }
-        Format::Json => calibrate::to_json(&results),
+        Format::Json => export::calibration::to_json(&results),
     };
     super::emit(&out)?;
     let errors = results.error_messages(&name);
     if errors.is_empty() {
         Ok(())
     } else {
-        Err(Failure::BadInput(errors.join("\nerror: ")))
+        Err(Failure::bad_input(errors.join("\nerror: ")))
     }
 }

@@ -1,13 +1,13 @@
 //! `ejreport init NAME [--dir DIR] [--force]`: write a commented case-file
 //! template, DIR/NAME.yaml (DIR defaults to `cases`). The text is
-//! [`ejreport::init::template`]; this file only checks the name and writes
+//! [`ejreport::case::template::template`]; this file only checks the name and writes
 //! the file atomically, never over an existing one without `--force`.
 
 use std::io::{ErrorKind, Write};
 use std::path::{Path, PathBuf};
 
 use super::{Failure, emit};
-use ejreport::init;
+use ejreport::case::template as init;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -22,10 +22,10 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<(), Failure> {
-    init::validate_name(&args.name).map_err(|e| Failure::BadInput(e.to_string()))?;
+    init::validate_name(&args.name)?;
     let path = args.dir.join(init::file_name(&args.name));
     let exists = || {
-        Failure::BadInput(format!(
+        Failure::bad_input(format!(
             "{} already exists: not overwriting it (use --force to replace it)",
             path.display()
         ))
@@ -37,7 +37,7 @@ pub fn run(args: Args) -> Result<(), Failure> {
     write_atomically(&args.dir, &path, &init::template(&args.name), args.force).map_err(
         |e| match e.kind() {
             ErrorKind::AlreadyExists if !args.force => exists(),
-            _ => Failure::Other(format!("cannot write {}: {e}", path.display())),
+            _ => Failure::other(format!("cannot write {}: {e}", path.display())),
         },
     )?;
     let shown = path.display().to_string();

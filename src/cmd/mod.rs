@@ -12,36 +12,50 @@ pub mod watch;
 use std::fmt;
 use std::path::Path;
 
-use ejreport::case::{Case, CaseErrors};
+use ejreport::case::Case;
+use ejreport::error::{Classify, ErrorClass};
 
-/// Why a command failed, which fixes its exit code.
-pub enum Failure {
-    /// The case file (or another input) is wrong: exit code 2.
-    BadInput(String),
-    /// Anything else (I/O, typesetting): exit code 1.
-    Other(String),
+/// Why a command failed: a message and its class, which fixes the exit
+/// code ([`ErrorClass::exit_code`], decided there and nowhere else).
+pub struct Failure {
+    pub class: ErrorClass,
+    pub message: String,
 }
 
 impl Failure {
-    pub fn exit_code(&self) -> u8 {
-        match self {
-            Failure::BadInput(_) => 2,
-            Failure::Other(_) => 1,
+    /// The input or the arguments are wrong: exit code 2.
+    pub fn bad_input(message: impl Into<String>) -> Failure {
+        Failure {
+            class: ErrorClass::BadInput,
+            message: message.into(),
         }
+    }
+
+    /// Anything else (I/O, typesetting): exit code 1.
+    pub fn other(message: impl Into<String>) -> Failure {
+        Failure {
+            class: ErrorClass::Failure,
+            message: message.into(),
+        }
+    }
+
+    pub fn exit_code(&self) -> u8 {
+        self.class.exit_code()
     }
 }
 
 impl fmt::Display for Failure {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Failure::BadInput(m) | Failure::Other(m) => write!(f, "error: {m}"),
-        }
+        write!(f, "error: {}", self.message)
     }
 }
 
-impl From<CaseErrors> for Failure {
-    fn from(e: CaseErrors) -> Self {
-        Failure::BadInput(e.to_string())
+impl<E: Classify + fmt::Display> From<E> for Failure {
+    fn from(e: E) -> Self {
+        Failure {
+            class: e.class(),
+            message: e.to_string(),
+        }
     }
 }
 
@@ -56,16 +70,16 @@ pub fn emit(text: &str) -> Result<(), Failure> {
     {
         Ok(()) => Ok(()),
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-        Err(e) => Err(Failure::Other(format!("writing output: {e}"))),
+        Err(e) => Err(Failure::other(format!("writing output: {e}"))),
     }
 }
 
 /// Reads and validates a case file.
 pub fn read_case(path: &Path) -> Result<Case, Failure> {
     let text = std::fs::read_to_string(path)
-        .map_err(|e| Failure::BadInput(format!("cannot read case file {}: {e}", path.display())))?;
+        .map_err(|e| Failure::bad_input(format!("cannot read case file {}: {e}", path.display())))?;
     if ejreport::calibrate::is_calibration(&text) {
-        return Err(Failure::BadInput(ejreport::calibrate::not_a_case(
+        return Err(Failure::bad_input(ejreport::calibrate::not_a_case(
             &path.display().to_string(),
         )));
     }

@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use super::Failure;
-use ejreport::package::{self, PackageError};
+use ejreport::folder::package::{self};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -18,17 +18,10 @@ pub struct Args {
     out_dir: PathBuf,
 }
 
-fn failure(e: PackageError) -> Failure {
-    match e {
-        PackageError::Io { .. } => Failure::Other(e.to_string()),
-        _ => Failure::BadInput(e.to_string()),
-    }
-}
-
 pub fn run(args: Args) -> Result<(), Failure> {
-    let dir = package::locate(&args.input, &args.out_dir).map_err(failure)?;
+    let dir = package::locate(&args.input, &args.out_dir)?;
     let zip = args.output.unwrap_or_else(|| dir.with_extension("zip"));
-    let packaged = package::package(&dir, &zip).map_err(failure)?;
+    let packaged = package::package(&dir, &zip)?;
     super::emit(&format!(
         "wrote {} ({} files from {})\n",
         packaged.zip.display(),

@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use super::{Failure, read_case};
-use ejreport::{analysis, output};
+use ejreport::{analysis, export};
 
 /// How scenarios are grouped, shown in `solve --help`.
 pub const GROUPING_HELP: &str = "\
@@ -38,11 +38,11 @@ pub fn run(args: Args) -> Result<(), Failure> {
     let case = read_case(&args.case)?;
     let analysis = analysis::analyse(&case);
     let text = match args.format {
-        Format::Table => output::to_table(&analysis),
+        Format::Table => export::solve::to_table(&analysis),
         Format::Csv => {
-            output::to_csv(&analysis).map_err(|e| Failure::Other(format!("writing CSV: {e}")))?
+            export::solve::to_csv(&analysis).map_err(|e| Failure::other(format!("writing CSV: {e}")))?
         }
-        Format::Json => output::to_json(&analysis),
+        Format::Json => export::solve::to_json(&analysis),
     };
     super::emit(&text)?;
     Ok(())

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use super::Failure;
 use ejreport::typeset::Engine;
-use ejreport::verify::{self, Verdict, VerifyError};
+use ejreport::folder::verify::{self, Verdict};
 
 /// Exit codes, shown in `verify --help`.
 pub const EXIT_HELP: &str = "\
@@ -29,10 +29,7 @@ pub fn run(args: Args) -> Result<u8, Failure> {
         Some(program) => Engine::External { program },
         None => Engine::Embedded,
     };
-    let verification = verify::verify(&args.input, &engine).map_err(|e| match e {
-        VerifyError::Io { .. } => Failure::Other(e.to_string()),
-        _ => Failure::BadInput(e.to_string()),
-    })?;
+    let verification = verify::verify(&args.input, &engine).map_err(Failure::from)?;
     let verdict = verification.verdict();
     let summary = verification.summary();
     if verdict == Verdict::Reproduced {

@@ -8,8 +8,8 @@ use std::time::Duration;
 
 use super::Failure;
 use super::build::{BuildFlags, failure, wrote};
-use ejreport::build::{BuildOptions, build};
-use ejreport::watch::{Control, Event, Targets, Watch, WatchError};
+use ejreport::folder::build::{BuildOptions, build};
+use ejreport::folder::watch::{Control, Event, Targets, Watch, WatchError};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -75,9 +75,5 @@ fn rebuild(args: &Args, options: &BuildOptions) -> Result<(), Failure> {
 }
 
 fn watch_failure(e: WatchError) -> Failure {
-    if e.is_bad_input() {
-        Failure::BadInput(e.to_string())
-    } else {
-        Failure::Other(e.to_string())
-    }
+    Failure::from(e)
 }

@@ -10,13 +10,14 @@ use std::f64::consts::{PI, TAU};
 
 use serde::Serialize;
 
-use super::context::{Tool, Units, filter_for};
+use super::context::{Tool, Units};
+use super::filters::filter_for;
 use super::{RenderError, Rendered, Templates};
 use crate::calibrate::{
     Calibrated, Comparison, ParameterSummary, RESULT_FIELDS, Stats, comparisons,
 };
 use crate::format::{Formatter, fixed};
-use crate::quantity::UnitKind;
+use crate::units::Kind;
 use crate::units::UnitSystem;
 
 /// The main template of the calibration report.
@@ -216,7 +217,7 @@ pub struct Span {
 
 /// Decimals that print an SI value of `kind` as written in the file (no
 /// trailing zeros, at most three).
-fn written_decimals(kind: UnitKind, units: UnitSystem, si: f64) -> usize {
+fn written_decimals(kind: Kind, units: UnitSystem, si: f64) -> usize {
     let text = fixed(kind.display(units, si), 3);
     match text.split_once('.') {
         Some((_, frac)) => frac.trim_end_matches('0').len(),
@@ -235,7 +236,7 @@ fn stats(s: &Option<Stats>) -> Option<StatsInfo> {
     })
 }
 
-fn parameter(s: &ParameterSummary, kind: UnitKind, decimals: usize) -> ParameterInfo {
+fn parameter(s: &ParameterSummary, kind: Kind, decimals: usize) -> ParameterInfo {
     ParameterInfo {
         filter: filter_for(kind),
         decimals,
@@ -259,7 +260,7 @@ fn parameter(s: &ParameterSummary, kind: UnitKind, decimals: usize) -> Parameter
 pub fn build(c: &Calibrated, file: &str, source: &str) -> CalibrationContext {
     let units = c.calibration.units;
     let format = Formatter::new(units);
-    let decimals = |kind: UnitKind, default: usize| format.decimals(kind, default);
+    let decimals = |kind: Kind, default: usize| format.decimals(kind, default);
     let fields: BTreeMap<&'static str, FieldInfo> = RESULT_FIELDS
         .iter()
         .map(|f| {
@@ -380,7 +381,7 @@ pub fn build(c: &Calibrated, file: &str, source: &str) -> CalibrationContext {
             title: c.calibration.title.clone(),
             file: file.to_string(),
             source: source.to_string(),
-            sha256: crate::manifest::sha256_hex(source.as_bytes()),
+            sha256: crate::folder::manifest::sha256_hex(source.as_bytes()),
         },
         units: Units::of(units),
         gravity: c.calibration.gravity,
@@ -395,13 +396,13 @@ pub fn build(c: &Calibrated, file: &str, source: &str) -> CalibrationContext {
         summary: SummaryInfo {
             slide_friction: parameter(
                 &c.summary.slide_friction,
-                UnitKind::Plain,
-                decimals(UnitKind::Plain, 3),
+                Kind::Plain,
+                decimals(Kind::Plain, 3),
             ),
             launch_radius: parameter(
                 &c.summary.launch_radius,
-                UnitKind::Radius,
-                decimals(UnitKind::Radius, 1),
+                Kind::Radius,
+                decimals(Kind::Radius, 1),
             ),
         },
     }

@@ -11,10 +11,11 @@ use serde::Serialize;
 use crate::analysis::{Analysis, OccupantAnalysis};
 use crate::case::{Bracket, Launch, OpenedAt, RestPosition};
 use crate::format::Formatter;
-use crate::model::VehicleDynamics;
-use crate::quantity::UnitKind;
-use crate::quantity::{CANDIDATE_FIELDS, SUMMARY_KEYS};
-use crate::scenario::Span;
+use crate::tool::files;
+use crate::units::Kind;
+use super::filters::filter_for;
+use crate::solve::quantity::{CANDIDATE_FIELDS, SUMMARY};
+use crate::solve::scenario::{Span, Spans};
 use crate::verdict::{Effect, release_angle_mod_360};
 
 /// The whole template context.
@@ -54,8 +55,8 @@ impl Tool {
     /// This program.
     pub fn current() -> Tool {
         Tool {
-            name: "ejreport",
-            version: env!("CARGO_PKG_VERSION"),
+            name: crate::tool::NAME,
+            version: crate::tool::VERSION,
         }
     }
 }
@@ -280,7 +281,7 @@ pub struct PublishedInfo {
 /// True when two spans print differently at the report's rounding.
 fn prints_differently(
     f: &Formatter,
-    kind: UnitKind,
+    kind: Kind,
     decimals: usize,
     a: Option<Span>,
     b: Option<Span>,
@@ -293,7 +294,7 @@ fn prints_differently(
     }
 }
 
-fn published_info(f: &Formatter, v: &crate::validation::Validation) -> Option<PublishedInfo> {
+fn published_info(f: &Formatter, v: &crate::verdict::validation::Validation) -> Option<PublishedInfo> {
     let p = v.observed.published.as_ref()?;
     let span = |b: Option<Bracket>| {
         b.map(|b| Span {
@@ -305,9 +306,9 @@ fn published_info(f: &Formatter, v: &crate::validation::Validation) -> Option<Pu
     let d = f.length_decimals();
     Some(PublishedInfo {
         source: p.source.clone(),
-        throw_differs: prints_differently(f, UnitKind::Length, d, throw, v.throw),
-        max_height_differs: prints_differently(f, UnitKind::Length, d, max_height, v.max_height),
-        roll_differs: prints_differently(f, UnitKind::Plain, 2, roll, v.roll),
+        throw_differs: prints_differently(f, Kind::Length, d, throw, v.throw),
+        max_height_differs: prints_differently(f, Kind::Length, d, max_height, v.max_height),
+        roll_differs: prints_differently(f, Kind::Plain, 2, roll, v.roll),
         throw,
         max_height,
         roll,
@@ -318,21 +319,6 @@ fn published_info(f: &Formatter, v: &crate::validation::Validation) -> Option<Pu
 pub struct OccupantFigures {
     pub rest: String,
     pub trajectory: String,
-}
-
-/// The filter name that formats a unit kind.
-pub fn filter_for(kind: crate::quantity::UnitKind) -> &'static str {
-    use crate::quantity::UnitKind::*;
-    match kind {
-        Length => "dist",
-        Radius => "radius",
-        Speed => "speed",
-        Angle => "angle",
-        RollRate => "rate",
-        Time => "secs",
-        Acceleration => "accel",
-        Plain => "num",
-    }
 }
 
 /// A safe file-name stem for an occupant id (figures are named after it).
@@ -358,16 +344,16 @@ pub fn file_stem(id: &str) -> String {
 pub fn occupant_figure_names(index: usize, id: &str) -> OccupantFigures {
     let stem = format!("{:02}-{}", index + 1, file_stem(id));
     OccupantFigures {
-        rest: format!("figures/{stem}-rest.svg"),
-        trajectory: format!("figures/{stem}-trajectory.svg"),
+        rest: files::rest_figure(&stem),
+        trajectory: files::trajectory_figure(&stem),
     }
 }
 
 /// File names of the vehicle figures.
 pub fn vehicle_figure_names() -> VehicleFigures {
     VehicleFigures {
-        speed: "figures/vehicle-speed.svg".to_string(),
-        roll_rate: "figures/vehicle-roll-rate.svg".to_string(),
+        speed: files::vehicle_speed_figure(),
+        roll_rate: files::vehicle_roll_rate_figure(),
     }
 }
 
@@ -376,24 +362,14 @@ pub fn build(analysis: &Analysis, file: &str, source: &str) -> ReportContext {
     let case = &analysis.case;
     let units = case.units;
     let format = Formatter::new(units);
-    let dynamics = case
+    let dynamics = analysis
         .vehicle
-        .drag_factor
-        .ends()
-        .into_iter()
-        .map(|f| {
-            let v = VehicleDynamics::new(
-                case.vehicle.roll_distance,
-                case.vehicle.total_roll,
-                f,
-                case.gravity,
-            );
-            DynamicsInfo {
-                drag_factor: f,
-                initial_speed: v.initial_speed,
-                roll_duration: v.roll_duration,
-                peak_roll_rate: v.peak_roll_rate,
-            }
+        .iter()
+        .map(|(corner, motion)| DynamicsInfo {
+            drag_factor: corner.drag_factor,
+            initial_speed: motion.initial_speed(),
+            roll_duration: motion.duration(),
+            peak_roll_rate: motion.peak_roll_rate(),
         })
         .collect();
     let e = &case.evidence;
@@ -446,7 +422,7 @@ pub fn build(analysis: &Analysis, file: &str, source: &str) -> ReportContext {
             date: case.date.map(|d| d.to_string()),
             file: file.to_string(),
             source: source.to_string(),
-            sha256: crate::manifest::sha256_hex(source.as_bytes()),
+            sha256: crate::folder::manifest::sha256_hex(source.as_bytes()),
         },
         units: Units::of(units),
         gravity: case.gravity,
@@ -464,9 +440,9 @@ pub fn build(analysis: &Analysis, file: &str, source: &str) -> ReportContext {
             .iter()
             .any(|o| o.validation.as_ref().is_some_and(|v| v.published.is_some())),
         occupants,
-        summary_fields: SUMMARY_KEYS
+        summary_fields: SUMMARY
             .iter()
-            .filter_map(|k| crate::quantity::field(k))
+            .map(|q| q.field())
             .map(|f| FieldInfo {
                 key: f.key,
                 label: f.label,
@@ -477,22 +453,19 @@ pub fn build(analysis: &Analysis, file: &str, source: &str) -> ReportContext {
             .collect(),
         figures: vehicle_figure_names(),
         solver: SolverInfo {
-            samples_per_roll: crate::solver::SAMPLES_PER_ROLL,
+            samples_per_roll: crate::solve::SAMPLES_PER_ROLL,
         },
     }
 }
 
-fn spans_by_key(spans: &[Span]) -> std::collections::BTreeMap<&'static str, Span> {
-    CANDIDATE_FIELDS
-        .iter()
-        .zip(spans)
-        .map(|(f, s)| (f.key, *s))
-        .collect()
+fn spans_by_key(spans: &Spans) -> std::collections::BTreeMap<&'static str, Span> {
+    spans.iter().map(|(f, s)| (f.key, s)).collect()
 }
 
 fn occupant(index: usize, o: &OccupantAnalysis, format: &Formatter) -> OccupantInfo {
     let occ = &o.occupant;
     let code = |corner: usize| o.corners[corner].code();
+    let text = |r: &crate::verdict::Reason| r.text(format);
     let candidates: Vec<CandidateInfo> = o
         .candidates
         .iter()
@@ -502,12 +475,12 @@ fn occupant(index: usize, o: &OccupantAnalysis, format: &Formatter) -> OccupantI
                     .reasons
                     .iter()
                     .filter(|r| r.effect == effect)
-                    .map(|r| r.text.clone())
+                    .map(text)
                     .collect()
             };
             CandidateInfo {
-                corner: code(a.candidate.corner),
-                scenario: a.scenario.clone(),
+                corner: a.candidate.corner.code(),
+                scenario: a.scenario.to_string(),
                 kept: a.verdict.kept(),
                 verdict: a.verdict.label(),
                 exclusions: texts(Effect::Exclude),
@@ -527,13 +500,14 @@ fn occupant(index: usize, o: &OccupantAnalysis, format: &Formatter) -> OccupantI
             let mut exclusions: Vec<String> = Vec::new();
             for &m in &s.scenario.members {
                 for r in &o.candidates[m].verdict.reasons {
-                    if r.effect == Effect::Exclude && !exclusions.contains(&r.text) {
-                        exclusions.push(r.text.clone());
+                    let reason = text(r);
+                    if r.effect == Effect::Exclude && !exclusions.contains(&reason) {
+                        exclusions.push(reason);
                     }
                 }
             }
             ScenarioInfo {
-                name: s.scenario.name.clone(),
+                name: s.scenario.id.to_string(),
                 launch: s.scenario.direction.map_or("up or down", Launch::name),
                 corners: s.scenario.corners.iter().map(|&c| code(c)).collect(),
                 complete: s.scenario.complete,
@@ -547,10 +521,10 @@ fn occupant(index: usize, o: &OccupantAnalysis, format: &Formatter) -> OccupantI
                 kept_corners: s
                     .kept_members
                     .iter()
-                    .map(|&m| code(o.candidates[m].candidate.corner))
+                    .map(|&m| o.candidates[m].candidate.corner.code())
                     .collect(),
                 all: spans_by_key(&s.scenario.spans),
-                kept: s.kept_spans.as_deref().map(spans_by_key),
+                kept: s.kept_spans.as_ref().map(spans_by_key),
                 exclusions,
             }
         })
@@ -576,7 +550,7 @@ fn occupant(index: usize, o: &OccupantAnalysis, format: &Formatter) -> OccupantI
                 quantity: c.quantity.name(),
                 min: c.min,
                 max: c.max,
-                filter: filter_for(crate::quantity::constraint_kind(c.quantity)),
+                filter: filter_for(c.quantity.kind()),
                 because: c.because.clone(),
             })
             .collect(),
@@ -610,7 +584,7 @@ fn occupant(index: usize, o: &OccupantAnalysis, format: &Formatter) -> OccupantI
                 .map(|&i| {
                     format!(
                         "{} {}",
-                        code(o.candidates[i].candidate.corner),
+                        o.candidates[i].candidate.corner.code(),
                         o.candidates[i].scenario
                     )
                 })

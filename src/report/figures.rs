@@ -1,14 +1,20 @@
 //! The report's figures as chart data: vehicle dynamics (the paper's
 //! Figures 3 and 4), predicted rest position vs roll number (Figure 6) and
-//! side-view trajectories (Figure 2). Drawing is [`crate::figure`]'s job.
+//! side-view trajectories (Figure 2). Drawing is [`crate::chart`]'s job.
+//!
+//! Figures draw what the analysis computed: the vehicle curves sample the
+//! analysis' own motions, the rest-position curves are the residual the
+//! solver searched (at its own grid), and the trajectories are the
+//! candidates' flights. Nothing here builds a model.
+
+use std::f64::consts::TAU;
 
 use crate::analysis::{Analysis, OccupantAnalysis};
-use crate::case::{Case, RestPosition};
-use crate::figure::{Chart, HLine, Marker, Series};
+use crate::case::RestPosition;
+use crate::chart::{Chart, HLine, Marker, Series};
 use crate::format::fixed;
-use crate::model::{OccupantParams, PlanPath, VehicleDynamics, eject};
-use crate::solver::Residual;
-use crate::units::DEGREE;
+use crate::motion::{Motion, VehicleCorner};
+use crate::units::{DEGREE, UnitSystem};
 
 /// Points per curve: smooth at report size, cheap to draw.
 const CURVE_POINTS: usize = 240;
@@ -28,42 +34,29 @@ fn chart(x_label: &str, y_label: String) -> Chart {
     }
 }
 
-fn dynamics(case: &Case) -> Vec<VehicleDynamics> {
-    case.vehicle
-        .drag_factor
-        .ends()
-        .into_iter()
-        .map(|f| {
-            VehicleDynamics::new(
-                case.vehicle.roll_distance,
-                case.vehicle.total_roll,
-                f,
-                case.gravity,
-            )
-        })
-        .collect()
-}
-
 /// Samples a vehicle quantity against roll number over the whole roll.
-fn vehicle_curve(v: &VehicleDynamics, y: impl Fn(&VehicleDynamics, f64) -> f64) -> Vec<(f64, f64)> {
+fn vehicle_curve(motion: &dyn Motion, y: impl Fn(&dyn Motion, f64) -> f64) -> Vec<(f64, f64)> {
     (0..=CURVE_POINTS)
         .map(|i| {
             // Uniform in s = √(t/t_roll), which spreads points evenly in roll angle.
             let s = i as f64 / CURVE_POINTS as f64;
-            let t = v.roll_duration * s * s;
-            (v.roll_angle(t) / std::f64::consts::TAU, y(v, t))
+            let t = motion.duration() * s * s;
+            (motion.roll_angle(t) / TAU, y(motion, t))
         })
         .collect()
 }
 
-/// Vehicle speed vs roll number for each drag factor (Figure 3).
-pub fn vehicle_speed(case: &Case) -> Chart {
-    let unit = case.units.speed();
-    let mut c = chart("Roll number", format!("Vehicle speed ({unit})"));
-    for (i, v) in dynamics(case).iter().enumerate() {
+/// One curve per vehicle corner of a vehicle quantity against roll number.
+fn vehicle_chart(
+    motions: &[(VehicleCorner, crate::motion::SharedMotion)],
+    y_label: String,
+    y: impl Fn(&dyn Motion, f64) -> f64 + Copy,
+) -> Chart {
+    let mut c = chart("Roll number", y_label);
+    for (i, (corner, motion)) in motions.iter().enumerate() {
         c.series.push(Series {
-            label: format!("f_d = {}", fixed(v.drag_factor, 2)),
-            points: vehicle_curve(v, |v, t| unit.from_si(v.speed(t))),
+            label: format!("f_d = {}", fixed(corner.drag_factor, 2)),
+            points: vehicle_curve(motion.as_ref(), y),
             color: i,
             dashed: i > 0,
         });
@@ -71,26 +64,29 @@ pub fn vehicle_speed(case: &Case) -> Chart {
     c
 }
 
+/// Vehicle speed vs roll number for each drag factor (Figure 3).
+pub fn vehicle_speed(analysis: &Analysis) -> Chart {
+    let unit = analysis.case.units.speed();
+    vehicle_chart(
+        &analysis.vehicle,
+        format!("Vehicle speed ({unit})"),
+        move |m, t| unit.from_si(m.speed(t)),
+    )
+}
+
 /// Roll rate vs roll number for each drag factor (Figure 4).
-pub fn vehicle_roll_rate(case: &Case) -> Chart {
-    let mut c = chart("Roll number", "Roll rate (deg/s)".to_string());
-    for (i, v) in dynamics(case).iter().enumerate() {
-        c.series.push(Series {
-            label: format!("f_d = {}", fixed(v.drag_factor, 2)),
-            points: vehicle_curve(v, |v, t| v.roll_rate(t) / DEGREE),
-            color: i,
-            dashed: i > 0,
-        });
-    }
-    c
+pub fn vehicle_roll_rate(analysis: &Analysis) -> Chart {
+    vehicle_chart(&analysis.vehicle, "Roll rate (deg/s)".to_string(), |m, t| {
+        m.roll_rate(t) / DEGREE
+    })
 }
 
 /// Predicted rest position vs roll number for every corner, with the
 /// documented rest position and every candidate marked (Figure 6). For a
 /// plan rest position the curve is the residual along the heading, with the
 /// documented position at zero.
-pub fn rest_position(case: &Case, o: &OccupantAnalysis) -> Chart {
-    let unit = case.units.length();
+pub fn rest_position(units: UnitSystem, o: &OccupantAnalysis) -> Chart {
+    let unit = units.length();
     let plan = matches!(o.occupant.rest_position, RestPosition::Plan { .. });
     let y_label = if plan {
         format!("Predicted minus documented rest, along heading ({unit})")
@@ -99,31 +95,28 @@ pub fn rest_position(case: &Case, o: &OccupantAnalysis) -> Chart {
     };
     let mut c = chart("Roll number at ejection", y_label);
     c.height = 420;
-    let path = PlanPath::new(case.vehicle.heading_change, case.vehicle.roll_distance);
-    for corner in &o.corners {
-        let vehicle = VehicleDynamics::new(
-            case.vehicle.roll_distance,
-            case.vehicle.total_roll,
-            corner.drag_factor,
-            case.gravity,
-        );
-        let params = OccupantParams {
-            portal_angle: o.occupant.portal_angle,
-            launch_radius: corner.launch_radius,
-            slide_friction: corner.slide_friction,
-        };
-        let residual = Residual {
-            vehicle,
-            params,
-            path,
-            target: &o.occupant.rest_position,
-        };
-        let points = (0..=CURVE_POINTS * 2)
-            .map(|i| {
-                let t = residual.time(i as f64 / (CURVE_POINTS * 2) as f64);
-                let e = eject(&vehicle, &params, t);
-                let y = if plan { residual.at_time(t) } else { e.rest_x };
-                (e.roll_number(), unit.from_si(y))
+    // The curve's height above the residual: the documented position for a
+    // rest position along the path (so it reads as the rest position), zero
+    // for a plan one (the residual itself).
+    let offset = match o.occupant.rest_position {
+        RestPosition::Along(x) => x,
+        RestPosition::Plan { .. } => 0.0,
+    };
+    let mut total_roll: f64 = 0.0;
+    for solution in &o.solutions {
+        let corner = &solution.model.corner;
+        let motion = solution.model.motion.as_ref();
+        total_roll = total_roll.max(motion.total_roll());
+        let values = &solution.samples.values;
+        let last = values.len().saturating_sub(1).max(1) as f64;
+        let points = values
+            .iter()
+            .enumerate()
+            .map(|(i, f)| {
+                // The solver's grid: uniform in s = √(t / t_end).
+                let s = i as f64 / last;
+                let t = motion.duration() * s * s;
+                (motion.roll_angle(t) / TAU, unit.from_si(f + offset))
             })
             .collect();
         c.series.push(Series {
@@ -140,7 +133,7 @@ pub fn rest_position(case: &Case, o: &OccupantAnalysis) -> Chart {
         RestPosition::Plan { .. } => 0.0,
     };
     // Room on the right for the legend, which has an entry per corner.
-    let rolls = case.vehicle.total_roll / std::f64::consts::TAU;
+    let rolls = total_roll / TAU;
     c.x_range = Some((0.0, rolls * 1.5));
     c.hlines.push(HLine {
         label: "Documented rest".to_string(),
@@ -153,7 +146,7 @@ pub fn rest_position(case: &Case, o: &OccupantAnalysis) -> Chart {
             label: None,
             x: a.candidate.ejection.roll_number(),
             y: target,
-            color: a.candidate.corner,
+            color: a.candidate.corner.index,
             filled: a.verdict.kept(),
         });
     }
@@ -162,8 +155,8 @@ pub fn rest_position(case: &Case, o: &OccupantAnalysis) -> Chart {
 
 /// Side view of the surviving scenarios (Figure 2): for each, the kept
 /// member with the median roll number, from launch through landing to rest.
-pub fn trajectories(case: &Case, o: &OccupantAnalysis) -> Chart {
-    let unit = case.units.length();
+pub fn trajectories(units: UnitSystem, o: &OccupantAnalysis) -> Chart {
+    let unit = units.length();
     let mut c = chart(
         &format!("Distance along path x ({unit})"),
         format!("Height z ({unit})"),
@@ -179,13 +172,11 @@ pub fn trajectories(case: &Case, o: &OccupantAnalysis) -> Chart {
         };
         let a = &o.candidates[m];
         let e = &a.candidate.ejection;
-        let g = case.gravity;
         let mut points: Vec<(f64, f64)> = (0..=CURVE_POINTS / 2)
             .map(|k| {
                 let tau = e.time_in_air * k as f64 / (CURVE_POINTS / 2) as f64;
-                let x = e.launch_x + e.launch_vx * tau;
-                let z = (e.launch_z + e.launch_vz * tau - 0.5 * g * tau * tau).max(0.0);
-                (unit.from_si(x), unit.from_si(z))
+                let (x, z) = e.flight_at(tau);
+                (unit.from_si(x), unit.from_si(z.max(0.0)))
             })
             .collect();
         points.push((unit.from_si(e.rest_x), 0.0));
@@ -193,7 +184,7 @@ pub fn trajectories(case: &Case, o: &OccupantAnalysis) -> Chart {
             label: format!(
                 "{} ({}, roll {})",
                 a.scenario,
-                o.corners[a.candidate.corner].code(),
+                a.candidate.corner.code(),
                 fixed(e.roll_number(), 2)
             ),
             points,
@@ -213,16 +204,16 @@ pub fn trajectories(case: &Case, o: &OccupantAnalysis) -> Chart {
 
 /// Every figure of the report as (file name, chart), in a fixed order.
 pub fn all(analysis: &Analysis) -> Vec<(String, Chart)> {
-    let case = &analysis.case;
+    let units = analysis.case.units;
     let names = super::context::vehicle_figure_names();
     let mut out = vec![
-        (names.speed, vehicle_speed(case)),
-        (names.roll_rate, vehicle_roll_rate(case)),
+        (names.speed, vehicle_speed(analysis)),
+        (names.roll_rate, vehicle_roll_rate(analysis)),
     ];
     for (i, o) in analysis.occupants.iter().enumerate() {
         let names = super::context::occupant_figure_names(i, &o.occupant.id);
-        out.push((names.rest, rest_position(case, o)));
-        out.push((names.trajectory, trajectories(case, o)));
+        out.push((names.rest, rest_position(units, o)));
+        out.push((names.trajectory, trajectories(units, o)));
     }
     out
 }

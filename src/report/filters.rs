@@ -28,8 +28,31 @@ use minijinja::value::{Kwargs, Value, ValueKind};
 use minijinja::{AutoEscape, Environment, Error, ErrorKind, UndefinedBehavior};
 
 use crate::format::Formatter;
-use crate::quantity::UnitKind;
+use crate::units::Kind;
 use crate::units::UnitSystem;
+
+/// The template filter of each kind of quantity: `{{ x | dist }}` formats
+/// a length in the case's units.
+pub const QUANTITY_FILTERS: [(&str, Kind); 8] = [
+    ("dist", Kind::Length),
+    ("radius", Kind::Radius),
+    ("speed", Kind::Speed),
+    ("angle", Kind::Angle),
+    ("rate", Kind::RollRate),
+    ("secs", Kind::Time),
+    ("accel", Kind::Acceleration),
+    ("num", Kind::Plain),
+];
+
+/// The filter name that formats a kind of quantity (roll numbers are
+/// plain numbers).
+pub fn filter_for(kind: Kind) -> &'static str {
+    let kind = if kind == Kind::Rolls { Kind::Plain } else { kind };
+    QUANTITY_FILTERS
+        .iter()
+        .find(|(_, k)| *k == kind)
+        .map_or("num", |(name, _)| name)
+}
 
 /// Escapes text as a Typst string literal placed in markup: `#"…"`.
 pub fn typst_string(text: &str) -> String {
@@ -80,17 +103,7 @@ pub fn environment(units: UnitSystem) -> Environment<'static> {
         out.write_str(&text).map_err(Error::from)
     });
     let formatter = Formatter::new(units);
-    let kinds = [
-        ("dist", UnitKind::Length),
-        ("radius", UnitKind::Radius),
-        ("speed", UnitKind::Speed),
-        ("angle", UnitKind::Angle),
-        ("rate", UnitKind::RollRate),
-        ("secs", UnitKind::Time),
-        ("accel", UnitKind::Acceleration),
-        ("num", UnitKind::Plain),
-    ];
-    for (name, kind) in kinds {
+    for (name, kind) in QUANTITY_FILTERS {
         env.add_filter(
             name,
             move |value: Value, decimals: Option<usize>, kwargs: Kwargs| {
@@ -105,13 +118,13 @@ pub fn environment(units: UnitSystem) -> Environment<'static> {
 }
 
 /// Default decimals of a kind in a unit system.
-fn default_decimals(formatter: &Formatter, kind: UnitKind) -> usize {
+fn default_decimals(formatter: &Formatter, kind: Kind) -> usize {
     formatter.decimals(kind, kind.decimals())
 }
 
 fn quantity_filter(
     formatter: &Formatter,
-    kind: UnitKind,
+    kind: Kind,
     value: Value,
     decimals: Option<usize>,
     kwargs: Kwargs,
@@ -137,7 +150,7 @@ fn quantity_filter(
             formatter.range(kind, min, max, decimals)
         } else {
             formatter.range(
-                UnitKind::Plain,
+                Kind::Plain,
                 kind.display(formatter.units, min),
                 kind.display(formatter.units, max),
                 decimals,

@@ -3,7 +3,7 @@
 //! [`render`] is pure apart from reading a user's template folder: it
 //! returns the Typst source and the SVG figures as strings. Writing them to
 //! disk, typesetting the PDF and moving the result into place is
-//! [`crate::build`]'s job.
+//! [`crate::folder::build`]'s job.
 
 pub mod calibration;
 pub mod context;
@@ -76,7 +76,7 @@ pub enum RenderError {
     #[error("template folder {0}: {1}")]
     TemplateDir(PathBuf, String),
     #[error("figure {0}: {1}")]
-    Figure(String, crate::figure::FigureError),
+    Figure(String, crate::chart::FigureError),
 }
 
 /// Renders the report of `analysis`; `file` and `source` are the case file's name and text.
@@ -92,7 +92,7 @@ pub fn render(
     let mut figures = Vec::new();
     for (name, chart) in figures::all(analysis) {
         let svg =
-            crate::figure::render_svg(&chart).map_err(|e| RenderError::Figure(name.clone(), e))?;
+            crate::chart::render_svg(&chart).map_err(|e| RenderError::Figure(name.clone(), e))?;
         figures.push((name, svg));
     }
     Ok(Rendered { typst, figures })

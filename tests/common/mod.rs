@@ -6,7 +6,7 @@ use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use ejreport::build::BuildOptions;
+use ejreport::folder::build::BuildOptions;
 use ejreport::case::CaseErrors;
 use ejreport::report::Templates;
 use ejreport::typeset::Engine;

@@ -2,83 +2,83 @@
 //! says what kind of unit it has and how to read it off a candidate.
 //!
 //! CSV columns, JSON keys, terminal tables, scenario ranges and the report's
-//! tables all iterate this list, so a quantity is defined once.
+//! tables all iterate this list, so a quantity is defined once; [`Quantity`]
+//! names each one in code.
 
-use crate::solver::Candidate;
-use crate::units::{DEG, DEG_PER_S, DisplayUnit, SECOND, UnitSystem};
+use crate::solve::Candidate;
+use crate::units::{Kind, UnitSystem};
 
-/// The kind of unit a quantity is shown in.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum UnitKind {
-    /// Distances and positions (ft or m).
-    Length,
-    /// Launch radii (in or cm).
-    Radius,
-    /// Speeds (mph or km/h).
-    Speed,
-    /// Angles (deg).
-    Angle,
-    /// Roll rates (deg/s).
-    RollRate,
-    /// Times (s).
+/// A reported quantity of a candidate, in [`CANDIDATE_FIELDS`] order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Quantity {
     Time,
-    /// Accelerations (ft/s² or m/s²).
-    Acceleration,
-    /// Dimensionless numbers (roll number, friction, drag factor).
-    Plain,
+    Roll,
+    ReleaseAngle,
+    VehicleX,
+    VehicleSpeed,
+    RollRate,
+    LaunchX,
+    LaunchZ,
+    LaunchSpeed,
+    LaunchAngle,
+    MaxHeight,
+    TimeInAir,
+    Throw,
+    LandingX,
+    LandingSpeed,
+    LandingAngle,
+    Slide,
+    RestX,
+    Heading,
+    RestPlanX,
+    RestPlanY,
+    DirectionError,
 }
 
-impl UnitKind {
-    /// The display unit in `units`, or `None` for plain numbers.
-    pub fn unit(self, units: UnitSystem) -> Option<DisplayUnit> {
-        match self {
-            UnitKind::Length => Some(units.length()),
-            UnitKind::Radius => Some(units.radius()),
-            UnitKind::Speed => Some(units.speed()),
-            UnitKind::Angle => Some(DEG),
-            UnitKind::RollRate => Some(DEG_PER_S),
-            UnitKind::Time => Some(SECOND),
-            UnitKind::Acceleration => Some(units.acceleration()),
-            UnitKind::Plain => None,
-        }
-    }
+impl Quantity {
+    /// Every quantity, in [`CANDIDATE_FIELDS`] order.
+    pub const ALL: [Quantity; 22] = [
+        Quantity::Time,
+        Quantity::Roll,
+        Quantity::ReleaseAngle,
+        Quantity::VehicleX,
+        Quantity::VehicleSpeed,
+        Quantity::RollRate,
+        Quantity::LaunchX,
+        Quantity::LaunchZ,
+        Quantity::LaunchSpeed,
+        Quantity::LaunchAngle,
+        Quantity::MaxHeight,
+        Quantity::TimeInAir,
+        Quantity::Throw,
+        Quantity::LandingX,
+        Quantity::LandingSpeed,
+        Quantity::LandingAngle,
+        Quantity::Slide,
+        Quantity::RestX,
+        Quantity::Heading,
+        Quantity::RestPlanX,
+        Quantity::RestPlanY,
+        Quantity::DirectionError,
+    ];
 
-    /// Converts an SI value into the display unit.
-    pub fn display(self, units: UnitSystem, si: f64) -> f64 {
-        self.unit(units).map_or(si, |u| u.from_si(si))
-    }
-
-    /// The column name for a quantity called `key`, e.g. `throw_ft`, `roll`.
-    pub fn column(self, key: &str, units: UnitSystem) -> String {
-        match self.unit(units) {
-            Some(unit) => format!("{key}_{}", unit.column),
-            None => key.to_string(),
-        }
-    }
-
-    /// Decimals shown in tables and reports (CSV and JSON keep full precision).
-    pub fn decimals(self) -> usize {
-        match self {
-            UnitKind::Length
-            | UnitKind::Radius
-            | UnitKind::Speed
-            | UnitKind::Angle
-            | UnitKind::RollRate => 0,
-            UnitKind::Time | UnitKind::Acceleration | UnitKind::Plain => 2,
-        }
+    /// Its definition: name, label, unit and how to read it off a candidate.
+    pub fn field(self) -> &'static Field {
+        &CANDIDATE_FIELDS[self as usize]
     }
 }
 
 /// One reported quantity of a candidate.
 #[derive(Clone, Copy)]
 pub struct Field {
+    pub quantity: Quantity,
     /// Column base name, e.g. `throw` (`throw_ft` in CSV).
     pub key: &'static str,
     /// Human label, e.g. `Throw distance`.
     pub label: &'static str,
     /// Typst math symbol for the report, e.g. `d_"throw"`.
     pub symbol: &'static str,
-    pub unit: UnitKind,
+    pub unit: Kind,
     /// Decimals in tables and reports, overriding the unit kind's default.
     pub decimals: Option<usize>,
     /// The SI value of this quantity for a candidate.
@@ -97,12 +97,13 @@ impl Field {
 }
 
 macro_rules! field {
-    ($key:literal, $label:literal, $symbol:literal, $unit:ident, $decimals:expr, |$c:ident| $get:expr) => {
+    ($quantity:ident, $key:literal, $label:literal, $symbol:literal, $unit:ident, $decimals:expr, |$c:ident| $get:expr) => {
         Field {
+            quantity: Quantity::$quantity,
             key: $key,
             label: $label,
             symbol: $symbol,
-            unit: UnitKind::$unit,
+            unit: Kind::$unit,
             decimals: $decimals,
             get: |$c: &Candidate| $get,
         }
@@ -111,11 +112,11 @@ macro_rules! field {
 
 /// Every quantity of a candidate, in CSV column order.
 pub const CANDIDATE_FIELDS: &[Field] = &[
-    field!("time", "Time of ejection", "t", Time, Some(3), |c| c
+    field!(Time, "time", "Time of ejection", "t", Time, Some(3), |c| c
         .ejection
         .time),
     field!(
-        "roll",
+        Roll, "roll",
         "Roll number at ejection",
         "theta / 360 degree",
         Plain,
@@ -123,7 +124,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.ejection.roll_number()
     ),
     field!(
-        "release_angle",
+        ReleaseAngle, "release_angle",
         "Release angle",
         "theta + phi",
         Angle,
@@ -131,7 +132,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.ejection.release_angle
     ),
     field!(
-        "vehicle_x",
+        VehicleX, "vehicle_x",
         "Vehicle position",
         "x_\"cg\"",
         Length,
@@ -139,18 +140,18 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.ejection.vehicle_x
     ),
     field!(
-        "vehicle_speed",
+        VehicleSpeed, "vehicle_speed",
         "Vehicle speed",
         "v_\"cg\"",
         Speed,
         None,
         |c| c.ejection.vehicle_speed
     ),
-    field!("roll_rate", "Roll rate", "omega", RollRate, None, |c| c
+    field!(RollRate, "roll_rate", "Roll rate", "omega", RollRate, None, |c| c
         .ejection
         .roll_rate),
     field!(
-        "launch_x",
+        LaunchX, "launch_x",
         "Launch position x",
         "x_\"launch\"",
         Length,
@@ -158,7 +159,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.ejection.launch_x
     ),
     field!(
-        "launch_z",
+        LaunchZ, "launch_z",
         "Launch height",
         "z_\"launch\"",
         Length,
@@ -166,7 +167,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.ejection.launch_z
     ),
     field!(
-        "launch_speed",
+        LaunchSpeed, "launch_speed",
         "Launch speed",
         "v_\"launch\"",
         Speed,
@@ -174,7 +175,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.ejection.launch_speed()
     ),
     field!(
-        "launch_angle",
+        LaunchAngle, "launch_angle",
         "Launch angle",
         "alpha_\"launch\"",
         Angle,
@@ -182,18 +183,18 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.ejection.launch_angle()
     ),
     field!(
-        "max_height",
+        MaxHeight, "max_height",
         "Equivalent max height",
         "h_\"max\"",
         Length,
         None,
         |c| c.ejection.max_height
     ),
-    field!("time_in_air", "Time in air", "t_\"air\"", Time, None, |c| c
+    field!(TimeInAir, "time_in_air", "Time in air", "t_\"air\"", Time, None, |c| c
         .ejection
         .time_in_air),
     field!(
-        "throw",
+        Throw, "throw",
         "Throw distance",
         "d_\"throw\"",
         Length,
@@ -201,7 +202,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.ejection.throw
     ),
     field!(
-        "landing_x",
+        LandingX, "landing_x",
         "Landing position",
         "x_\"land\"",
         Length,
@@ -209,7 +210,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.ejection.landing_x
     ),
     field!(
-        "landing_speed",
+        LandingSpeed, "landing_speed",
         "Landing speed",
         "v_\"land\"",
         Speed,
@@ -217,7 +218,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.ejection.landing_speed()
     ),
     field!(
-        "landing_angle",
+        LandingAngle, "landing_angle",
         "Landing angle",
         "alpha_\"land\"",
         Angle,
@@ -225,20 +226,20 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.ejection.landing_angle()
     ),
     field!(
-        "slide",
+        Slide, "slide",
         "Slide distance",
         "d_\"slide\"",
         Length,
         None,
         |c| c.ejection.slide
     ),
-    field!("rest_x", "Rest position", "x_\"rest\"", Length, None, |c| c
+    field!(RestX, "rest_x", "Rest position", "x_\"rest\"", Length, None, |c| c
         .ejection
         .rest_x),
     // Plan view (curving path). On a straight path the heading and direction
     // error are 0 and the plan rest position is (rest_x, 0).
     field!(
-        "heading",
+        Heading, "heading",
         "Heading at ejection",
         "psi",
         Angle,
@@ -246,7 +247,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.heading
     ),
     field!(
-        "rest_plan_x",
+        RestPlanX, "rest_plan_x",
         "Predicted rest, plan x",
         "x_\"rest\"",
         Length,
@@ -254,7 +255,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.rest_plan.0
     ),
     field!(
-        "rest_plan_y",
+        RestPlanY, "rest_plan_y",
         "Predicted rest, plan y",
         "y_\"rest\"",
         Length,
@@ -262,7 +263,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.rest_plan.1
     ),
     field!(
-        "direction_error",
+        DirectionError, "direction_error",
         "Direction to rest off heading",
         "Delta psi",
         Angle,
@@ -276,23 +277,30 @@ pub fn field(key: &str) -> Option<&'static Field> {
     CANDIDATE_FIELDS.iter().find(|f| f.key == key)
 }
 
-/// The unit kind of a constrained quantity's bounds.
-pub fn constraint_kind(quantity: crate::case::ConstrainedQuantity) -> UnitKind {
-    match quantity.dimension() {
-        Some(crate::units::Dimension::Length) => UnitKind::Length,
-        Some(crate::units::Dimension::Speed) => UnitKind::Speed,
-        Some(crate::units::Dimension::Time) => UnitKind::Time,
-        _ => UnitKind::Plain,
+/// The quantities of the paper's summary of findings (bracketed ranges).
+pub const SUMMARY: &[Quantity] = &[
+    Quantity::Roll,
+    Quantity::ReleaseAngle,
+    Quantity::Throw,
+    Quantity::MaxHeight,
+    Quantity::Slide,
+    Quantity::LaunchSpeed,
+    Quantity::LandingSpeed,
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_quantity_is_its_own_field() {
+        for q in Quantity::ALL {
+            assert_eq!(q.field().quantity, q);
+        }
+        assert_eq!(Quantity::ALL.len(), CANDIDATE_FIELDS.len());
+        let mut keys: Vec<&str> = CANDIDATE_FIELDS.iter().map(|f| f.key).collect();
+        keys.sort();
+        keys.dedup();
+        assert_eq!(keys.len(), CANDIDATE_FIELDS.len(), "keys are unique");
     }
 }
-
-/// The quantities of the paper's summary of findings (bracketed ranges).
-pub const SUMMARY_KEYS: &[&str] = &[
-    "roll",
-    "release_angle",
-    "throw",
-    "max_height",
-    "slide",
-    "launch_speed",
-    "landing_speed",
-];

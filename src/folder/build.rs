@@ -7,14 +7,14 @@
 //! `calibration.csv`, `calibration.json` and the copy of the file. Both kinds
 //! also get a copy of any user templates under `templates/`, and last the
 //! reproduction record, `ro-crate-metadata.json` and `manifest.json`
-//! ([`crate::manifest`]).
+//! ([`crate::folder::manifest`]).
 //!
 //! Everything is first written to a temporary folder beside the target and
 //! typeset there; only when every step succeeded is the old folder swapped
 //! out for the new one. A failed build leaves the previous result untouched.
 //!
 //! This is the I/O layer over the pure pipeline ([`crate::analysis`],
-//! [`crate::report`], [`crate::output`]) and the typesetter ([`crate::typeset`]).
+//! [`crate::report`], [`crate::export::solve`]) and the typesetter ([`crate::typeset`]).
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -22,8 +22,8 @@ use std::path::{Path, PathBuf};
 use crate::analysis::analyse;
 use crate::calibrate;
 use crate::case::{CaseDate, CaseErrors};
-use crate::manifest::{self, Kind, Provenance};
-use crate::output;
+use crate::folder::manifest::{self, Kind, Provenance};
+use crate::export;
 use crate::report::{self, Templates};
 use crate::typeset::{self, Engine};
 
@@ -74,19 +74,6 @@ pub enum BuildError {
     Typeset(#[from] typeset::TypesetError),
     #[error("the PDF date {0} (Unix seconds) is outside the years 0 to 9999")]
     Date(i64),
-}
-
-impl BuildError {
-    /// True when the input (case file or templates) is at fault.
-    pub fn is_bad_input(&self) -> bool {
-        matches!(
-            self,
-            BuildError::Case(_)
-                | BuildError::ReadCase(..)
-                | BuildError::Render(_)
-                | BuildError::Date(_)
-        )
-    }
 }
 
 fn io(path: &Path) -> impl FnOnce(std::io::Error) -> BuildError + '_ {
@@ -151,8 +138,8 @@ fn case_output(
     let rendered = report::render(&analysis, file_name, source, &options.templates)?;
     let mut files = vec![
         ("report.typ".to_string(), rendered.typst),
-        ("candidates.csv".to_string(), output::to_csv(&analysis)?),
-        ("results.json".to_string(), output::to_json(&analysis)),
+        ("candidates.csv".to_string(), export::solve::to_csv(&analysis)?),
+        ("results.json".to_string(), export::solve::to_json(&analysis)),
         (file_name.to_string(), source.to_string()),
     ];
     files.extend(rendered.figures);
@@ -186,11 +173,11 @@ fn calibration_output(
         ("report.typ".to_string(), rendered.typst),
         (
             "calibration.csv".to_string(),
-            calibrate::to_csv(&calibrated)?,
+            export::calibration::to_csv(&calibrated)?,
         ),
         (
             "calibration.json".to_string(),
-            calibrate::to_json(&calibrated),
+            export::calibration::to_json(&calibrated),
         ),
         (file_name.to_string(), source.to_string()),
     ];

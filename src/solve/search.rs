@@ -1,16 +1,11 @@
-//! The candidate solver: every ejection time whose predicted rest position is
-//! the documented one, for every bracketing corner.
+//! The root search: every ejection time of one corner whose predicted rest
+//! position is the documented one.
 //!
-//! # Corners
-//! As in the paper's validation, each occupant is solved at every combination
-//! of the low and high ends of drag factor, launch radius and slide friction
-//! (2³ = 8 corners; a parameter given as one value contributes one end).
-//!
-//! # Finding every root
 //! The residual is `F(t) = D(t) − (R − P(t))·u(t)`: predicted minus
 //! documented rest position along the vehicle's heading at ejection (for a
 //! straight path, `x_rest(t) − R`). It is searched in the variable
-//! `s = √(t / t_roll)` ∈ [0, 1], in which the roll angle of eq. 6 is the
+//! `s = √(t / t_end)` ∈ [0, 1] (t_end the motion's end, t_roll for the
+//! generalized model), in which the roll angle of eq. 6 is the
 //! polynomial `θ = 4 ω_max t_roll (2s³/3 − s⁴/2)`: the √t singularity of the
 //! roll rate at t = 0 disappears and F is smooth. The solver
 //!
@@ -24,140 +19,45 @@
 //!    near-tangent pair that no sample separates) are refined separately,
 //!    and an extremum that touches zero is a tangent (double) root.
 //!
-//! The test `tests/no_missed_roots.rs` checks this against brute-force scans
+//! The test `tests/it/no_missed_roots.rs` checks this against brute-force scans
 //! of 200,000 points on randomized cases, including near-tangent ones.
 
-use crate::case::{Bracket, Case, Occupant, RestPosition};
-use crate::model::{Ejection, OccupantParams, PlanPath, VehicleDynamics, eject};
+use super::candidate::{Candidate, Flank};
+use super::corner::CornerModel;
+use crate::case::RestPosition;
+use crate::occupant::Ejection;
 
 /// Samples of the residual per revolution of total roll angle.
 pub const SAMPLES_PER_ROLL: usize = 96;
 /// Convergence tolerance in s = √(t/t_roll) (below 1e-13 s in time for any real rollover).
 const S_TOLERANCE: f64 = 1e-14;
 
-/// Which end of a parameter's bracket a corner uses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, serde::Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum End {
-    Low,
-    High,
-    /// The parameter was given as a single value.
-    Only,
-}
-
-impl End {
-    fn letter(self) -> char {
-        match self {
-            End::Low => 'L',
-            End::High => 'H',
-            End::Only => '-',
-        }
-    }
-}
-
-/// One combination of parameter ends.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct Corner {
-    /// Position in the corner list (0-based).
-    pub index: usize,
-    pub drag_factor: f64,
-    /// Launch radius, m.
-    pub launch_radius: f64,
-    pub slide_friction: f64,
-    /// Which ends these are: drag factor, launch radius, slide friction.
-    pub ends: [End; 3],
-}
-
-impl Corner {
-    /// A three-letter code such as `LHL` (low f_d, high r, low μ; `-` for a single value).
-    pub fn code(&self) -> String {
-        self.ends.iter().map(|e| e.letter()).collect()
-    }
-}
-
-/// Every corner of an occupant, in the order drag factor, launch radius,
-/// slide friction (low before high).
-pub fn corners(
-    drag_factor: &Bracket,
-    launch_radius: &Bracket,
-    slide_friction: &Bracket,
-) -> Vec<Corner> {
-    let ends = |b: &Bracket| -> Vec<(End, f64)> {
-        if b.is_range() {
-            vec![(End::Low, b.low), (End::High, b.high)]
-        } else {
-            vec![(End::Only, b.low)]
-        }
-    };
-    let mut out = Vec::new();
-    for (fe, f) in ends(drag_factor) {
-        for (re, r) in ends(launch_radius) {
-            for (me, m) in ends(slide_friction) {
-                out.push(Corner {
-                    index: out.len(),
-                    drag_factor: f,
-                    launch_radius: r,
-                    slide_friction: m,
-                    ends: [fe, re, me],
-                });
-            }
-        }
-    }
-    out
-}
-
-/// One predicted ejection that lands the occupant at the documented rest position.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Candidate {
-    /// Index into the occupant's corners.
-    pub corner: usize,
-    /// The model's prediction at the root (eqs. 1 to 21).
-    pub ejection: Ejection,
-    /// Sign of dF/dt at the root: +1 when a later ejection would come to rest
-    /// farther along, −1 when nearer, 0 at a tangent root.
-    pub slope: i8,
-    /// Release angle θ + φ at the local maximum of the predicted rest
-    /// position that this crossing belongs to (see [`Root::peak_s`]), rad:
-    /// what names the scenario.
-    pub peak_release_angle: f64,
-    /// Vehicle heading at ejection, rad (0 on a straight path).
-    pub heading: f64,
-    /// Predicted rest position in plan, m.
-    pub rest_plan: (f64, f64),
-    /// Angle between the occupant's direction of travel at ejection (the
-    /// heading, reversed when it comes to rest behind the CG) and the
-    /// direction from the CG to the documented rest position, rad (0 on a
-    /// straight path with y = 0).
-    pub direction_error: f64,
-}
-
 /// The residual of one occupant at one corner, as a function of s.
 pub struct Residual<'a> {
-    pub vehicle: VehicleDynamics,
-    pub params: OccupantParams,
-    pub path: PlanPath,
+    pub model: &'a CornerModel,
     pub target: &'a RestPosition,
 }
 
 impl Residual<'_> {
-    /// Time at s = √(t / t_roll).
+    /// Time at s = √(t / t_end).
     pub fn time(&self, s: f64) -> f64 {
-        self.vehicle.roll_duration * s * s
+        self.model.motion.duration() * s * s
     }
 
     /// F at time t: predicted minus documented rest distance along the heading.
     pub fn at_time(&self, t: f64) -> f64 {
-        let ejection = eject(&self.vehicle, &self.params, t);
-        self.of(&ejection)
+        self.of(&self.model.eject(t))
     }
 
-    fn of(&self, ejection: &Ejection) -> f64 {
+    /// F of an ejection.
+    pub fn of(&self, ejection: &Ejection) -> f64 {
         let travelled = ejection.rest_x - ejection.vehicle_x;
         match *self.target {
             RestPosition::Along(x) => ejection.rest_x - x,
             RestPosition::Plan { x, y } => {
-                let (px, py) = self.path.position(ejection.vehicle_x);
-                let (ux, uy) = self.path.direction(ejection.vehicle_x);
+                let path = &self.model.path;
+                let (px, py) = path.position(ejection.vehicle_x);
+                let (ux, uy) = path.direction(ejection.vehicle_x);
                 travelled - ((x - px) * ux + (y - py) * uy)
             }
         }
@@ -169,14 +69,15 @@ impl Residual<'_> {
     }
 
     /// Builds the candidate for a root at s.
-    fn candidate(&self, corner: usize, root: Root) -> Candidate {
-        let ejection = eject(&self.vehicle, &self.params, self.time(root.s));
+    pub fn candidate(&self, root: Root) -> Candidate {
+        let model = self.model;
+        let ejection = model.eject(self.time(root.s));
         let peak_release_angle =
-            self.vehicle.roll_angle(self.time(root.peak_s)) + self.params.portal_angle;
+            model.motion.roll_angle(self.time(root.peak_s)) + model.occupant.portal_angle;
         let travelled = ejection.rest_x - ejection.vehicle_x;
-        let (px, py) = self.path.position(ejection.vehicle_x);
-        let (ux, uy) = self.path.direction(ejection.vehicle_x);
-        let heading = self.path.heading(ejection.vehicle_x);
+        let (px, py) = model.path.position(ejection.vehicle_x);
+        let (ux, uy) = model.path.direction(ejection.vehicle_x);
+        let heading = model.path.heading(ejection.vehicle_x);
         let (rx, ry) = match *self.target {
             RestPosition::Along(x) => (x, 0.0),
             RestPosition::Plan { x, y } => (x, y),
@@ -197,9 +98,9 @@ impl Residual<'_> {
             (tx * dy - ty * dx).atan2(tx * dx + ty * dy).abs()
         };
         Candidate {
-            corner,
+            corner: model.corner,
             ejection,
-            slope: root.slope,
+            flank: root.flank,
             peak_release_angle,
             heading,
             rest_plan: (px + travelled * ux, py + travelled * uy),
@@ -213,8 +114,8 @@ impl Residual<'_> {
 pub struct Root {
     /// s = √(t / t_roll) at the root.
     pub s: f64,
-    /// Sign of dF/ds: +1 rising, −1 falling, 0 tangent.
-    pub slope: i8,
+    /// Which way F crosses zero there.
+    pub flank: Flank,
     /// s of the local maximum of F this crossing belongs to: the next one for
     /// a rising crossing, the previous one for a falling crossing (an end of
     /// [0, 1] when there is none), located to the sampling resolution.
@@ -222,15 +123,15 @@ pub struct Root {
 }
 
 /// The sampled local maximum a crossing at `s` belongs to (see [`Root::peak_s`]).
-fn adjacent_peak(values: &[f64], s: f64, slope: i8) -> f64 {
+fn adjacent_peak(values: &[f64], s: f64, flank: Flank) -> f64 {
     let n = values.len() - 1;
     let at = ((s * n as f64).floor() as usize).min(n);
-    let index = match slope {
-        0 => return s,
-        1 => (at + 1..=n)
+    let index = match flank {
+        Flank::Tangent => return s,
+        Flank::Rising => (at + 1..=n)
             .find(|&j| j == n || values[j + 1] < values[j])
             .unwrap_or(n),
-        _ => (0..=at)
+        Flank::Falling => (0..=at)
             .rev()
             .find(|&j| j == 0 || values[j - 1] < values[j])
             .unwrap_or(0),
@@ -238,15 +139,23 @@ fn adjacent_peak(values: &[f64], s: f64, slope: i8) -> f64 {
     index as f64 / n as f64
 }
 
-/// Every root of `residual` in s ∈ [0, 1], sorted by s.
-pub fn find_roots(residual: &Residual, total_roll_revolutions: f64) -> Vec<Root> {
+/// The residual sampled on the solver's grid, uniform in s ∈ [0, 1].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Samples {
+    /// F at s = i / (len − 1), m.
+    pub values: Vec<f64>,
+}
+
+/// Every root of `residual` in s ∈ [0, 1], sorted by s, and the samples
+/// the search was made from.
+pub fn find_roots(residual: &Residual, total_roll_revolutions: f64) -> (Vec<Root>, Samples) {
     let n =
         ((total_roll_revolutions * SAMPLES_PER_ROLL as f64).ceil() as usize).max(SAMPLES_PER_ROLL);
     let s_at = |i: usize| i as f64 / n as f64;
     let f = |s: f64| residual.at(s);
     let values: Vec<f64> = (0..=n).map(|i| f(s_at(i))).collect();
     let mut f_mut = f;
-    let mut roots: Vec<(f64, i8)> = Vec::new();
+    let mut roots: Vec<(f64, Flank)> = Vec::new();
 
     // Sign changes and exact zeros at samples.
     for i in 0..=n {
@@ -260,7 +169,7 @@ pub fn find_roots(residual: &Residual, total_roll_revolutions: f64) -> Vec<Root>
             && values[i + 1] != 0.0
             && (values[i] > 0.0) != (values[i + 1] > 0.0)
         {
-            let s = crate::roots::brent(
+            let s = super::roots::brent(
                 &mut f_mut,
                 s_at(i),
                 s_at(i + 1),
@@ -273,16 +182,16 @@ pub fn find_roots(residual: &Residual, total_roll_revolutions: f64) -> Vec<Root>
     }
 
     // Extrema that may hide a pair of close roots between samples.
-    let probe = |lo: usize, hi: usize, sign: f64, roots: &mut Vec<(f64, i8)>| {
+    let probe = |lo: usize, hi: usize, sign: f64, roots: &mut Vec<(f64, Flank)>| {
         // Minimise sign·F: towards zero from the side of the samples.
         let mut towards_zero = |s: f64| sign * f(s);
         let (s_ext, g_ext) =
-            crate::roots::golden_minimum(&mut towards_zero, s_at(lo), s_at(hi), 1e-12);
+            super::roots::golden_minimum(&mut towards_zero, s_at(lo), s_at(hi), 1e-12);
         let f_ext = sign * g_ext;
         if f_ext == 0.0 {
-            roots.push((s_ext, 0));
+            roots.push((s_ext, Flank::Tangent));
         } else if (f_ext > 0.0) != (sign > 0.0) {
-            let left = crate::roots::brent(
+            let left = super::roots::brent(
                 &mut f_mut_clone(residual),
                 s_at(lo),
                 s_ext,
@@ -290,7 +199,7 @@ pub fn find_roots(residual: &Residual, total_roll_revolutions: f64) -> Vec<Root>
                 f_ext,
                 S_TOLERANCE,
             );
-            let right = crate::roots::brent(
+            let right = super::roots::brent(
                 &mut f_mut_clone(residual),
                 s_ext,
                 s_at(hi),
@@ -325,14 +234,15 @@ pub fn find_roots(residual: &Residual, total_roll_revolutions: f64) -> Vec<Root>
 
     roots.sort_by(|x, y| x.0.total_cmp(&y.0));
     roots.dedup_by(|later, earlier| (later.0 - earlier.0).abs() <= 4.0 * S_TOLERANCE);
-    roots
+    let roots = roots
         .into_iter()
-        .map(|(s, slope)| Root {
+        .map(|(s, flank)| Root {
             s,
-            slope,
-            peak_s: adjacent_peak(&values, s, slope),
+            flank,
+            peak_s: adjacent_peak(&values, s, flank),
         })
-        .collect()
+        .collect();
+    (roots, Samples { values })
 }
 
 /// A fresh closure over the residual (Brent needs its own `FnMut`).
@@ -340,46 +250,13 @@ fn f_mut_clone<'a>(residual: &'a Residual) -> impl FnMut(f64) -> f64 + 'a {
     move |s| residual.at(s)
 }
 
-/// Sign of the slope between two residual values: +1 rising, −1 falling.
-fn slope_sign(before: f64, after: f64) -> i8 {
+/// The flank between two residual values.
+fn slope_sign(before: f64, after: f64) -> Flank {
     if after > before {
-        1
+        Flank::Rising
     } else if after < before {
-        -1
+        Flank::Falling
     } else {
-        0
+        Flank::Tangent
     }
-}
-
-/// All candidates of one occupant over all corners, sorted by corner then time.
-pub fn solve_occupant(case: &Case, occupant: &Occupant) -> (Vec<Corner>, Vec<Candidate>) {
-    let corners = corners(
-        &case.vehicle.drag_factor,
-        &occupant.launch_radius,
-        &occupant.slide_friction,
-    );
-    let path = PlanPath::new(case.vehicle.heading_change, case.vehicle.roll_distance);
-    let revolutions = case.vehicle.total_roll / std::f64::consts::TAU;
-    let mut candidates = Vec::new();
-    for corner in &corners {
-        let residual = Residual {
-            vehicle: VehicleDynamics::new(
-                case.vehicle.roll_distance,
-                case.vehicle.total_roll,
-                corner.drag_factor,
-                case.gravity,
-            ),
-            params: OccupantParams {
-                portal_angle: occupant.portal_angle,
-                launch_radius: corner.launch_radius,
-                slide_friction: corner.slide_friction,
-            },
-            path,
-            target: &occupant.rest_position,
-        };
-        for root in find_roots(&residual, revolutions) {
-            candidates.push(residual.candidate(corner.index, root));
-        }
-    }
-    (corners, candidates)
 }

@@ -27,9 +27,11 @@
 use std::collections::BTreeMap;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
+use std::fmt;
+
+use super::candidate::{Candidate, Flank};
+use super::quantity::{CANDIDATE_FIELDS, Field, Quantity};
 use crate::case::Launch;
-use crate::quantity::{CANDIDATE_FIELDS, Field};
-use crate::solver::Candidate;
 
 /// Launch direction by release angle: up when θ + φ lies within
 /// [−90°, 90°) modulo 360° (the perimeter moves upward there).
@@ -57,24 +59,49 @@ pub fn revolution(release_angle: f64, portal_angle: f64) -> i64 {
     index(release_angle) - index(portal_angle) + 1
 }
 
-/// The scenario name of each candidate, in the candidates' order.
-pub fn scenario_names(candidates: &[Candidate], portal_angle: f64) -> Vec<String> {
-    let mut taken: BTreeMap<(usize, String), u32> = BTreeMap::new();
+/// A scenario's name: the revolution of the rest-position peak its
+/// crossings flank, the flank, and a repeat count for a corner with two
+/// crossings of the same name (`R2-`, `R3+#2`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct ScenarioId {
+    /// 1-based revolution of the peak (see [`revolution`]).
+    pub revolution: i64,
+    pub flank: Flank,
+    /// 1 for the first crossing of this name in a corner, 2 for the next.
+    pub repeat: u32,
+}
+
+impl fmt::Display for ScenarioId {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "R{}{}", self.revolution, self.flank.sign())?;
+        if self.repeat > 1 {
+            write!(f, "#{}", self.repeat)?;
+        }
+        Ok(())
+    }
+}
+
+impl serde::Serialize for ScenarioId {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_str(self)
+    }
+}
+
+/// The scenario of each candidate, in the candidates' order.
+pub fn scenario_ids(candidates: &[Candidate], portal_angle: f64) -> Vec<ScenarioId> {
+    let mut taken: BTreeMap<(usize, i64, Flank), u32> = BTreeMap::new();
     candidates
         .iter()
         .map(|c| {
-            let flank = match c.slope {
-                1 => "+",
-                -1 => "-",
-                _ => "0",
-            };
-            let base = format!("R{}{flank}", revolution(c.peak_release_angle, portal_angle));
-            let count = taken.entry((c.corner, base.clone())).or_insert(0);
+            let revolution = revolution(c.peak_release_angle, portal_angle);
+            let count = taken
+                .entry((c.corner.index, revolution, c.flank))
+                .or_insert(0);
             *count += 1;
-            if *count == 1 {
-                base
-            } else {
-                format!("{base}#{count}")
+            ScenarioId {
+                revolution,
+                flank: c.flank,
+                repeat: *count,
             }
         })
         .collect()
@@ -105,42 +132,68 @@ impl Span {
     }
 }
 
+/// The span of every quantity over a non-empty set of candidates.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Spans {
+    /// In [`CANDIDATE_FIELDS`] order, one per quantity.
+    spans: Vec<Span>,
+}
+
+impl Spans {
+    /// The spans over `candidates`; `None` when there are none.
+    pub fn of<'a>(candidates: impl IntoIterator<Item = &'a Candidate> + Clone) -> Option<Spans> {
+        let spans: Option<Vec<Span>> = CANDIDATE_FIELDS
+            .iter()
+            .map(|f| Span::of(f, candidates.clone()))
+            .collect();
+        spans.map(|spans| Spans { spans })
+    }
+
+    /// The span of one quantity.
+    pub fn get(&self, quantity: Quantity) -> Span {
+        self.spans[quantity as usize]
+    }
+
+    /// Every quantity's field with its span, in [`CANDIDATE_FIELDS`] order.
+    pub fn iter(&self) -> impl Iterator<Item = (&'static Field, Span)> + '_ {
+        CANDIDATE_FIELDS.iter().zip(self.spans.iter().copied())
+    }
+}
+
 /// One scenario of an occupant: its candidates over the corners and their ranges.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scenario {
-    pub name: String,
+    pub id: ScenarioId,
     /// The launch direction of its members, or `None` when corners differ.
     pub direction: Option<Launch>,
     /// Indices into the occupant's candidate list, one per corner at most, by corner.
     pub members: Vec<usize>,
-    /// The corners that produce this scenario.
+    /// The corners that produce this scenario (indices).
     pub corners: Vec<usize>,
     /// True when every corner produces it.
     pub complete: bool,
-    /// Span of every field over all members, in [`CANDIDATE_FIELDS`] order.
-    pub spans: Vec<Span>,
+    /// The span of every quantity over all members.
+    pub spans: Spans,
 }
 
 /// Groups candidates into scenarios, ordered by their earliest roll number.
-pub fn group(candidates: &[Candidate], names: &[String], corner_count: usize) -> Vec<Scenario> {
-    let mut by_name: BTreeMap<&str, Vec<usize>> = BTreeMap::new();
-    for (i, name) in names.iter().enumerate() {
-        by_name.entry(name.as_str()).or_default().push(i);
+pub fn group(candidates: &[Candidate], ids: &[ScenarioId], corner_count: usize) -> Vec<Scenario> {
+    let mut by_id: BTreeMap<ScenarioId, Vec<usize>> = BTreeMap::new();
+    for (i, id) in ids.iter().enumerate() {
+        by_id.entry(*id).or_default().push(i);
     }
-    let mut scenarios: Vec<Scenario> = by_name
+    let mut scenarios: Vec<Scenario> = by_id
         .into_iter()
-        .map(|(name, mut members)| {
-            members.sort_by_key(|&i| candidates[i].corner);
-            let corners: Vec<usize> = members.iter().map(|&i| candidates[i].corner).collect();
-            let spans = CANDIDATE_FIELDS
+        .filter_map(|(id, mut members)| {
+            members.sort_by_key(|&i| candidates[i].corner.index);
+            let corners: Vec<usize> = members
                 .iter()
-                .map(|f| {
-                    Span::of(f, members.iter().map(|&i| &candidates[i]))
-                        .unwrap_or(Span { min: 0.0, max: 0.0 })
-                })
+                .map(|&i| candidates[i].corner.index)
                 .collect();
-            Scenario {
-                name: name.to_string(),
+            // Every id came from a candidate, so no group is empty.
+            let spans = Spans::of(members.iter().map(|&i| &candidates[i]))?;
+            Some(Scenario {
+                id,
                 direction: {
                     let first = launch_direction(&candidates[members[0]]);
                     members
@@ -152,7 +205,7 @@ pub fn group(candidates: &[Candidate], names: &[String], corner_count: usize) ->
                 members,
                 corners,
                 spans,
-            }
+            })
         })
         .collect();
     scenarios.sort_by(|a, b| {
@@ -162,9 +215,7 @@ pub fn group(candidates: &[Candidate], names: &[String], corner_count: usize) ->
                 .map(|&i| candidates[i].ejection.time)
                 .fold(f64::INFINITY, f64::min)
         };
-        first(a)
-            .total_cmp(&first(b))
-            .then_with(|| a.name.cmp(&b.name))
+        first(a).total_cmp(&first(b)).then_with(|| a.id.cmp(&b.id))
     });
     scenarios
 }

@@ -1,12 +1,14 @@
-//! The generalized vehicle dynamics model: constant deceleration and a
-//! prescribed roll-rate function (the paper's eqs. 1 to 8).
+//! The paper's generalized vehicle dynamics model: constant deceleration and
+//! a prescribed roll-rate function (eqs. 1 to 8), the first [`Motion`].
 //!
 //! All values are SI (m, s, rad). The model starts at roll initiation (t = 0,
 //! x = 0, θ = 0) and ends at rest (t = t_roll, x = d_roll, θ = θ_roll).
 
+use super::Motion;
+
 /// Vehicle kinematics for one drag factor: the state of eqs. 1 to 7.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct VehicleDynamics {
+pub struct Generalized {
     /// Drag factor f_d (dimensionless); the deceleration is f_d·g.
     pub drag_factor: f64,
     /// Gravity g, m/s².
@@ -23,14 +25,14 @@ pub struct VehicleDynamics {
     pub peak_roll_rate: f64,
 }
 
-impl VehicleDynamics {
+impl Generalized {
     /// Builds the model from the reconstruction inputs. Inputs must be
     /// positive and finite (the case validation guarantees it).
     pub fn new(roll_distance: f64, total_roll: f64, drag_factor: f64, gravity: f64) -> Self {
         let deceleration = drag_factor * gravity;
         let initial_speed = initial_speed(deceleration, roll_distance);
         let roll_duration = roll_duration(initial_speed, deceleration);
-        VehicleDynamics {
+        Generalized {
             drag_factor,
             gravity,
             roll_distance,
@@ -89,13 +91,43 @@ pub fn centripetal_acceleration(roll_rate: f64, radius: f64) -> f64 {
     roll_rate * roll_rate * radius
 }
 
+impl Motion for Generalized {
+    fn duration(&self) -> f64 {
+        self.roll_duration
+    }
+    fn position(&self, t: f64) -> f64 {
+        Generalized::position(self, t)
+    }
+    fn speed(&self, t: f64) -> f64 {
+        Generalized::speed(self, t)
+    }
+    fn roll_angle(&self, t: f64) -> f64 {
+        Generalized::roll_angle(self, t)
+    }
+    fn roll_rate(&self, t: f64) -> f64 {
+        Generalized::roll_rate(self, t)
+    }
+    fn peak_roll_rate(&self) -> f64 {
+        self.peak_roll_rate
+    }
+    fn roll_distance(&self) -> f64 {
+        self.roll_distance
+    }
+    fn total_roll(&self) -> f64 {
+        self.total_roll
+    }
+    fn initial_speed(&self) -> f64 {
+        self.initial_speed
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::units::{FOOT, PAPER_GRAVITY};
     use std::f64::consts::TAU;
 
-    fn paper(drag: f64) -> VehicleDynamics {
+    fn paper(drag: f64) -> Generalized {
         VehicleDynamics::new(106.0 * FOOT, 4.0 * TAU, drag, PAPER_GRAVITY)
     }
 

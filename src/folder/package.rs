@@ -10,8 +10,8 @@ use std::fs;
 use std::io::{self, Read, Write};
 use std::path::{Path, PathBuf};
 
-use crate::build::output_name;
-use crate::manifest::{self, Departure, ManifestError};
+use crate::folder::build::output_name;
+use crate::folder::manifest::{self, Departure, ManifestError};
 
 /// Why a folder cannot be packaged or a zip unpacked.
 #[derive(Debug, thiserror::Error)]

@@ -5,7 +5,7 @@
 //! x along the direction of travel from the roll initiation point, z up from
 //! the ground.
 
-use super::vehicle::VehicleDynamics;
+use crate::motion::Motion;
 
 /// The occupant-specific model parameters of one bracketing corner.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -21,6 +21,8 @@ pub struct OccupantParams {
 /// Everything the model predicts for an ejection at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Ejection {
+    /// Gravity g of the flight, m/s².
+    pub gravity: f64,
     /// Time of ejection after roll initiation, s.
     pub time: f64,
     /// Roll angle θ, rad (eq. 6).
@@ -82,17 +84,28 @@ impl Ejection {
     pub fn launched_up(&self) -> bool {
         self.launch_vz > 0.0
     }
+    /// The ballistic flight τ seconds after launch (0 ≤ τ ≤ t_air): the
+    /// position (x, z), m, from eqs. 9 to 12 with constant gravity and no
+    /// air resistance.
+    pub fn flight_at(&self, tau: f64) -> (f64, f64) {
+        (
+            self.launch_x + self.launch_vx * tau,
+            self.launch_z + self.launch_vz * tau - 0.5 * self.gravity * tau * tau,
+        )
+    }
 }
 
-/// Predicts the ejection of an occupant at time `t` (0 ≤ t ≤ t_roll).
-pub fn eject(vehicle: &VehicleDynamics, occupant: &OccupantParams, t: f64) -> Ejection {
-    let g = vehicle.gravity;
+/// Predicts the ejection of an occupant at time `t` (0 ≤ t ≤ the motion's
+/// end) from a vehicle in `motion`, under gravity `gravity` (m/s²).
+pub fn eject(motion: &dyn Motion, occupant: &OccupantParams, gravity: f64, t: f64) -> Ejection {
+    let g = gravity;
     let r = occupant.launch_radius;
-    let roll_angle = vehicle.roll_angle(t);
+    let state = motion.state(t);
+    let roll_angle = state.roll_angle;
     let release_angle = roll_angle + occupant.portal_angle;
-    let vehicle_x = vehicle.position(t);
-    let vehicle_speed = vehicle.speed(t);
-    let roll_rate = vehicle.roll_rate(t);
+    let vehicle_x = state.position;
+    let vehicle_speed = state.speed;
+    let roll_rate = state.roll_rate;
     let (launch_x, launch_z) = launch_position(vehicle_x, r, release_angle);
     let (launch_vx, launch_vz) = launch_velocity(vehicle_speed, roll_rate, r, release_angle);
     let max_height = max_height(launch_z, launch_vz, g);
@@ -103,6 +116,7 @@ pub fn eject(vehicle: &VehicleDynamics, occupant: &OccupantParams, t: f64) -> Ej
     let landing_x = launch_x + throw; // eq. 18
     let slide = slide_distance(landing_vx, landing_vz, occupant.slide_friction, g);
     Ejection {
+        gravity,
         time: t,
         roll_angle,
         release_angle,

@@ -4,14 +4,14 @@
 //! A file `DIR/sub/name.yaml` builds into `OUTDIR/sub/name/`, so the output
 //! tree mirrors the case tree and `build DIR` agrees with `build DIR/name.yaml`
 //! for files at the top. Case and calibration files are told apart by their
-//! content ([`crate::build::build`] does that), never by their names.
+//! content ([`crate::folder::build::build`] does that), never by their names.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use rayon::prelude::*;
 
-use crate::build::{BuildError, BuildOptions, Built, build, output_name};
+use crate::folder::build::{BuildError, BuildOptions, Built, build, output_name};
 
 /// One case file to build and the parent folder of its output.
 #[derive(Debug, Clone, PartialEq, Eq)]

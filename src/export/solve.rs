@@ -10,9 +10,10 @@ use serde_json::{Map, Value, json};
 use crate::analysis::{Analysis, Assessed, OccupantAnalysis};
 use crate::case::{Launch, RestPosition};
 use crate::format::{Formatter, aligned_columns};
-use crate::quantity::{CANDIDATE_FIELDS, SUMMARY_KEYS, UnitKind, field};
-use crate::scenario::Span;
-use crate::solver::Corner;
+use crate::solve::quantity::{CANDIDATE_FIELDS, SUMMARY};
+use crate::units::Kind;
+use crate::solve::scenario::{Span, Spans};
+use crate::solve::Corner;
 
 /// The tool's name and version as written into outputs.
 pub const TOOL: &str = concat!("ejreport ", env!("CARGO_PKG_VERSION"));
@@ -24,7 +25,7 @@ pub fn csv_header(analysis: &Analysis) -> Vec<String> {
         "occupant".to_string(),
         "corner".to_string(),
         "drag_factor".to_string(),
-        UnitKind::Radius.column("launch_radius", units),
+        Kind::Radius.column("launch_radius", units),
         "slide_friction".to_string(),
         "scenario".to_string(),
     ];
@@ -36,19 +37,20 @@ pub fn csv_header(analysis: &Analysis) -> Vec<String> {
 /// One CSV record per candidate, full precision.
 pub fn csv_records(analysis: &Analysis) -> Vec<Vec<String>> {
     let units = analysis.case.units;
+    let format = Formatter::new(units);
     let mut rows = Vec::new();
     for occupant in &analysis.occupants {
         for a in &occupant.candidates {
-            let corner = &occupant.corners[a.candidate.corner];
+            let corner = a.candidate.corner;
             let mut row = vec![
                 occupant.occupant.id.clone(),
                 corner.code(),
                 corner.drag_factor.to_string(),
-                UnitKind::Radius
+                Kind::Radius
                     .display(units, corner.launch_radius)
                     .to_string(),
                 corner.slide_friction.to_string(),
-                a.scenario.clone(),
+                a.scenario.to_string(),
             ];
             row.extend(
                 CANDIDATE_FIELDS
@@ -56,7 +58,7 @@ pub fn csv_records(analysis: &Analysis) -> Vec<Vec<String>> {
                     .map(|f| f.display(&a.candidate, units).to_string()),
             );
             row.push(a.verdict.label().to_string());
-            row.push(a.verdict.joined());
+            row.push(a.verdict.joined(&format));
             rows.push(row);
         }
     }
@@ -65,23 +67,12 @@ pub fn csv_records(analysis: &Analysis) -> Vec<Vec<String>> {
 
 /// The whole CSV document.
 pub fn to_csv(analysis: &Analysis) -> Result<String, csv::Error> {
-    let mut writer = csv::WriterBuilder::new()
-        .terminator(csv::Terminator::Any(b'\n'))
-        .from_writer(Vec::new());
-    writer.write_record(csv_header(analysis))?;
-    for row in csv_records(analysis) {
-        writer.write_record(row)?;
-    }
-    let bytes = writer
-        .into_inner()
-        .map_err(|e| csv::Error::from(e.into_error()))?;
-    // Every field is built from Strings, so the bytes are UTF-8.
-    Ok(String::from_utf8_lossy(&bytes).into_owned())
+    super::csv_document(&csv_header(analysis), &csv_records(analysis))
 }
 
-fn spans_json(spans: &[Span], units: crate::units::UnitSystem) -> Value {
+fn spans_json(spans: &Spans, units: crate::units::UnitSystem) -> Value {
     let mut map = Map::new();
-    for (f, s) in CANDIDATE_FIELDS.iter().zip(spans) {
+    for (f, s) in spans.iter() {
         map.insert(
             f.unit.column(f.key, units),
             json!({"min": f.unit.display(units, s.min), "max": f.unit.display(units, s.max)}),
@@ -94,7 +85,14 @@ fn candidate_json(a: &Assessed, units: crate::units::UnitSystem) -> Value {
     let mut map = Map::new();
     map.insert("scenario".into(), json!(a.scenario));
     map.insert("verdict".into(), json!(a.verdict.label()));
-    map.insert("reasons".into(), json!(a.verdict.reasons));
+    let format = Formatter::new(units);
+    let reasons: Vec<Value> = a
+        .verdict
+        .reasons
+        .iter()
+        .map(|r| json!({"rule": r.rule, "effect": r.effect, "text": r.text(&format)}))
+        .collect();
+    map.insert("reasons".into(), Value::Array(reasons));
     for f in CANDIDATE_FIELDS {
         map.insert(
             f.unit.column(f.key, units),
@@ -109,8 +107,8 @@ fn corner_json(corner: &Corner, units: crate::units::UnitSystem) -> Map<String, 
     map.insert("corner".into(), json!(corner.code()));
     map.insert("drag_factor".into(), json!(corner.drag_factor));
     map.insert(
-        UnitKind::Radius.column("launch_radius", units),
-        json!(UnitKind::Radius.display(units, corner.launch_radius)),
+        Kind::Radius.column("launch_radius", units),
+        json!(Kind::Radius.display(units, corner.launch_radius)),
     );
     map.insert("slide_friction".into(), json!(corner.slide_friction));
     map
@@ -125,7 +123,7 @@ fn occupant_json(o: &OccupantAnalysis, units: crate::units::UnitSystem) -> Value
             let candidates: Vec<Value> = o
                 .candidates
                 .iter()
-                .filter(|a| a.candidate.corner == corner.index)
+                .filter(|a| a.candidate.corner.index == corner.index)
                 .map(|a| candidate_json(a, units))
                 .collect();
             map.insert("candidates".into(), Value::Array(candidates));
@@ -137,20 +135,20 @@ fn occupant_json(o: &OccupantAnalysis, units: crate::units::UnitSystem) -> Value
         .iter()
         .map(|s| {
             json!({
-                "scenario": s.scenario.name,
+                "scenario": s.scenario.id,
                 "launch": s.scenario.direction.map_or("up or down", Launch::name),
                 "corners": s.scenario.corners.iter().map(|&c| o.corners[c].code()).collect::<Vec<_>>(),
                 "complete": s.scenario.complete,
                 "survives": s.survives,
-                "kept_corners": s.kept_members.iter().map(|&i| o.corners[o.candidates[i].candidate.corner].code()).collect::<Vec<_>>(),
+                "kept_corners": s.kept_members.iter().map(|&i| o.candidates[i].candidate.corner.code()).collect::<Vec<_>>(),
                 "ranges": spans_json(&s.scenario.spans, units),
                 "kept_ranges": s.kept_spans.as_ref().map(|k| spans_json(k, units)),
             })
         })
         .collect();
-    let length = UnitKind::Length;
+    let length = Kind::Length;
     let validation = o.validation.as_ref().map(|v| {
-        let span = |s: &Option<Span>, kind: UnitKind| {
+        let span = |s: &Option<Span>, kind: Kind| {
             s.map(|s| json!({"min": kind.display(units, s.min), "max": kind.display(units, s.max)}))
         };
         json!({
@@ -161,11 +159,11 @@ fn occupant_json(o: &OccupantAnalysis, units: crate::units::UnitSystem) -> Value
                 length.column("max_height", units): v.observed.max_height.map(|h| length.display(units, h)),
             },
             "picked": v.picks.iter().map(|&i| json!({
-                "corner": o.corners[o.candidates[i].candidate.corner].code(),
+                "corner": o.candidates[i].candidate.corner.code(),
                 "scenario": o.candidates[i].scenario,
             })).collect::<Vec<_>>(),
             "predicted": {
-                "roll": span(&v.roll, UnitKind::Plain),
+                "roll": span(&v.roll, Kind::Plain),
                 length.column("throw", units): span(&v.throw, length),
                 length.column("max_height", units): span(&v.max_height, length),
             },
@@ -180,7 +178,7 @@ fn occupant_json(o: &OccupantAnalysis, units: crate::units::UnitSystem) -> Value
     json!({
         "id": o.occupant.id,
         "side": o.occupant.side.name(),
-        "portal_angle_deg": UnitKind::Angle.display(units, o.occupant.portal_angle),
+        "portal_angle_deg": Kind::Angle.display(units, o.occupant.portal_angle),
         length.column("rest_position", units): rest,
         "notes": o.notes,
         "corners": corners,
@@ -219,7 +217,7 @@ pub fn to_table(analysis: &Analysis) -> String {
             "\n{} ({} side, portal angle {}, rest position {}): {} candidates in {} corners, {} scenarios\n",
             occ.id,
             occ.side.name(),
-            f.value(UnitKind::Angle, occ.portal_angle, 0),
+            f.value(Kind::Angle, occ.portal_angle, 0),
             rest,
             o.candidates.len(),
             o.corners.len(),
@@ -228,7 +226,7 @@ pub fn to_table(analysis: &Analysis) -> String {
         for note in &o.notes {
             out.push_str(&format!("  note: {note}\n"));
         }
-        let summary: Vec<_> = SUMMARY_KEYS.iter().filter_map(|k| field(k)).collect();
+        let summary: Vec<_> = SUMMARY.iter().map(|q| q.field()).collect();
         let mut rows = vec![{
             let mut h = vec![
                 "scenario".to_string(),
@@ -243,7 +241,7 @@ pub fn to_table(analysis: &Analysis) -> String {
         }];
         for s in &o.scenarios {
             let mut row = vec![
-                s.scenario.name.clone(),
+                s.scenario.id.to_string(),
                 format!("{}/{}", s.scenario.corners.len(), o.corners.len()),
                 if s.survives {
                     "kept".to_string()
@@ -252,11 +250,7 @@ pub fn to_table(analysis: &Analysis) -> String {
                 },
             ];
             for field in &summary {
-                let i = CANDIDATE_FIELDS
-                    .iter()
-                    .position(|c| c.key == field.key)
-                    .unwrap_or(0);
-                let span = s.scenario.spans[i];
+                let span = s.scenario.spans.get(field.quantity);
                 let d = f.decimals(field.unit, field.decimals());
                 let a = f.number(field.unit, span.min, d);
                 let b = f.number(field.unit, span.max, d);
@@ -266,7 +260,7 @@ pub fn to_table(analysis: &Analysis) -> String {
         }
         out.push_str(&aligned_columns(&rows));
         if let Some(v) = &o.validation {
-            let range = |s: &Option<Span>, kind: UnitKind, d: usize| {
+            let range = |s: &Option<Span>, kind: Kind, d: usize| {
                 s.map_or("no candidate".to_string(), |s| {
                     f.range(kind, s.min, s.max, d)
                 })
@@ -277,11 +271,11 @@ pub fn to_table(analysis: &Analysis) -> String {
                 v.observed.launch.name(),
                 f.plain(v.observed.roll, 2),
                 f.plain(v.observed.roll, 2),
-                range(&v.roll, UnitKind::Plain, 2),
+                range(&v.roll, Kind::Plain, 2),
                 actual(v.observed.throw),
-                range(&v.throw, UnitKind::Length, f.length_decimals()),
+                range(&v.throw, Kind::Length, f.length_decimals()),
                 actual(v.observed.max_height),
-                range(&v.max_height, UnitKind::Length, f.length_decimals()),
+                range(&v.max_height, Kind::Length, f.length_decimals()),
             ));
         }
         let mut rows = vec![vec![
@@ -304,17 +298,17 @@ pub fn to_table(analysis: &Analysis) -> String {
                 } else {
                     "x".to_string()
                 },
-                o.corners[c.corner].code(),
-                a.scenario.clone(),
+                c.corner.code(),
+                a.scenario.to_string(),
                 f.plain(c.ejection.time, 3),
                 f.plain(c.ejection.roll_number(), 2),
-                f.number(UnitKind::Length, c.ejection.throw, d),
-                f.number(UnitKind::Length, c.ejection.max_height, d),
-                f.number(UnitKind::Length, c.ejection.slide, d),
+                f.number(Kind::Length, c.ejection.throw, d),
+                f.number(Kind::Length, c.ejection.max_height, d),
+                f.number(Kind::Length, c.ejection.slide, d),
                 if a.verdict.reasons.is_empty() {
                     a.verdict.label().to_string()
                 } else {
-                    format!("{}: {}", a.verdict.label(), a.verdict.joined())
+                    format!("{}: {}", a.verdict.label(), a.verdict.joined(&f))
                 },
             ]);
         }

@@ -76,12 +76,6 @@ pub enum WatchError {
     Disconnected,
 }
 
-impl WatchError {
-    /// True when the paths given are at fault (a folder that does not exist).
-    pub fn is_bad_input(&self) -> bool {
-        matches!(self, WatchError::Folder { .. })
-    }
-}
 
 /// What is watched and which event paths matter.
 #[derive(Debug, Clone)]
@@ -406,7 +400,10 @@ mod tests {
     fn a_missing_folder_is_bad_input() {
         let tmp = tempfile::tempdir().unwrap();
         let e = Targets::new(&tmp.path().join("nowhere/case.yaml"), None).unwrap_err();
-        assert!(e.is_bad_input());
+        assert_eq!(
+            crate::error::Classify::class(&e),
+            crate::error::ErrorClass::BadInput
+        );
         assert!(e.to_string().contains("nowhere"), "{e}");
         let e =
             Targets::new(&tmp.path().join("case.yaml"), Some(&tmp.path().join("tpl"))).unwrap_err();

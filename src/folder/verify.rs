@@ -10,9 +10,9 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use crate::build::{BuildError, BuildOptions, build};
-use crate::manifest::{self, Departure, EngineRecord, Manifest, ManifestError};
-use crate::package::{self, PackageError};
+use crate::folder::build::{BuildError, BuildOptions, build};
+use crate::folder::manifest::{self, Departure, EngineRecord, Manifest, ManifestError};
+use crate::folder::package::{self, PackageError};
 use crate::report::Templates;
 use crate::typeset::Engine;
 

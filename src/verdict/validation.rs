@@ -10,9 +10,9 @@
 //! with the test, not the evidence with the model.
 
 use crate::case::Observed;
-use crate::quantity::field;
-use crate::scenario::{Span, launch_direction};
-use crate::solver::Candidate;
+use crate::solve::quantity::field;
+use crate::solve::scenario::{Span, launch_direction};
+use crate::solve::Candidate;
 
 /// The validation comparison of one occupant.
 #[derive(Debug, Clone, PartialEq)]
@@ -35,7 +35,7 @@ pub fn compare(observed: &Observed, candidates: &[Candidate], corner_count: usiz
         let best = candidates
             .iter()
             .enumerate()
-            .filter(|(_, c)| c.corner == corner && launch_direction(c) == observed.launch)
+            .filter(|(_, c)| c.corner.index == corner && launch_direction(c) == observed.launch)
             .min_by(|(_, a), (_, b)| {
                 let da = (a.ejection.roll_number() - observed.roll).abs();
                 let db = (b.ejection.roll_number() - observed.roll).abs();

@@ -2,7 +2,7 @@
 //! golden-section extremum search.
 //!
 //! These are generic over any continuous function; they know nothing of the
-//! model. The candidate solver ([`crate::solver`]) decides where to look.
+//! model. The candidate solver ([`crate::solve`]) decides where to look.
 
 /// Finds a root of `f` in `[a, b]`, given `f(a)` and `f(b)` of opposite signs
 /// (or one of them zero), by Brent's method (Brent 1973, ch. 4): inverse

@@ -1,0 +1,50 @@
+//! The tool's identity and the names of the files in an output folder: the
+//! one place that says what ejreport calls itself and what it writes where.
+
+/// The program's name.
+pub const NAME: &str = env!("CARGO_PKG_NAME");
+/// The program's version.
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");
+/// Name and version as written into outputs, e.g. `ejreport 0.1.0`.
+pub const TOOL: &str = concat!(env!("CARGO_PKG_NAME"), " ", env!("CARGO_PKG_VERSION"));
+
+/// The names of the files of an output folder, relative to it.
+pub mod files {
+    /// The Typst source of the report.
+    pub const REPORT_TYP: &str = "report.typ";
+    /// The typeset report.
+    pub const REPORT_PDF: &str = "report.pdf";
+    /// Every candidate of a case, one row each.
+    pub const CANDIDATES_CSV: &str = "candidates.csv";
+    /// Scenarios, ranges and verdicts of a case.
+    pub const RESULTS_JSON: &str = "results.json";
+    /// The results of a calibration file.
+    pub const CALIBRATION_CSV: &str = "calibration.csv";
+    /// The results of a calibration file, nested.
+    pub const CALIBRATION_JSON: &str = "calibration.json";
+    /// The reproduction record: every file with its size and SHA-256.
+    pub const MANIFEST: &str = "manifest.json";
+    /// The RO-Crate metadata of the folder.
+    pub const RO_CRATE: &str = "ro-crate-metadata.json";
+    /// The folder of the report's figures.
+    pub const FIGURES: &str = "figures";
+    /// The folder of the user templates a build used.
+    pub const TEMPLATES: &str = "templates";
+
+    /// The figure of the vehicle's speed against roll number.
+    pub fn vehicle_speed_figure() -> String {
+        format!("{FIGURES}/vehicle-speed.svg")
+    }
+    /// The figure of the vehicle's roll rate against roll number.
+    pub fn vehicle_roll_rate_figure() -> String {
+        format!("{FIGURES}/vehicle-roll-rate.svg")
+    }
+    /// The rest-position figure of the occupant whose file stem is `stem`.
+    pub fn rest_figure(stem: &str) -> String {
+        format!("{FIGURES}/{stem}-rest.svg")
+    }
+    /// The side-view trajectory figure of the occupant whose file stem is `stem`.
+    pub fn trajectory_figure(stem: &str) -> String {
+        format!("{FIGURES}/{stem}-trajectory.svg")
+    }
+}
