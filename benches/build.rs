@@ -44,7 +44,9 @@ fn bench(c: &mut Criterion) {
     let dir = build(&case_path, &options).expect("builds").dir;
     group.bench_function("manifest check of the build folder", |b| {
         let manifest = ejreport::folder::manifest::read(&dir).expect("manifest");
-        b.iter(|| ejreport::folder::manifest::check_folder(black_box(&dir), &manifest).expect("checks"))
+        b.iter(|| {
+            ejreport::folder::manifest::check_folder(black_box(&dir), &manifest).expect("checks")
+        })
     });
     let zip = out.path().join("package.zip");
     group.bench_function("package the build folder", |b| {
@@ -52,7 +54,8 @@ fn bench(c: &mut Criterion) {
     });
     group.bench_function("verify the package (rebuild with PDF)", |b| {
         b.iter(|| {
-            let v = ejreport::folder::verify::verify(black_box(&zip), &Engine::Embedded).expect("runs");
+            let v =
+                ejreport::folder::verify::verify(black_box(&zip), &Engine::Embedded).expect("runs");
             assert_eq!(v.verdict(), ejreport::folder::verify::Verdict::Reproduced);
         })
     });

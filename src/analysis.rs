@@ -6,8 +6,8 @@
 
 use crate::case::{Case, Occupant};
 use crate::format::Formatter;
-use crate::solve::scenario::{self, Scenario, ScenarioId, Spans};
 use crate::motion::{self, SharedMotion, VehicleCorner};
+use crate::solve::scenario::{self, Scenario, ScenarioId, Spans};
 use crate::solve::{self, Candidate, Corner, CornerSolution};
 use crate::verdict::validation::{self, Validation};
 use crate::verdict::{self, Verdict};
@@ -99,7 +99,6 @@ fn analyse_occupant(case: &Case, occupant: &Occupant) -> OccupantAnalysis {
         glazing,
         roll_distance: case.vehicle.roll_distance,
         gravity: case.gravity,
-
     };
     let validation = occupant
         .observed

@@ -191,10 +191,7 @@ mod tests {
             f.range(Kind::Length, 77.0 * FOOT, 136.0 * FOOT, 0),
             "77 – 136 ft"
         );
-        assert_eq!(
-            f.range(Kind::Length, 77.2 * FOOT, 76.9 * FOOT, 0),
-            "77 ft"
-        );
+        assert_eq!(f.range(Kind::Length, 77.2 * FOOT, 76.9 * FOOT, 0), "77 ft");
         assert_eq!(f.range(Kind::Plain, 1.65, 1.8, 2), "1.65 – 1.80");
         let si = Formatter::new(UnitSystem::Si);
         assert_eq!(si.length(10.0 * FOOT), "3.0 m");

@@ -1,5 +1,6 @@
-//! The tool's identity and the names of the files in an output folder: the
-//! one place that says what ejreport calls itself and what it writes where.
+//! The tool's identity, the names of the files in an output folder and the
+//! digest that ties files to records: the one place that says what
+//! ejreport calls itself, what it writes where, and how it fingerprints.
 
 /// The program's name.
 pub const NAME: &str = env!("CARGO_PKG_NAME");
@@ -7,6 +8,13 @@ pub const NAME: &str = env!("CARGO_PKG_NAME");
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 /// Name and version as written into outputs, e.g. `ejreport 0.1.0`.
 pub const TOOL: &str = concat!(env!("CARGO_PKG_NAME"), " ", env!("CARGO_PKG_VERSION"));
+
+/// Lowercase hex SHA-256 of `bytes`, as `sha256sum` prints it (the case
+/// file's hash in the report, every file's hash in the manifest).
+pub fn sha256_hex(bytes: &[u8]) -> String {
+    use sha2::{Digest, Sha256};
+    format!("{:x}", Sha256::digest(bytes))
+}
 
 /// The names of the files of an output folder, relative to it.
 pub mod files {

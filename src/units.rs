@@ -169,11 +169,7 @@ impl Kind {
     /// Decimals shown in tables and reports (CSV and JSON keep full precision).
     pub fn decimals(self) -> usize {
         match self {
-            Kind::Length
-            | Kind::Radius
-            | Kind::Speed
-            | Kind::Angle
-            | Kind::RollRate => 0,
+            Kind::Length | Kind::Radius | Kind::Speed | Kind::Angle | Kind::RollRate => 0,
             Kind::Time | Kind::Acceleration | Kind::Rolls | Kind::Plain => 2,
         }
     }
@@ -325,10 +321,7 @@ mod tests {
         assert_eq!(Kind::RollRate.parse("8.2 rad/s"), Ok(8.2));
         assert_eq!(Kind::Time.parse("250 ms"), Ok(0.25));
         assert_eq!(Kind::Acceleration.parse("1 g"), Ok(9.80665));
-        assert_eq!(
-            Kind::Acceleration.parse("32.2 ft/s^2"),
-            Ok(PAPER_GRAVITY)
-        );
+        assert_eq!(Kind::Acceleration.parse("32.2 ft/s^2"), Ok(PAPER_GRAVITY));
         assert_eq!(Kind::Length.parse("1e2 m"), Ok(100.0));
         assert_eq!(Kind::Length.parse("-3 ft"), Ok(-3.0 * FOOT));
     }

@@ -1,10 +1,8 @@
 //! The quantities a calibration reports, and their comparison with
 //! published values (Table 2).
 
-
-
-use super::*;
-
+use super::fit::Fit;
+use super::input::{Measured, Published};
 use crate::units::{DEGREE, FOOT, INCH, Kind, MPH};
 
 /// One reported result of a calibration.

@@ -2,12 +2,17 @@
 //! with its diagnostics, and the summary of friction and launch radius over
 //! the occupants not excluded.
 
+use super::input::{Calibration, Exclusion, Measured, Published};
+use crate::occupant::inverse::{
+    equivalent_max_height, fit_launch_radius, implied_release_angle, launch_horizontal_velocity,
+    launch_vertical_velocity, launch_vertical_velocity_from_flight, reduce_angle, rest_position,
+    slide_friction, velocity_misfit,
+};
 use std::fmt;
-
 
 use crate::case::Launch;
 use crate::format::{Formatter, as_written, fixed};
-use super::*;
+
 use crate::occupant::ejection::landing_vertical_speed;
 
 use crate::units::{Kind, UnitSystem};
@@ -175,13 +180,7 @@ pub fn fit(m: &Measured, gravity: f64, units: UnitSystem) -> Fit {
         return fit;
     }
     let (z, t) = (m.launch_height, m.time_in_air);
-    let length = |v: f64| {
-        format!(
-            "{} {}",
-            as_written(Kind::Length, units, v),
-            units.length()
-        )
-    };
+    let length = |v: f64| format!("{} {}", as_written(Kind::Length, units, v), units.length());
     let speed = |v: f64| f.value(Kind::Speed, v, 1);
     let angle = |v: f64| f.value(Kind::Angle, v, 1);
 

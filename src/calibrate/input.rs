@@ -245,12 +245,7 @@ fn read_file(checker: &mut Checker, raw: raw::File) -> Option<Calibration> {
         checker.error("title", "must not be empty");
     }
     let gravity = match &raw.gravity {
-        Some(g) => checker.value(
-            "gravity",
-            g,
-            Kind::Acceleration,
-            Sign::Positive,
-        ),
+        Some(g) => checker.value("gravity", g, Kind::Acceleration, Sign::Positive),
         None => Some(PAPER_GRAVITY),
     };
     if raw.calibration.is_empty() {
@@ -289,12 +284,7 @@ fn read_entry(checker: &mut Checker, path: &str, raw: &raw::Entry) -> Option<Mea
         checker.error(&at("id"), "must not be empty");
     }
     let portal_angle = match (&raw.portal_angle, raw.side) {
-        (Some(a), _) => checker.value(
-            &at("portal_angle"),
-            a,
-            Kind::Angle,
-            Sign::Any,
-        ),
+        (Some(a), _) => checker.value(&at("portal_angle"), a, Kind::Angle, Sign::Any),
         (None, Some(Side::Leading)) => Some(LEADING_PORTAL_ANGLE_DEG * DEGREE),
         (None, Some(Side::Trailing)) => Some(TRAILING_PORTAL_ANGLE_DEG * DEGREE),
         (None, None) => {

@@ -31,64 +31,7 @@ pub mod compare;
 pub mod fit;
 pub mod input;
 
+pub use crate::occupant::inverse::*;
 pub use compare::*;
 pub use fit::*;
 pub use input::*;
-pub use crate::occupant::inverse::*;
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    const G: f64 = PAPER_GRAVITY;
-
-    #[test]
-    fn eq_22_and_its_inverse_agree() {
-        let (h, t) = (14.0 * FOOT, 1.62);
-        let z = launch_height_for(h, t, G);
-        assert!((equivalent_max_height(z, t, G) - h).abs() < 1e-12);
-        // The flight's v_z squared is eq. 24's.
-        let vz = launch_vertical_velocity_from_flight(z, t, G);
-        let eq24 = launch_vertical_velocity(h, z, Launch::Up, G).unwrap();
-        assert!((vz - eq24).abs() < 1e-9);
-        // The trajectory lands after t.
-        assert!((z + vz * t - G * t * t / 2.0).abs() < 1e-9);
-    }
-
-    #[test]
-    fn eq_25_roots() {
-        let (vx, vz, d) = (60.0 * FOOT, 30.0 * FOOT, 40.0 * FOOT);
-        let mu = slide_friction(vx, vz, d, G).unwrap();
-        // The printed form of eq. 25 gives the same root.
-        let printed = (vx * vz + G * d - (G * d * (2.0 * vx * vz + G * d)).sqrt()) / (vz * vz);
-        assert!((mu - printed).abs() < 1e-12);
-        assert!(vx - mu * vz > 0.0);
-        // Zero slide: the double root v_x/v_z.
-        assert!((slide_friction(vx, vz, 0.0, G).unwrap() - 2.0).abs() < 1e-12);
-        // Against the motion: no real root, or no positive one.
-        assert!(matches!(
-            slide_friction(vx, vz, -FOOT, G),
-            Err(FrictionError::NoRealRoot { .. })
-        ));
-        assert_eq!(
-            slide_friction(vx, vz, -200.0 * FOOT, G),
-            Err(FrictionError::NotPositive)
-        );
-        // Backwards throw with a backwards slide is the mirror image.
-        assert_eq!(slide_friction(-vx, vz, -d, G), Ok(mu));
-        assert_eq!(
-            slide_friction(0.0, vz, d, G),
-            Err(FrictionError::NoHorizontalSpeed)
-        );
-    }
-
-    #[test]
-    fn radius_fit_is_exact_along_the_tangent() {
-        let (omega, r, alpha): (f64, f64, f64) = (8.0, 1.2, 0.7);
-        let (rvx, vz) = (omega * r * alpha.sin(), omega * r * alpha.cos());
-        assert!((fit_launch_radius(rvx, vz, omega, alpha) - r).abs() < 1e-12);
-        assert!((implied_release_angle(rvx, vz) - alpha).abs() < 1e-12);
-        assert!(velocity_misfit(rvx, vz, alpha) < 1e-12);
-        assert_eq!(reduce_angle(-1e-20), 0.0);
-    }
-}

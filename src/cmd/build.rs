@@ -5,10 +5,10 @@ use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
 use super::Failure;
+use ejreport::error::{Classify, ErrorClass};
 use ejreport::folder::batch::{self, Outcome};
 use ejreport::folder::build::{BuildError, BuildOptions, Built, build};
 use ejreport::report::Templates;
-use ejreport::error::{Classify, ErrorClass};
 use ejreport::typeset::Engine;
 
 #[derive(clap::Args)]
@@ -197,14 +197,11 @@ fn summarise(outcomes: &[Outcome]) -> Result<(), Failure> {
         .collect();
     let message = format!("{summary}: {}", names.join(", "));
     // Bad input only (every failure a case or template error) exits 2, as one bad case does.
-    if failed
-        .iter()
-        .all(|o| {
-            o.result
-                .as_ref()
-                .is_err_and(|e| e.class() == ErrorClass::BadInput)
-        })
-    {
+    if failed.iter().all(|o| {
+        o.result
+            .as_ref()
+            .is_err_and(|e| e.class() == ErrorClass::BadInput)
+    }) {
         Err(Failure::bad_input(message))
     } else {
         Err(Failure::other(message))

@@ -27,9 +27,8 @@ pub fn run(args: Args) -> Result<(), Failure> {
     let results = calibrate::calibrate(&calibration);
     let out = match args.format {
         Format::Table => export::calibration::to_table(&results),
-        Format::Csv => {
-            export::calibration::to_csv(&results).map_err(|e| Failure::other(format!("writing CSV: {e}")))?
-        }
+        Format::Csv => export::calibration::to_csv(&results)
+            .map_err(|e| Failure::other(format!("writing CSV: {e}")))?,
         Format::Json => export::calibration::to_json(&results),
     };
     super::emit(&out)?;

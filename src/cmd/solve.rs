@@ -39,9 +39,8 @@ pub fn run(args: Args) -> Result<(), Failure> {
     let analysis = analysis::analyse(&case);
     let text = match args.format {
         Format::Table => export::solve::to_table(&analysis),
-        Format::Csv => {
-            export::solve::to_csv(&analysis).map_err(|e| Failure::other(format!("writing CSV: {e}")))?
-        }
+        Format::Csv => export::solve::to_csv(&analysis)
+            .map_err(|e| Failure::other(format!("writing CSV: {e}")))?,
         Format::Json => export::solve::to_json(&analysis),
     };
     super::emit(&text)?;

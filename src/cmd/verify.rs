@@ -3,8 +3,8 @@
 use std::path::PathBuf;
 
 use super::Failure;
-use ejreport::typeset::Engine;
 use ejreport::folder::verify::{self, Verdict};
+use ejreport::typeset::Engine;
 
 /// Exit codes, shown in `verify --help`.
 pub const EXIT_HELP: &str = "\

@@ -1,12 +1,15 @@
 //! The outputs of `calibrate`: a terminal table, CSV (one row per occupant)
 //! and JSON.
 
-
+use crate::calibrate::{
+    Calibrated, Diagnostic, Fit, Measured, ParameterSummary, RESULT_FIELDS, ResultField, Stats,
+    comparisons,
+};
 use serde_json::{Map, Value, json};
 
 use crate::case::Side;
 use crate::format::{Formatter, as_written};
-use crate::calibrate::*;
+
 use crate::tool::TOOL;
 
 use crate::units::{Kind, UnitSystem};
@@ -311,18 +314,8 @@ pub fn to_table(c: &Calibrated) -> String {
 
     out.push_str("\nsummary for the parameter ranges (Table 1):\n");
     let parameters = [
-        (
-            "slide friction",
-            &c.summary.slide_friction,
-            Kind::Plain,
-            3,
-        ),
-        (
-            "launch radius",
-            &c.summary.launch_radius,
-            Kind::Radius,
-            1,
-        ),
+        ("slide friction", &c.summary.slide_friction, Kind::Plain, 3),
+        ("launch radius", &c.summary.launch_radius, Kind::Radius, 1),
     ];
     for (name, s, kind, decimals) in parameters {
         let decimals = f.decimals(kind, decimals);

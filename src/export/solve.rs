@@ -10,10 +10,10 @@ use serde_json::{Map, Value, json};
 use crate::analysis::{Analysis, Assessed, OccupantAnalysis};
 use crate::case::{Launch, RestPosition};
 use crate::format::{Formatter, aligned_columns};
-use crate::solve::quantity::{CANDIDATE_FIELDS, SUMMARY};
-use crate::units::Kind;
-use crate::solve::scenario::{Span, Spans};
 use crate::solve::Corner;
+use crate::solve::quantity::{CANDIDATE_FIELDS, SUMMARY};
+use crate::solve::scenario::{Span, Spans};
+use crate::units::Kind;
 
 /// The tool's name and version as written into outputs.
 pub const TOOL: &str = concat!("ejreport ", env!("CARGO_PKG_VERSION"));

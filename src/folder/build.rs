@@ -22,8 +22,8 @@ use std::path::{Path, PathBuf};
 use crate::analysis::analyse;
 use crate::calibrate;
 use crate::case::{CaseDate, CaseErrors};
-use crate::folder::manifest::{self, Kind, Provenance};
 use crate::export;
+use crate::folder::manifest::{self, Kind, Provenance};
 use crate::report::{self, Templates};
 use crate::typeset::{self, Engine};
 
@@ -138,8 +138,14 @@ fn case_output(
     let rendered = report::render(&analysis, file_name, source, &options.templates)?;
     let mut files = vec![
         ("report.typ".to_string(), rendered.typst),
-        ("candidates.csv".to_string(), export::solve::to_csv(&analysis)?),
-        ("results.json".to_string(), export::solve::to_json(&analysis)),
+        (
+            "candidates.csv".to_string(),
+            export::solve::to_csv(&analysis)?,
+        ),
+        (
+            "results.json".to_string(),
+            export::solve::to_json(&analysis),
+        ),
         (file_name.to_string(), source.to_string()),
     ];
     files.extend(rendered.figures);

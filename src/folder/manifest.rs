@@ -129,10 +129,7 @@ pub fn platform() -> String {
     format!("{}-{}", std::env::consts::OS, std::env::consts::ARCH)
 }
 
-/// Lowercase hex SHA-256 of `bytes`, as `sha256sum` prints it.
-pub fn sha256_hex(bytes: &[u8]) -> String {
-    format!("{:x}", Sha256::digest(bytes))
-}
+pub use crate::tool::sha256_hex;
 
 /// Size and lowercase hex SHA-256 of a file, read in blocks.
 pub fn hash_file(path: &Path) -> io::Result<(u64, String)> {

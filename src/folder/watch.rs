@@ -76,7 +76,6 @@ pub enum WatchError {
     Disconnected,
 }
 
-
 /// What is watched and which event paths matter.
 #[derive(Debug, Clone)]
 pub struct Targets {

@@ -128,7 +128,7 @@ mod tests {
     use std::f64::consts::TAU;
 
     fn paper(drag: f64) -> Generalized {
-        VehicleDynamics::new(106.0 * FOOT, 4.0 * TAU, drag, PAPER_GRAVITY)
+        Generalized::new(106.0 * FOOT, 4.0 * TAU, drag, PAPER_GRAVITY)
     }
 
     #[test]

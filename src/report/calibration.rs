@@ -381,7 +381,7 @@ pub fn build(c: &Calibrated, file: &str, source: &str) -> CalibrationContext {
             title: c.calibration.title.clone(),
             file: file.to_string(),
             source: source.to_string(),
-            sha256: crate::folder::manifest::sha256_hex(source.as_bytes()),
+            sha256: crate::tool::sha256_hex(source.as_bytes()),
         },
         units: Units::of(units),
         gravity: c.calibration.gravity,

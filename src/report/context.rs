@@ -8,14 +8,14 @@
 
 use serde::Serialize;
 
+use super::filters::filter_for;
 use crate::analysis::{Analysis, OccupantAnalysis};
 use crate::case::{Bracket, Launch, OpenedAt, RestPosition};
 use crate::format::Formatter;
-use crate::tool::files;
-use crate::units::Kind;
-use super::filters::filter_for;
 use crate::solve::quantity::{CANDIDATE_FIELDS, SUMMARY};
 use crate::solve::scenario::{Span, Spans};
+use crate::tool::files;
+use crate::units::Kind;
 use crate::verdict::{Effect, release_angle_mod_360};
 
 /// The whole template context.
@@ -294,7 +294,10 @@ fn prints_differently(
     }
 }
 
-fn published_info(f: &Formatter, v: &crate::verdict::validation::Validation) -> Option<PublishedInfo> {
+fn published_info(
+    f: &Formatter,
+    v: &crate::verdict::validation::Validation,
+) -> Option<PublishedInfo> {
     let p = v.observed.published.as_ref()?;
     let span = |b: Option<Bracket>| {
         b.map(|b| Span {
@@ -422,7 +425,7 @@ pub fn build(analysis: &Analysis, file: &str, source: &str) -> ReportContext {
             date: case.date.map(|d| d.to_string()),
             file: file.to_string(),
             source: source.to_string(),
-            sha256: crate::folder::manifest::sha256_hex(source.as_bytes()),
+            sha256: crate::tool::sha256_hex(source.as_bytes()),
         },
         units: Units::of(units),
         gravity: case.gravity,

@@ -76,9 +76,11 @@ pub fn vehicle_speed(analysis: &Analysis) -> Chart {
 
 /// Roll rate vs roll number for each drag factor (Figure 4).
 pub fn vehicle_roll_rate(analysis: &Analysis) -> Chart {
-    vehicle_chart(&analysis.vehicle, "Roll rate (deg/s)".to_string(), |m, t| {
-        m.roll_rate(t) / DEGREE
-    })
+    vehicle_chart(
+        &analysis.vehicle,
+        "Roll rate (deg/s)".to_string(),
+        |m, t| m.roll_rate(t) / DEGREE,
+    )
 }
 
 /// Predicted rest position vs roll number for every corner, with the

@@ -47,7 +47,11 @@ pub const QUANTITY_FILTERS: [(&str, Kind); 8] = [
 /// The filter name that formats a kind of quantity (roll numbers are
 /// plain numbers).
 pub fn filter_for(kind: Kind) -> &'static str {
-    let kind = if kind == Kind::Rolls { Kind::Plain } else { kind };
+    let kind = if kind == Kind::Rolls {
+        Kind::Plain
+    } else {
+        kind
+    };
     QUANTITY_FILTERS
         .iter()
         .find(|(_, k)| *k == kind)

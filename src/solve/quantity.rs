@@ -116,7 +116,8 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         .ejection
         .time),
     field!(
-        Roll, "roll",
+        Roll,
+        "roll",
         "Roll number at ejection",
         "theta / 360 degree",
         Plain,
@@ -124,7 +125,8 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.ejection.roll_number()
     ),
     field!(
-        ReleaseAngle, "release_angle",
+        ReleaseAngle,
+        "release_angle",
         "Release angle",
         "theta + phi",
         Angle,
@@ -132,7 +134,8 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.ejection.release_angle
     ),
     field!(
-        VehicleX, "vehicle_x",
+        VehicleX,
+        "vehicle_x",
         "Vehicle position",
         "x_\"cg\"",
         Length,
@@ -140,18 +143,26 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.ejection.vehicle_x
     ),
     field!(
-        VehicleSpeed, "vehicle_speed",
+        VehicleSpeed,
+        "vehicle_speed",
         "Vehicle speed",
         "v_\"cg\"",
         Speed,
         None,
         |c| c.ejection.vehicle_speed
     ),
-    field!(RollRate, "roll_rate", "Roll rate", "omega", RollRate, None, |c| c
-        .ejection
-        .roll_rate),
     field!(
-        LaunchX, "launch_x",
+        RollRate,
+        "roll_rate",
+        "Roll rate",
+        "omega",
+        RollRate,
+        None,
+        |c| c.ejection.roll_rate
+    ),
+    field!(
+        LaunchX,
+        "launch_x",
         "Launch position x",
         "x_\"launch\"",
         Length,
@@ -159,7 +170,8 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.ejection.launch_x
     ),
     field!(
-        LaunchZ, "launch_z",
+        LaunchZ,
+        "launch_z",
         "Launch height",
         "z_\"launch\"",
         Length,
@@ -167,7 +179,8 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.ejection.launch_z
     ),
     field!(
-        LaunchSpeed, "launch_speed",
+        LaunchSpeed,
+        "launch_speed",
         "Launch speed",
         "v_\"launch\"",
         Speed,
@@ -175,7 +188,8 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.ejection.launch_speed()
     ),
     field!(
-        LaunchAngle, "launch_angle",
+        LaunchAngle,
+        "launch_angle",
         "Launch angle",
         "alpha_\"launch\"",
         Angle,
@@ -183,18 +197,26 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.ejection.launch_angle()
     ),
     field!(
-        MaxHeight, "max_height",
+        MaxHeight,
+        "max_height",
         "Equivalent max height",
         "h_\"max\"",
         Length,
         None,
         |c| c.ejection.max_height
     ),
-    field!(TimeInAir, "time_in_air", "Time in air", "t_\"air\"", Time, None, |c| c
-        .ejection
-        .time_in_air),
     field!(
-        Throw, "throw",
+        TimeInAir,
+        "time_in_air",
+        "Time in air",
+        "t_\"air\"",
+        Time,
+        None,
+        |c| c.ejection.time_in_air
+    ),
+    field!(
+        Throw,
+        "throw",
         "Throw distance",
         "d_\"throw\"",
         Length,
@@ -202,7 +224,8 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.ejection.throw
     ),
     field!(
-        LandingX, "landing_x",
+        LandingX,
+        "landing_x",
         "Landing position",
         "x_\"land\"",
         Length,
@@ -210,7 +233,8 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.ejection.landing_x
     ),
     field!(
-        LandingSpeed, "landing_speed",
+        LandingSpeed,
+        "landing_speed",
         "Landing speed",
         "v_\"land\"",
         Speed,
@@ -218,7 +242,8 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.ejection.landing_speed()
     ),
     field!(
-        LandingAngle, "landing_angle",
+        LandingAngle,
+        "landing_angle",
         "Landing angle",
         "alpha_\"land\"",
         Angle,
@@ -226,20 +251,28 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.ejection.landing_angle()
     ),
     field!(
-        Slide, "slide",
+        Slide,
+        "slide",
         "Slide distance",
         "d_\"slide\"",
         Length,
         None,
         |c| c.ejection.slide
     ),
-    field!(RestX, "rest_x", "Rest position", "x_\"rest\"", Length, None, |c| c
-        .ejection
-        .rest_x),
+    field!(
+        RestX,
+        "rest_x",
+        "Rest position",
+        "x_\"rest\"",
+        Length,
+        None,
+        |c| c.ejection.rest_x
+    ),
     // Plan view (curving path). On a straight path the heading and direction
     // error are 0 and the plan rest position is (rest_x, 0).
     field!(
-        Heading, "heading",
+        Heading,
+        "heading",
         "Heading at ejection",
         "psi",
         Angle,
@@ -247,7 +280,8 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.heading
     ),
     field!(
-        RestPlanX, "rest_plan_x",
+        RestPlanX,
+        "rest_plan_x",
         "Predicted rest, plan x",
         "x_\"rest\"",
         Length,
@@ -255,7 +289,8 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.rest_plan.0
     ),
     field!(
-        RestPlanY, "rest_plan_y",
+        RestPlanY,
+        "rest_plan_y",
         "Predicted rest, plan y",
         "y_\"rest\"",
         Length,
@@ -263,7 +298,8 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         |c| c.rest_plan.1
     ),
     field!(
-        DirectionError, "direction_error",
+        DirectionError,
+        "direction_error",
         "Direction to rest off heading",
         "Delta psi",
         Angle,

@@ -17,9 +17,9 @@ use crate::case::{
 };
 use crate::format::Formatter;
 use crate::occupant::Ejection;
-use crate::units::Kind;
 use crate::solve::Candidate;
 use crate::units::DEGREE;
+use crate::units::Kind;
 
 /// Which rule produced a reason.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, serde::Serialize)]
@@ -193,7 +193,13 @@ pub fn quarter_turn(e: &Ejection, ctx: &Context) -> Option<Reason> {
     let min = ctx.evidence.min_roll;
     let roll = e.roll_number();
     if min > 0.0 && roll < min {
-        return exclude(Rule::QuarterTurn, Finding::QuarterTurn { roll, min_roll: min });
+        return exclude(
+            Rule::QuarterTurn,
+            Finding::QuarterTurn {
+                roll,
+                min_roll: min,
+            },
+        );
     }
     None
 }

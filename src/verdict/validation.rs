@@ -10,9 +10,9 @@
 //! with the test, not the evidence with the model.
 
 use crate::case::Observed;
+use crate::solve::Candidate;
 use crate::solve::quantity::field;
 use crate::solve::scenario::{Span, launch_direction};
-use crate::solve::Candidate;
 
 /// The validation comparison of one occupant.
 #[derive(Debug, Clone, PartialEq)]

@@ -1,20 +1,18 @@
 //! `ejreport build` of a calibration file: the calibration report (eqs. 22
 //! to 25, Table 2), its data files, reproducibility and atomic output.
 
-mod common;
-
 use std::fs;
 
-use common::{options, read, repo, snapshot_dir};
-use ejreport::folder::build::build;
+use crate::common::{options, read, repo, snapshot_dir};
 use ejreport::calibrate;
+use ejreport::folder::build::build;
 use ejreport::typeset::Engine;
 
 const FILE: &str = "cases/expedition-calibration.yaml";
 
 /// PDF text with line breaks and runs of spaces collapsed to single spaces.
 fn pdf_text(pdf: &[u8]) -> String {
-    let text = common::pdf_text_raw(pdf);
+    let text = crate::common::pdf_text_raw(pdf);
     text.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 
@@ -49,11 +47,11 @@ fn calibration_report_builds_reproducibly_with_table_2() {
     let calibrated = calibrate::calibrate(&calibrate::parse(&source, FILE).unwrap());
     assert_eq!(
         read(&first.dir, "calibration.csv"),
-        calibrate::to_csv(&calibrated).unwrap()
+        ejreport::export::calibration::to_csv(&calibrated).unwrap()
     );
     assert_eq!(
         read(&first.dir, "calibration.json"),
-        calibrate::to_json(&calibrated)
+        ejreport::export::calibration::to_json(&calibrated)
     );
     assert_eq!(read(&first.dir, "expedition-calibration.yaml"), source);
 
@@ -113,7 +111,10 @@ fn bad_calibration_file_leaves_the_previous_output_intact() {
     .unwrap();
     let error = build(&file, &options(&out, Some(Engine::Embedded))).unwrap_err();
     let message = error.to_string();
-    assert!(error.is_bad_input(), "{message}");
+    assert!(
+        ejreport::error::Classify::class(&error) == ejreport::error::ErrorClass::BadInput,
+        "{message}"
+    );
     assert!(
         message.contains("calibration[0].time_in_air"),
         "names the field: {message}"

@@ -9,8 +9,11 @@
 //! separate; the solver must still report both.
 
 use ejreport::case::RestPosition;
-use ejreport::model::{OccupantParams, PlanPath, VehicleDynamics};
-use ejreport::solve::{Residual, find_roots};
+use std::sync::Arc;
+
+use ejreport::motion::{Generalized, PlanPath};
+use ejreport::occupant::OccupantParams;
+use ejreport::solve::{Corner, CornerModel, End, Residual, find_roots};
 
 /// A small deterministic generator (SplitMix64), so failures reproduce.
 struct Rng(u64);
@@ -30,9 +33,7 @@ impl Rng {
 const SCAN: usize = 200_000;
 
 struct Setup {
-    vehicle: VehicleDynamics,
-    params: OccupantParams,
-    path: PlanPath,
+    model: CornerModel,
     revolutions: f64,
 }
 
@@ -40,7 +41,7 @@ fn random_setup(rng: &mut Rng) -> Setup {
     let roll_distance = rng.range(10.0, 80.0);
     let revolutions = rng.range(0.3, 8.0);
     let drag = rng.range(0.2, 0.9);
-    let vehicle = VehicleDynamics::new(
+    let vehicle = Generalized::new(
         roll_distance,
         revolutions * std::f64::consts::TAU,
         drag,
@@ -56,10 +57,21 @@ fn random_setup(rng: &mut Rng) -> Setup {
     } else {
         PlanPath::new(0.0, roll_distance)
     };
+    let corner = Corner {
+        index: 0,
+        drag_factor: drag,
+        launch_radius: params.launch_radius,
+        slide_friction: params.slide_friction,
+        ends: [End::Only; 3],
+    };
     Setup {
-        vehicle,
-        params,
-        path,
+        model: CornerModel {
+            corner,
+            motion: Arc::new(vehicle),
+            occupant: params,
+            path,
+            gravity: 9.81456,
+        },
         revolutions,
     }
 }
@@ -67,12 +79,11 @@ fn random_setup(rng: &mut Rng) -> Setup {
 /// Solver roots as times.
 fn solver_times(setup: &Setup, target: &RestPosition) -> Vec<f64> {
     let residual = Residual {
-        vehicle: setup.vehicle,
-        params: setup.params,
-        path: setup.path,
+        model: &setup.model,
         target,
     };
     find_roots(&residual, setup.revolutions)
+        .0
         .into_iter()
         .map(|root| residual.time(root.s))
         .collect()
@@ -81,12 +92,10 @@ fn solver_times(setup: &Setup, target: &RestPosition) -> Vec<f64> {
 /// Brute-force sign changes as time intervals.
 fn scan_sign_changes(setup: &Setup, target: &RestPosition) -> Vec<(f64, f64)> {
     let residual = Residual {
-        vehicle: setup.vehicle,
-        params: setup.params,
-        path: setup.path,
+        model: &setup.model,
         target,
     };
-    let t_roll = setup.vehicle.roll_duration;
+    let t_roll = setup.model.motion.duration();
     let mut out = Vec::new();
     let mut prev = (0.0, residual.at_time(0.0));
     for i in 1..=SCAN {
@@ -109,13 +118,11 @@ fn every_brute_force_sign_change_is_a_solver_root() {
         // A rest position in the range the residual actually spans.
         let residual_zero = RestPosition::Along(0.0);
         let probe = Residual {
-            vehicle: setup.vehicle,
-            params: setup.params,
-            path: setup.path,
+            model: &setup.model,
             target: &residual_zero,
         };
         let samples: Vec<f64> = (0..=400)
-            .map(|i| probe.at_time(setup.vehicle.roll_duration * i as f64 / 400.0))
+            .map(|i| probe.at_time(setup.model.motion.duration() * i as f64 / 400.0))
             .collect();
         let lo = samples.iter().copied().fold(f64::INFINITY, f64::min);
         let hi = samples.iter().copied().fold(f64::NEG_INFINITY, f64::max);
@@ -129,7 +136,7 @@ fn every_brute_force_sign_change_is_a_solver_root() {
         };
         let roots = solver_times(&setup, &target);
         let changes = scan_sign_changes(&setup, &target);
-        let step = setup.vehicle.roll_duration / SCAN as f64;
+        let step = setup.model.motion.duration() / SCAN as f64;
         for (a, b) in &changes {
             assert!(
                 roots
@@ -140,13 +147,11 @@ fn every_brute_force_sign_change_is_a_solver_root() {
         }
         // No spurious roots: each solver root is a zero of the residual.
         let residual = Residual {
-            vehicle: setup.vehicle,
-            params: setup.params,
-            path: setup.path,
+            model: &setup.model,
             target: &target,
         };
         for &t in &roots {
-            let slope_scale = (residual.at_time((t + step).min(setup.vehicle.roll_duration))
+            let slope_scale = (residual.at_time((t + step).min(setup.model.motion.duration()))
                 - residual.at_time((t - step).max(0.0)))
             .abs();
             assert!(
@@ -173,17 +178,17 @@ fn near_tangent_root_pairs_are_both_found() {
     let mut rng = Rng(0xBADC_0FFE);
     let mut pairs = 0;
     for case in 0..40 {
-        let setup = random_setup(&mut rng);
+        let mut setup = random_setup(&mut rng);
+        // A straight path: the near-tangent pair is built on x_rest itself.
+        setup.model.path = PlanPath::new(0.0, 1.0);
         let zero = RestPosition::Along(0.0);
         let probe = Residual {
-            vehicle: setup.vehicle,
-            params: setup.params,
-            path: PlanPath::new(0.0, 1.0),
+            model: &setup.model,
             target: &zero,
         };
         // Find interior local maxima of the predicted rest position on a fine grid, then refine one.
         let n = 20_000;
-        let t_roll = setup.vehicle.roll_duration;
+        let t_roll = setup.model.motion.duration();
         let values: Vec<f64> = (0..=n)
             .map(|i| probe.at_time(t_roll * i as f64 / n as f64))
             .collect();
@@ -211,10 +216,6 @@ fn near_tangent_root_pairs_are_both_found() {
         let peak_value = probe.at_time(t_peak);
         // A target 1 µm below the peak: the two roots are a few microseconds apart.
         let target = RestPosition::Along(peak_value - 1e-6);
-        let setup = Setup {
-            path: PlanPath::new(0.0, 1.0),
-            ..setup
-        };
         let roots = solver_times(&setup, &target);
         let near: Vec<f64> = roots
             .iter()

@@ -5,18 +5,16 @@
 //! and `results.json` of the validation case and of an evidence example; a
 //! change to any of them shows as a reviewable diff (`cargo insta review`).
 
-mod common;
-
 use std::fs;
 use std::path::PathBuf;
 
-use common::{options, read, repo, snapshot_dir};
+use crate::common::{options, read, repo, snapshot_dir};
 use ejreport::folder::build::build;
 use ejreport::report::Templates;
 use ejreport::typeset::Engine;
 
 fn pdf_text(pdf: &[u8]) -> String {
-    common::pdf_text_raw(pdf)
+    crate::common::pdf_text_raw(pdf)
 }
 
 fn page_count(pdf: &[u8]) -> usize {
@@ -214,7 +212,8 @@ fn failed_build_leaves_the_previous_output_intact() {
     .unwrap();
     let error = build(&case, &options(&out, Some(Engine::Embedded))).unwrap_err();
     assert!(
-        error.is_bad_input() && error.to_string().contains("vehicle.roll_distance"),
+        ejreport::error::Classify::class(&error) == ejreport::error::ErrorClass::BadInput
+            && error.to_string().contains("vehicle.roll_distance"),
         "{error}"
     );
     assert_eq!(

@@ -2,19 +2,17 @@
 //! `package` (deterministic zips) and `verify` (rebuild and compare), each
 //! kind of tampering it must catch, and batch builds of a folder.
 
-mod common;
-
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use common::{ejreport_in as ejreport, options, repo, text};
+use crate::common::{ejreport_in as ejreport, options, repo, text};
 use ejreport::folder::build::build;
 use ejreport::folder::manifest::{self, Departure};
 use ejreport::folder::package::{self, PackageError};
+use ejreport::folder::verify::{self, Difference, Verdict, VerifyError};
 use ejreport::report::Templates;
 use ejreport::typeset::Engine;
-use ejreport::folder::verify::{self, Difference, Verdict, VerifyError};
 use serde_json::Value;
 use sha2::Digest;
 
@@ -52,7 +50,7 @@ fn write_json(path: &Path, value: &Value) {
 
 /// Every file of a folder as a `/` path, sorted.
 fn files_of(dir: &Path) -> Vec<String> {
-    common::snapshot_dir(dir)
+    crate::common::snapshot_dir(dir)
         .into_iter()
         .map(|(p, _)| p.to_string_lossy().replace('\\', "/"))
         .collect()
@@ -125,7 +123,7 @@ fn the_report_names_the_sha256_of_its_case_file() {
     let expected = sha256_hex(&fs::read(repo("cases/smith.yaml")).unwrap());
     let m = read_json(&dir.join("manifest.json"));
     assert_eq!(m["input"]["sha256"], expected);
-    let text = common::pdf_text_raw(&fs::read(dir.join("report.pdf")).unwrap());
+    let text = crate::common::pdf_text_raw(&fs::read(dir.join("report.pdf")).unwrap());
     let squeezed: String = text.split_whitespace().collect();
     assert!(
         squeezed.contains(&format!("SHA-256{expected}")),
@@ -521,7 +519,7 @@ fn user_templates_travel_with_the_build_folder() {
     fs::remove_dir_all(&templates).unwrap();
     let v = verified(&dir);
     assert_eq!(v.verdict(), Verdict::Reproduced, "{}", v.summary());
-    assert!(common::read(&dir, "report.typ").contains("Firm & Partners"));
+    assert!(crate::common::read(&dir, "report.typ").contains("Firm & Partners"));
 }
 
 // ---- the command line ----
@@ -681,7 +679,7 @@ fn bad_build_arguments_are_refused_with_their_name() {
     let mut opts = options(work.path(), None);
     opts.source_date_epoch = Some(300_000_000_000);
     let err = build(&repo("cases/expedition-calibration.yaml"), &opts).unwrap_err();
-    assert!(err.is_bad_input());
+    assert!(ejreport::error::Classify::class(&err) == ejreport::error::ErrorClass::BadInput);
     assert_eq!(
         err.to_string(),
         "the PDF date 300000000000 (Unix seconds) is outside the years 0 to 9999"

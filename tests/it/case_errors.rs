@@ -1,9 +1,7 @@
 //! Bad case files: every rule gets a clear error naming the field, its line
 //! and column, and what was expected. Never a panic, never a clamp.
 
-mod common;
-
-use common::assert_error;
+use crate::common::assert_error;
 use ejreport::case::{CaseErrors, parse};
 
 const GOOD: &str = "\

@@ -6,8 +6,8 @@ use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use ejreport::folder::build::BuildOptions;
 use ejreport::case::CaseErrors;
+use ejreport::folder::build::BuildOptions;
 use ejreport::report::Templates;
 use ejreport::typeset::Engine;
 
@@ -100,4 +100,22 @@ pub fn assert_error(errors: &CaseErrors, path: &str, line: usize, column: usize,
         shown.contains(&format!("{}:{line}:{column}: {path}: ", errors.file)),
         "{shown}"
     );
+}
+
+/// Every shipped case file (not calibration files), sorted.
+pub fn shipped_cases() -> Vec<PathBuf> {
+    let mut cases: Vec<PathBuf> = fs::read_dir(repo("cases"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
+        .filter(|p| !ejreport::calibrate::is_calibration(&fs::read_to_string(p).unwrap()))
+        .collect();
+    cases.sort();
+    cases
+}
+
+/// The validated case of a case file.
+pub fn case(path: &Path) -> ejreport::case::Case {
+    let text = fs::read_to_string(path).unwrap();
+    ejreport::case::parse(&text, &path.display().to_string()).unwrap_or_else(|e| panic!("{e}"))
 }

@@ -12,7 +12,7 @@
 use ejreport::analysis::analyse;
 use ejreport::units::FOOT;
 
-const CASE: &str = include_str!("../cases/expedition-dolly.yaml");
+const CASE: &str = include_str!("../../cases/expedition-dolly.yaml");
 
 /// One row of Table 3: id, throw min/max (ft), max height min/max (ft), roll min/max.
 type Row = (&'static str, [f64; 2], [f64; 2], [f64; 2]);

@@ -13,23 +13,22 @@
 //! | 1R, 615 deg/s | 0.67 / 0.672 | 48 / 47.7 |
 //! | 2R | 0.73 / 0.725 | 46 / 44.8 |
 //! | 3R | 1.24 / 1.238 | 41 / 40.8 |
-mod common;
 
-use common::{assert_error, ejreport};
+use crate::common::{assert_error, ejreport};
 
 use ejreport::calibrate::{
     self, Calibrated, Exclusion, FrictionError, Measured, Published, Severity,
     equivalent_max_height, launch_height_for, slide_friction,
 };
 use ejreport::case::{CaseErrors, Launch};
-use ejreport::occupant::{
+use ejreport::occupant::ejection::{
     landing_vertical_speed, launch_position, launch_velocity, max_height, slide_distance,
     throw_distance, time_in_air,
 };
 use ejreport::units::{DEGREE, FOOT, INCH, MPH, PAPER_GRAVITY, UnitSystem};
 
 const FILE: &str = "cases/expedition-calibration.yaml";
-const TEXT: &str = include_str!("../cases/expedition-calibration.yaml");
+const TEXT: &str = include_str!("../../cases/expedition-calibration.yaml");
 const G: f64 = PAPER_GRAVITY;
 
 fn table2() -> Calibrated {
@@ -97,7 +96,7 @@ fn table2_launch_radius_reproduces_for_1r_both_roll_rates_2r_3r() {
 #[test]
 fn table2_discrepancies_are_stated_side_by_side() {
     let c = table2();
-    let table = calibrate::to_table(&c);
+    let table = ejreport::export::calibration::to_table(&c);
     // 1L friction: Table 2 says 0.56; its rounded inputs give 0.639.
     let mu = friction(&c, "1L");
     println!("1L friction: published 0.56, recomputed {mu:.3}");
@@ -411,7 +410,7 @@ fn structure_errors_name_the_field() {
 
 #[test]
 fn a_case_file_is_pointed_to_solve() {
-    let case = include_str!("../cases/expedition-dolly.yaml");
+    let case = include_str!("../../cases/expedition-dolly.yaml");
     let e = calibrate::parse(case, "case.yaml").unwrap_err();
     assert!(e.to_string().contains("this is a case file"), "{e}");
     assert!(e.to_string().contains("ejreport solve"), "{e}");
@@ -421,9 +420,9 @@ fn a_case_file_is_pointed_to_solve() {
 
 /// No output format shows a NaN or an infinity.
 fn assert_no_nan(c: &Calibrated) {
-    let csv = calibrate::to_csv(c).unwrap();
-    let json = calibrate::to_json(c);
-    let table = calibrate::to_table(c);
+    let csv = ejreport::export::calibration::to_csv(c).unwrap();
+    let json = ejreport::export::calibration::to_json(c);
+    let table = ejreport::export::calibration::to_table(c);
     for (name, text) in [("csv", &csv), ("json", &json), ("table", &table)] {
         let lower = text.to_lowercase();
         let bad = lower
@@ -543,7 +542,7 @@ fn si_units_name_their_columns() {
     let c = calibrate::calibrate(
         &calibrate::parse(&TEXT.replace("units: us", "units: si"), FILE).unwrap(),
     );
-    let csv = calibrate::to_csv(&c).unwrap();
+    let csv = ejreport::export::calibration::to_csv(&c).unwrap();
     let header = csv.lines().next().unwrap();
     for column in [
         "max_height_m",
@@ -553,7 +552,7 @@ fn si_units_name_their_columns() {
     ] {
         assert!(header.split(',').any(|h| h == column), "{header}");
     }
-    let table = calibrate::to_table(&c);
+    let table = ejreport::export::calibration::to_table(&c);
     assert!(
         table.contains("r (cm)") && table.contains("h_max (m)"),
         "{table}"

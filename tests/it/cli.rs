@@ -2,8 +2,7 @@
 
 use std::path::Path;
 
-mod common;
-use common::{ejreport, text};
+use crate::common::{ejreport, text};
 
 #[test]
 fn version_and_help() {

@@ -18,13 +18,12 @@ use std::path::Path;
 
 use serde_yaml_ng::Value;
 
-mod common;
-use common::{ejreport_in as ejreport, text};
+use crate::common::{ejreport_in as ejreport, text};
 
 /// The serde shape of a case file, as written in its source.
-const RAW_SOURCE: &str = include_str!("../src/case/raw.rs");
+const RAW_SOURCE: &str = include_str!("../../src/case/raw.rs");
 /// The validator, for the names of the constrained quantities.
-const CASE_SOURCE: &str = include_str!("../src/case/mod.rs");
+const CASE_SOURCE: &str = include_str!("../../src/case/mod.rs");
 
 /// Files in a folder, sorted (to see that no temporary file is left).
 fn listing(dir: &Path) -> Vec<String> {

@@ -1,0 +1,224 @@
+//! The checker of a YAML document: serde's structural errors and every value
+//! error, each with its field path, line, column and source line; and the
+//! parsing of a value of one [`Kind`] into SI.
+
+use super::Bracket;
+use super::error::{CaseError, CaseErrors};
+use super::locate::{Position, SourceMap};
+use super::raw::{Param, Scalar};
+use crate::units::Kind;
+
+/// Runs serde over the text, turning its error into a [`CaseError`].
+pub(super) fn deserialize<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, CaseError> {
+    let deserializer = serde_yaml_ng::Deserializer::from_str(text);
+    serde_path_to_error::deserialize(deserializer).map_err(|error| {
+        let path = error.path().to_string();
+        let path = if path == "." { String::new() } else { path };
+        let inner = error.into_inner();
+        let position = inner.location().map(|l| Position {
+            line: l.line(),
+            column: l.column(),
+        });
+        let mut message = inner.to_string();
+        // serde_yaml_ng appends " at line L column C" and prefixes its own
+        // path; both are shown separately, so strip them here.
+        if let Some(cut) = message.rfind(" at line ") {
+            message.truncate(cut);
+        }
+        // Its path is the enclosing map's for an unknown field, so try the
+        // path and each of its ancestors.
+        let mut prefix = path.as_str();
+        loop {
+            if let Some(rest) = message.strip_prefix(&format!("{prefix}: ")) {
+                message = rest.to_string();
+                break;
+            }
+            match prefix.rfind(['.', '[']) {
+                Some(cut) => prefix = &prefix[..cut],
+                None => break,
+            }
+        }
+        let source_line = position.and_then(|p| text.lines().nth(p.line - 1).map(str::to_string));
+        CaseError {
+            path,
+            position,
+            message,
+            source_line,
+        }
+    })
+}
+
+/// Reads a value of a known top-level shape from YAML text with the same
+/// error reporting as cases (used by calibration files).
+pub fn deserialize_document<T: serde::de::DeserializeOwned>(
+    text: &str,
+    file: &str,
+) -> Result<T, CaseErrors> {
+    deserialize(text).map_err(|error| CaseErrors {
+        file: file.to_string(),
+        errors: vec![error],
+    })
+}
+
+/// The number of a roll count written with its unit (`0.6 rolls`,
+/// `1 roll`), trimmed; `None` without the unit.
+pub(super) fn strip_rolls(text: &str) -> Option<&str> {
+    let text = text.trim();
+    text.strip_suffix("rolls")
+        .or_else(|| text.strip_suffix("roll"))
+        .map(str::trim)
+}
+
+/// Which values a field accepts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Sign {
+    Positive,
+    NonNegative,
+    Any,
+}
+
+/// Collects value errors with their positions while building a [`Case`].
+pub struct Checker<'a> {
+    pub(super) map: &'a SourceMap,
+    pub(super) lines: Vec<&'a str>,
+    pub(super) errors: Vec<CaseError>,
+}
+
+impl<'a> Checker<'a> {
+    /// A checker for a document's text and source map.
+    pub fn new(text: &'a str, map: &'a SourceMap) -> Checker<'a> {
+        Checker {
+            map,
+            lines: text.lines().collect(),
+            errors: Vec::new(),
+        }
+    }
+
+    /// Records an error at `path`.
+    pub fn error(&mut self, path: &str, message: impl Into<String>) {
+        let position = self.map.locate(path);
+        let source_line = position.and_then(|p| self.lines.get(p.line - 1).map(|s| s.to_string()));
+        self.errors.push(CaseError {
+            path: path.to_string(),
+            position,
+            message: message.into(),
+            source_line,
+        });
+    }
+
+    /// True when no error has been recorded.
+    pub fn is_clean(&self) -> bool {
+        self.errors.is_empty()
+    }
+
+    /// The recorded errors, sorted by position in the file.
+    pub fn finish(mut self, file: &str) -> CaseErrors {
+        self.errors.sort_by_key(|e| e.position);
+        CaseErrors {
+            file: file.to_string(),
+            errors: self.errors,
+        }
+    }
+
+    /// A number of the given kind, converted to SI and checked for sign.
+    pub fn value(&mut self, path: &str, scalar: &Scalar, kind: Kind, sign: Sign) -> Option<f64> {
+        let value = match (kind, scalar) {
+            (Kind::Plain, Scalar::Number(n)) => *n,
+            (Kind::Plain, Scalar::Text(text)) => match text.trim().parse::<f64>() {
+                Ok(n) => n,
+                Err(_) => {
+                    self.error(path, format!("expected a plain number, found `{text}`"));
+                    return None;
+                }
+            },
+            (Kind::Rolls, Scalar::Number(n)) => *n,
+            (Kind::Rolls, Scalar::Text(text)) => {
+                let number = strip_rolls(text).unwrap_or(text.trim());
+                match number.parse::<f64>() {
+                    Ok(n) => n,
+                    Err(_) => {
+                        self.error(
+                            path,
+                            format!(
+                                "expected a roll number like `0.25` or `0.25 rolls`, found `{text}`"
+                            ),
+                        );
+                        return None;
+                    }
+                }
+            }
+            (dim, Scalar::Number(n)) => {
+                self.error(
+                    path,
+                    format!("`{n}` has no unit: expected {}", dim.expected()),
+                );
+                return None;
+            }
+            (dim, Scalar::Text(text)) => match dim.parse(text) {
+                Ok(v) => v,
+                Err(message) => {
+                    self.error(path, message);
+                    return None;
+                }
+            },
+        };
+        if !value.is_finite() {
+            self.error(path, format!("expected a finite number, found `{scalar}`"));
+            return None;
+        }
+        let ok = match sign {
+            Sign::Positive => value > 0.0,
+            Sign::NonNegative => value >= 0.0,
+            Sign::Any => true,
+        };
+        if !ok {
+            let want = if sign == Sign::Positive {
+                "greater than zero"
+            } else {
+                "zero or more"
+            };
+            self.error(path, format!("must be {want}, found `{scalar}`"));
+            return None;
+        }
+        Some(value)
+    }
+
+    /// A parameter: one value or a `[low, high]` range with `low <= high`.
+    pub fn bracket(
+        &mut self,
+        path: &str,
+        param: &Param,
+        kind: Kind,
+        sign: Sign,
+    ) -> Option<Bracket> {
+        match param {
+            Param::One(scalar) => self.value(path, scalar, kind, sign).map(Bracket::single),
+            Param::List(items) if items.len() == 2 => {
+                let low = self.value(&format!("{path}[0]"), &items[0], kind, sign);
+                let high = self.value(&format!("{path}[1]"), &items[1], kind, sign);
+                let (low, high) = (low?, high?);
+                if low > high {
+                    self.error(
+                        path,
+                        format!(
+                            "range low end `{}` is greater than its high end `{}`: write `[low, high]`",
+                            items[0], items[1]
+                        ),
+                    );
+                    return None;
+                }
+                Some(Bracket { low, high })
+            }
+            Param::List(items) => {
+                self.error(
+                    path,
+                    format!(
+                        "a range has exactly two values `[low, high]`, found {}",
+                        items.len()
+                    ),
+                );
+                None
+            }
+        }
+    }
+}

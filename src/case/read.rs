@@ -1,0 +1,516 @@
+//! Reading a case file's raw YAML shape into a validated [`Case`]: every
+//! value converted to SI and checked, cross-checks between sections, every
+//! mistake recorded with its position by the [`Checker`].
+
+use std::collections::BTreeSet;
+use std::f64::consts::TAU;
+
+use super::check::{Checker, Sign, strip_rolls};
+use super::raw::{self, Param, Scalar};
+use super::*;
+use crate::units::{DEGREE, Kind, PAPER_GRAVITY};
+
+impl Checker<'_> {
+    pub(super) fn case(&mut self, raw: raw::CaseFile) -> Option<Case> {
+        let title = raw.title.trim().to_string();
+        if title.is_empty() {
+            self.error("title", "must not be empty");
+        }
+        let date = raw.date.as_deref().and_then(|d| self.date("date", d));
+        let gravity = match &raw.gravity {
+            Some(g) => self.value("gravity", g, Kind::Acceleration, Sign::Positive),
+            None => Some(PAPER_GRAVITY),
+        };
+        let vehicle = self.vehicle(&raw.vehicle);
+        let evidence = match &raw.evidence {
+            Some(e) => self.evidence(e),
+            None => Some(Evidence::default()),
+        };
+        if raw.occupants.is_empty() {
+            self.error("occupants", "list at least one ejected occupant");
+        }
+        let mut seen = BTreeSet::new();
+        let mut occupants = Vec::new();
+        for (i, occupant) in raw.occupants.iter().enumerate() {
+            let path = format!("occupants[{i}]");
+            if let Some(o) = self.occupant(&path, occupant) {
+                if !seen.insert(o.id.clone()) {
+                    self.error(
+                        &format!("{path}.id"),
+                        format!("duplicate occupant id `{}`", o.id),
+                    );
+                }
+                occupants.push(o);
+            }
+        }
+        if let Some(raw_evidence) = &raw.evidence {
+            self.cross_check_portals(&raw_evidence.glazing, &raw.occupants);
+        }
+        if let (Some(vehicle), Some(evidence)) = (&vehicle, &evidence) {
+            self.cross_check_rolls(vehicle, evidence);
+        }
+        Some(Case {
+            title,
+            analyst: raw.analyst.map(|a| a.trim().to_string()),
+            date,
+            units: raw.units,
+            gravity: gravity?,
+            vehicle: vehicle?,
+            evidence: evidence?,
+            occupants,
+        })
+    }
+
+    fn date(&mut self, path: &str, text: &str) -> Option<CaseDate> {
+        let parts: Vec<&str> = text.trim().split('-').collect();
+        let parsed = match parts.as_slice() {
+            [y, m, d] if y.len() == 4 && m.len() == 2 && d.len() == 2 => {
+                match (y.parse::<i32>(), m.parse::<u32>(), d.parse::<u32>()) {
+                    (Ok(year), Ok(month), Ok(day)) => Some(CaseDate { year, month, day }),
+                    _ => None,
+                }
+            }
+            _ => None,
+        };
+        let valid = parsed.filter(|d| {
+            let leap = (d.year % 4 == 0 && d.year % 100 != 0) || d.year % 400 == 0;
+            let days = [
+                31,
+                if leap { 29 } else { 28 },
+                31,
+                30,
+                31,
+                30,
+                31,
+                31,
+                30,
+                31,
+                30,
+                31,
+            ];
+            (1970..=9999).contains(&d.year)
+                && (1..=12).contains(&d.month)
+                && d.day >= 1
+                && d.day <= days[(d.month - 1) as usize]
+        });
+        if valid.is_none() {
+            self.error(
+                path,
+                format!(
+                    "expected a date like `2007-04-16` (YYYY-MM-DD, 1970 or later), found `{text}`"
+                ),
+            );
+        }
+        valid
+    }
+
+    fn vehicle(&mut self, raw: &raw::Vehicle) -> Option<Vehicle> {
+        let roll_distance = self.value(
+            "vehicle.roll_distance",
+            &raw.roll_distance,
+            Kind::Length,
+            Sign::Positive,
+        );
+        let total_roll = match (&raw.rolls, &raw.roll_angle) {
+            (Some(rolls), None) => self
+                .value("vehicle.rolls", rolls, Kind::Rolls, Sign::Positive)
+                .map(|r| r * TAU),
+            (None, Some(angle)) => {
+                self.value("vehicle.roll_angle", angle, Kind::Angle, Sign::Positive)
+            }
+            (Some(_), Some(_)) => {
+                self.error(
+                    "vehicle.roll_angle",
+                    "give either `rolls` or `roll_angle`, not both",
+                );
+                None
+            }
+            (None, None) => {
+                self.error(
+                    "vehicle",
+                    "missing the total roll: give `rolls: 4` (revolutions) or `roll_angle: 1440 deg`",
+                );
+                None
+            }
+        };
+        let drag_factor = self.bracket(
+            "vehicle.drag_factor",
+            &raw.drag_factor,
+            Kind::Plain,
+            Sign::Positive,
+        );
+        let heading_change = match &raw.heading_change {
+            Some(h) => self.value("vehicle.heading_change", h, Kind::Angle, Sign::Any),
+            None => Some(0.0),
+        };
+        Some(Vehicle {
+            roll_distance: roll_distance?,
+            total_roll: total_roll?,
+            drag_factor: drag_factor?,
+            heading_change: heading_change?,
+        })
+    }
+
+    fn evidence(&mut self, raw: &raw::Evidence) -> Option<Evidence> {
+        let min_roll = match &raw.min_roll {
+            Some(m) => self.value("evidence.min_roll", m, Kind::Rolls, Sign::NonNegative),
+            None => Some(DEFAULT_MIN_ROLL),
+        };
+        let direction_tolerance = match &raw.direction_tolerance {
+            Some(t) => self
+                .value(
+                    "evidence.direction_tolerance",
+                    t,
+                    Kind::Angle,
+                    Sign::NonNegative,
+                )
+                .filter(|&t| {
+                    let ok = t <= std::f64::consts::PI;
+                    if !ok {
+                        self.error("evidence.direction_tolerance", "must be at most 180 deg");
+                    }
+                    ok
+                }),
+            None => Some(DEFAULT_DIRECTION_TOLERANCE_DEG * DEGREE),
+        };
+        let mut glazing = Vec::new();
+        let mut portals = BTreeSet::new();
+        for (i, g) in raw.glazing.iter().enumerate() {
+            let path = format!("evidence.glazing[{i}]");
+            let portal = g.portal.trim().to_string();
+            if portal.is_empty() {
+                self.error(
+                    &format!("{path}.portal"),
+                    "must name a portal, like `right front window`",
+                );
+                continue;
+            }
+            if !portals.insert(portal.clone()) {
+                self.error(
+                    &format!("{path}.portal"),
+                    format!("portal `{portal}` is listed twice"),
+                );
+            }
+            if let Some(opened_at) = self.opened_at(&format!("{path}.opened_at"), &g.opened_at) {
+                glazing.push(Glazing { portal, opened_at });
+            }
+        }
+        let mut obstacles = Vec::new();
+        for (i, o) in raw.obstacles.iter().enumerate() {
+            let path = format!("evidence.obstacles[{i}]");
+            let length = Kind::Length;
+            let from = self.value(&format!("{path}.from"), &o.from, length, Sign::Any);
+            let to = self.value(&format!("{path}.to"), &o.to, length, Sign::Any);
+            let height = self.value(&format!("{path}.height"), &o.height, length, Sign::Positive);
+            if o.name.trim().is_empty() {
+                self.error(
+                    &format!("{path}.name"),
+                    "must name the obstacle, like `utility pole`",
+                );
+            }
+            if let (Some(from), Some(to)) = (from, to)
+                && from > to
+            {
+                self.error(
+                    &format!("{path}.to"),
+                    format!("`to` ({}) is before `from` ({})", o.to, o.from),
+                );
+                continue;
+            }
+            if let (Some(from), Some(to), Some(height)) = (from, to, height) {
+                obstacles.push(Obstacle {
+                    name: o.name.trim().to_string(),
+                    from,
+                    to,
+                    height,
+                });
+            }
+        }
+        Some(Evidence {
+            min_roll: min_roll?,
+            glazing,
+            obstacles,
+            forward_release_only: raw.forward_release_only,
+            direction_tolerance: direction_tolerance?,
+        })
+    }
+
+    fn opened_at(&mut self, path: &str, scalar: &Scalar) -> Option<OpenedAt> {
+        const EXPECTED: &str =
+            "expected `open`, a roll number like `0.6 rolls`, or a time like `0.45 s`";
+        let text = match scalar {
+            Scalar::Text(t) => t.trim(),
+            Scalar::Number(n) => {
+                self.error(path, format!("`{n}` has no unit: {EXPECTED}"));
+                return None;
+            }
+        };
+        if text == "open" {
+            return Some(OpenedAt::Open);
+        }
+        if let Some(number) = strip_rolls(text) {
+            return match number.parse::<f64>() {
+                Ok(r) if r.is_finite() && r >= 0.0 => Some(OpenedAt::Roll(r)),
+                _ => {
+                    self.error(path, format!("`{text}`: {EXPECTED}"));
+                    None
+                }
+            };
+        }
+        match Kind::Time.parse(text) {
+            Ok(t) if t >= 0.0 => Some(OpenedAt::Time(t)),
+            Ok(_) => {
+                self.error(
+                    path,
+                    format!("`{text}` is before the rollover began: {EXPECTED}"),
+                );
+                None
+            }
+            Err(_) => {
+                self.error(path, format!("`{text}`: {EXPECTED}"));
+                None
+            }
+        }
+    }
+
+    /// Roll numbers in the evidence beyond the vehicle's total roll would
+    /// exclude every candidate (or none): almost certainly a mistake.
+    fn cross_check_rolls(&mut self, vehicle: &Vehicle, evidence: &Evidence) {
+        let rolls = vehicle.total_roll / TAU;
+        let total = crate::format::fixed(rolls, 2);
+        if evidence.min_roll > rolls {
+            self.error(
+                "evidence.min_roll",
+                format!(
+                    "the quarter-turn cutoff {} is beyond the total roll of {total} rolls: it would exclude every candidate",
+                    crate::format::fixed(evidence.min_roll, 2)
+                ),
+            );
+        }
+        for (i, g) in evidence.glazing.iter().enumerate() {
+            if let OpenedAt::Roll(r) = g.opened_at
+                && r > rolls
+            {
+                self.error(
+                    &format!("evidence.glazing[{i}].opened_at"),
+                    format!(
+                        "opens at {} rolls, after the vehicle stopped rolling ({total} rolls)",
+                        crate::format::fixed(r, 2)
+                    ),
+                );
+            }
+        }
+    }
+
+    /// A portal named in glazing but by no occupant is probably a typo.
+    /// Checks the raw entries, so that each error names its own entry even
+    /// when an earlier entry was rejected (and left out of the evidence).
+    fn cross_check_portals(&mut self, glazing: &[raw::Glazing], occupants: &[raw::Occupant]) {
+        let named: BTreeSet<&str> = occupants
+            .iter()
+            .filter_map(|o| o.portal.as_deref())
+            .map(str::trim)
+            .collect();
+        for (i, g) in glazing.iter().enumerate() {
+            let portal = g.portal.trim();
+            // An empty portal has been reported already.
+            if !portal.is_empty() && !named.contains(portal) {
+                let known: Vec<&str> = named.iter().copied().collect();
+                let known = if known.is_empty() {
+                    "no occupant names a portal (add `portal:` to an occupant)".to_string()
+                } else {
+                    format!("occupants name: {}", known.join(", "))
+                };
+                self.error(
+                    &format!("evidence.glazing[{i}].portal"),
+                    format!("no occupant is ejected through `{portal}`; {known}"),
+                );
+            }
+        }
+    }
+
+    fn occupant(&mut self, path: &str, raw: &raw::Occupant) -> Option<Occupant> {
+        let id = raw.id.to_string().trim().to_string();
+        if id.is_empty() {
+            self.error(&format!("{path}.id"), "must not be empty");
+        }
+        let portal_angle = match &raw.portal_angle {
+            Some(a) => self.value(&format!("{path}.portal_angle"), a, Kind::Angle, Sign::Any),
+            None => Some(
+                match raw.side {
+                    Side::Leading => LEADING_PORTAL_ANGLE_DEG,
+                    Side::Trailing => TRAILING_PORTAL_ANGLE_DEG,
+                } * DEGREE,
+            ),
+        };
+        let launch_radius = self.bracket(
+            &format!("{path}.launch_radius"),
+            &raw.launch_radius,
+            Kind::Length,
+            Sign::Positive,
+        );
+        let slide_friction = self.bracket(
+            &format!("{path}.slide_friction"),
+            &raw.slide_friction,
+            Kind::Plain,
+            Sign::Positive,
+        );
+        let rest_path = format!("{path}.rest_position");
+        let length = Kind::Length;
+        let rest_position = match &raw.rest_position {
+            raw::RestPosition::Along(s) => self
+                .value(&rest_path, s, length, Sign::Any)
+                .map(RestPosition::Along),
+            raw::RestPosition::Plan(p) => {
+                let x = self.value(&format!("{rest_path}.x"), &p.x, length, Sign::Any);
+                let y = self.value(&format!("{rest_path}.y"), &p.y, length, Sign::Any);
+                match (x, y) {
+                    (Some(x), Some(y)) => Some(RestPosition::Plan { x, y }),
+                    _ => None,
+                }
+            }
+        };
+        let observed = match &raw.observed {
+            Some(o) => self.observed(&format!("{path}.observed"), o),
+            None => Some(None),
+        };
+        let mut constraints = Vec::new();
+        for (i, c) in raw.constraints.iter().enumerate() {
+            if let Some(c) = self.constraint(&format!("{path}.constraints[{i}]"), c) {
+                constraints.push(c);
+            }
+        }
+        let portal = raw.portal.as_ref().map(|p| p.trim().to_string());
+        if portal.as_deref() == Some("") {
+            self.error(
+                &format!("{path}.portal"),
+                "must name a portal, like `right front window`",
+            );
+        }
+        Some(Occupant {
+            id,
+            side: raw.side,
+            portal_angle: portal_angle?,
+            portal,
+            launch_radius: launch_radius?,
+            slide_friction: slide_friction?,
+            rest_position: rest_position?,
+            observed: observed?,
+            launch: raw.launch,
+            constraints,
+        })
+    }
+
+    fn observed(&mut self, path: &str, raw: &raw::Observed) -> Option<Option<Observed>> {
+        let length = Kind::Length;
+        let roll = self.value(
+            &format!("{path}.roll"),
+            &raw.roll,
+            Kind::Rolls,
+            Sign::NonNegative,
+        );
+        let throw = match &raw.throw {
+            Some(t) => Some(self.value(&format!("{path}.throw"), t, length, Sign::Any)?),
+            None => None,
+        };
+        let max_height = match &raw.max_height {
+            Some(h) => {
+                Some(self.value(&format!("{path}.max_height"), h, length, Sign::NonNegative)?)
+            }
+            None => None,
+        };
+        let published = match &raw.published {
+            Some(p) => {
+                let path = format!("{path}.published");
+                let mut range = |key: &str, param: &Option<Param>, kind: Kind| match param {
+                    Some(param) => self
+                        .bracket(&format!("{path}.{key}"), param, kind, Sign::Any)
+                        .map(Some),
+                    None => Some(None),
+                };
+                let throw = range("throw", &p.throw, length);
+                let max_height = range("max_height", &p.max_height, length);
+                let roll = range("roll", &p.roll, Kind::Rolls);
+                Some(Published {
+                    throw: throw?,
+                    max_height: max_height?,
+                    roll: roll?,
+                    source: p.source.clone(),
+                })
+            }
+            None => None,
+        };
+        Some(Some(Observed {
+            roll: roll?,
+            launch: raw.launch,
+            throw,
+            max_height,
+            published,
+        }))
+    }
+
+    fn constraint(&mut self, path: &str, raw: &raw::Constraint) -> Option<Constraint> {
+        let Some(quantity) = ConstrainedQuantity::ALL
+            .iter()
+            .find(|(name, _)| *name == raw.quantity.trim())
+            .map(|(_, q)| *q)
+        else {
+            let names: Vec<&str> = ConstrainedQuantity::ALL.iter().map(|(n, _)| *n).collect();
+            self.error(
+                &format!("{path}.quantity"),
+                format!(
+                    "unknown quantity `{}`: expected one of {}",
+                    raw.quantity,
+                    names.join(", ")
+                ),
+            );
+            return None;
+        };
+        // `roll` is the one dimensionless quantity.
+        let kind = quantity.kind();
+        let min = raw
+            .min
+            .as_ref()
+            .map(|m| self.value(&format!("{path}.min"), m, kind, Sign::Any));
+        let max = raw
+            .max
+            .as_ref()
+            .map(|m| self.value(&format!("{path}.max"), m, kind, Sign::Any));
+        if min.is_none() && max.is_none() {
+            self.error(
+                path,
+                format!(
+                    "a constraint on `{}` needs `min`, `max` or both",
+                    quantity.name()
+                ),
+            );
+            return None;
+        }
+        let (min, max) = (
+            min.unwrap_or(Some(f64::NEG_INFINITY))?,
+            max.unwrap_or(Some(f64::INFINITY))?,
+        );
+        if min > max {
+            let shown = |s: &Option<Scalar>| s.as_ref().map(Scalar::to_string).unwrap_or_default();
+            self.error(
+                &format!("{path}.max"),
+                format!(
+                    "`max` ({}) is less than `min` ({})",
+                    shown(&raw.max),
+                    shown(&raw.min)
+                ),
+            );
+            return None;
+        }
+        Some(Constraint {
+            quantity,
+            min: min.is_finite().then_some(min),
+            max: max.is_finite().then_some(max),
+            because: raw
+                .because
+                .as_ref()
+                .map(|b| b.trim().to_string())
+                .filter(|b| !b.is_empty()),
+        })
+    }
+}

@@ -1,0 +1,255 @@
+//! The shape of the source tree (issue 10): no source file over 800 lines,
+//! and no module cycle, neither between the crate's top-level stages nor
+//! between sibling modules inside one of them.
+//!
+//! The dependency graph is read off the source text: every `crate::a::b`
+//! path names module `a::b` (or the longest prefix of it that is a module),
+//! and `super::x` inside `a::b` names `a::x`. A module's own children and
+//! parent do not count as dependencies (a parent declares its children and
+//! re-exports them; a child uses its parent's types), so what is checked is
+//! that the stages, and the modules within each stage, depend one way.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::{Path, PathBuf};
+
+const MAX_LINES: usize = 800;
+
+fn source_files() -> Vec<PathBuf> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    walkdir::WalkDir::new(&root)
+        .sort_by_file_name()
+        .into_iter()
+        .map(|e| e.unwrap())
+        .filter(|e| e.path().extension().is_some_and(|x| x == "rs"))
+        .map(|e| e.path().to_path_buf())
+        .collect()
+}
+
+/// The module path of a library source file, e.g. `report::context`;
+/// `None` for the binary's files.
+fn module_of(path: &Path) -> Option<Vec<String>> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let relative = path.strip_prefix(&root).unwrap();
+    let mut parts: Vec<String> = relative
+        .iter()
+        .map(|p| p.to_string_lossy().into_owned())
+        .collect();
+    if parts[0] == "main.rs" || parts[0] == "cmd" {
+        return None;
+    }
+    let file = parts.pop().unwrap();
+    match file.as_str() {
+        "lib.rs" | "mod.rs" => {}
+        other => parts.push(other.trim_end_matches(".rs").to_string()),
+    }
+    Some(parts)
+}
+
+/// Identifier-path segments following `prefix` at each occurrence, e.g.
+/// `crate::report::context::build` gives `[report, context, build]`.
+fn paths_after<'a>(text: &'a str, prefix: &str) -> Vec<Vec<&'a str>> {
+    let mut out = Vec::new();
+    for (at, _) in text.match_indices(prefix) {
+        let before = text[..at].chars().next_back();
+        if before.is_some_and(|c| c.is_alphanumeric() || c == '_') {
+            continue;
+        }
+        let rest = &text[at + prefix.len()..];
+        let mut segments = Vec::new();
+        let mut rest = rest;
+        loop {
+            let end = rest
+                .find(|c: char| !(c.is_alphanumeric() || c == '_'))
+                .unwrap_or(rest.len());
+            if end == 0 {
+                break;
+            }
+            segments.push(&rest[..end]);
+            match rest[end..].strip_prefix("::") {
+                Some(more) => rest = more,
+                None => break,
+            }
+        }
+        // `use crate::{a, b::c}` groups: each member is a path of its own.
+        if segments.is_empty() && rest.starts_with('{') {
+            let group = &rest[1..rest.find('}').unwrap_or(rest.len())];
+            for member in group.split(',') {
+                let member = member.trim();
+                let path: Vec<&str> = member
+                    .split("::")
+                    .map(|s| s.trim_matches(|c: char| !(c.is_alphanumeric() || c == '_')))
+                    .filter(|s| !s.is_empty())
+                    .collect();
+                if !path.is_empty() {
+                    out.push(path);
+                }
+            }
+            continue;
+        }
+        out.push(segments);
+    }
+    out
+}
+
+/// The module graph: each module and the modules it uses.
+fn graph() -> BTreeMap<Vec<String>, BTreeSet<Vec<String>>> {
+    let files: Vec<(Vec<String>, String)> = source_files()
+        .iter()
+        .filter_map(|p| module_of(p).map(|m| (m, std::fs::read_to_string(p).unwrap())))
+        .collect();
+    let modules: BTreeSet<Vec<String>> = files.iter().map(|(m, _)| m.clone()).collect();
+    // The longest prefix of `path` that is a module.
+    let resolve = |path: Vec<String>| -> Option<Vec<String>> {
+        (1..=path.len())
+            .rev()
+            .map(|n| path[..n].to_vec())
+            .find(|p| modules.contains(p))
+    };
+    let mut graph: BTreeMap<Vec<String>, BTreeSet<Vec<String>>> = BTreeMap::new();
+    for (module, text) in &files {
+        // Code in `#[cfg(test)]` modules may use anything, and comments
+        // (doc links to later stages) are not dependencies.
+        let code: String = text
+            .split("#[cfg(test)]")
+            .next()
+            .unwrap()
+            .lines()
+            .filter(|line| !line.trim_start().starts_with("//"))
+            .collect::<Vec<_>>()
+            .join("\n");
+        let text = code.as_str();
+        let mut uses = BTreeSet::new();
+        for path in paths_after(text, "crate::") {
+            uses.extend(resolve(path.iter().map(|s| s.to_string()).collect()));
+        }
+        for path in paths_after(text, "super::") {
+            let mut full = module[..module.len().saturating_sub(1)].to_vec();
+            full.extend(path.iter().map(|s| s.to_string()));
+            uses.extend(resolve(full));
+        }
+        uses.remove(module);
+        graph.entry(module.clone()).or_default().extend(uses);
+    }
+    graph
+}
+
+/// A cycle in `edges`, if there is one, as the list of its nodes.
+fn find_cycle(edges: &BTreeMap<String, BTreeSet<String>>) -> Option<Vec<String>> {
+    fn visit(
+        node: &str,
+        edges: &BTreeMap<String, BTreeSet<String>>,
+        state: &mut BTreeMap<String, u8>,
+        stack: &mut Vec<String>,
+    ) -> Option<Vec<String>> {
+        state.insert(node.to_string(), 1);
+        stack.push(node.to_string());
+        for next in edges.get(node).into_iter().flatten() {
+            match state.get(next.as_str()).copied().unwrap_or(0) {
+                1 => {
+                    let from = stack.iter().position(|n| n == next).unwrap();
+                    let mut cycle = stack[from..].to_vec();
+                    cycle.push(next.clone());
+                    return Some(cycle);
+                }
+                0 => {
+                    if let Some(c) = visit(next, edges, state, stack) {
+                        return Some(c);
+                    }
+                }
+                _ => {}
+            }
+        }
+        stack.pop();
+        state.insert(node.to_string(), 2);
+        None
+    }
+    let mut state = BTreeMap::new();
+    for node in edges.keys() {
+        if state.get(node.as_str()).copied().unwrap_or(0) == 0 {
+            let mut stack = Vec::new();
+            if let Some(c) = visit(node, edges, &mut state, &mut stack) {
+                return Some(c);
+            }
+        }
+    }
+    None
+}
+
+/// The graph between the children of `parent`: an edge a → b when anything
+/// inside child a uses anything inside child b.
+fn between_children(
+    graph: &BTreeMap<Vec<String>, BTreeSet<Vec<String>>>,
+    parent: &[String],
+) -> BTreeMap<String, BTreeSet<String>> {
+    let child = |m: &Vec<String>| -> Option<String> {
+        (m.len() > parent.len() && m.starts_with(parent)).then(|| m[parent.len()].clone())
+    };
+    let mut edges: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+    for (from, tos) in graph {
+        let Some(a) = child(from) else { continue };
+        edges.entry(a.clone()).or_default();
+        for to in tos {
+            if let Some(b) = child(to)
+                && b != a
+            {
+                edges.entry(a.clone()).or_default().insert(b);
+            }
+        }
+    }
+    edges
+}
+
+#[test]
+fn no_source_file_is_over_800_lines() {
+    let long: Vec<String> = source_files()
+        .iter()
+        .map(|p| (p, std::fs::read_to_string(p).unwrap().lines().count()))
+        .filter(|(_, n)| *n > MAX_LINES)
+        .map(|(p, n)| format!("{} ({n} lines)", p.display()))
+        .collect();
+    assert!(long.is_empty(), "over {MAX_LINES} lines: {long:?}");
+}
+
+#[test]
+fn no_module_cycle_between_stages_or_siblings() {
+    let graph = graph();
+    let parents: BTreeSet<Vec<String>> = graph
+        .keys()
+        .flat_map(|m| (0..m.len()).map(|n| m[..n].to_vec()))
+        .collect();
+    for parent in &parents {
+        let edges = between_children(&graph, parent);
+        if let Some(cycle) = find_cycle(&edges) {
+            panic!(
+                "module cycle inside `crate::{}`: {}",
+                parent.join("::"),
+                cycle.join(" -> ")
+            );
+        }
+    }
+}
+
+#[test]
+fn the_cycle_check_sees_a_cycle() {
+    // The checker itself: a → b → c → a is found, a → b, a → c is not.
+    let edges = |pairs: &[(&str, &str)]| {
+        let mut e: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+        for (a, b) in pairs {
+            e.entry(a.to_string()).or_default().insert(b.to_string());
+            e.entry(b.to_string()).or_default();
+        }
+        e
+    };
+    assert!(find_cycle(&edges(&[("a", "b"), ("b", "c"), ("c", "a")])).is_some());
+    assert!(find_cycle(&edges(&[("a", "b"), ("a", "c"), ("b", "c")])).is_none());
+    // And the path reader: grouped and nested `use` paths.
+    let text = "use crate::{case::Case, units};\nlet x = crate::solve::roots::brent;";
+    assert_eq!(
+        paths_after(text, "crate::"),
+        vec![
+            vec!["case", "Case"],
+            vec!["units"],
+            vec!["solve", "roots", "brent"]
+        ]
+    );
+}

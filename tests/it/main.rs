@@ -1,0 +1,23 @@
+//! ejreport's integration tests, one binary (each binary links Typst, so
+//! one binary is most of what keeps CI fast). One module per topic; the
+//! helpers they share are in [`common`].
+//!
+//! Expected values computed outside the code under test live beside the
+//! tests that use them, with how to recompute them: the paper's tables
+//! (`table3`, `calibrate`), and `tests/oracle/` for the evidence cases.
+
+mod architecture;
+mod build;
+mod calibrate;
+mod calibration_report;
+mod case_errors;
+mod cli;
+mod common;
+mod evidence;
+mod exports;
+mod init;
+mod no_missed_roots;
+mod reproduce;
+mod table3;
+mod typeset;
+mod watch;
