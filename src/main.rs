@@ -23,8 +23,10 @@ enum Command {
     Solve(cmd::solve::Args),
     /// Validate a case file without solving it.
     Check(cmd::check::Args),
-    /// Write a commented case-file template, cases/NAME.yaml.
+    /// Write a commented case-file template, cases/NAME.yaml, and its schema.
     Init(cmd::init::Args),
+    /// Print the JSON Schema of the case file (for editors and validators).
+    Schema(cmd::schema::Args),
     /// Build the engineering report (Typst and PDF) of a case, or of every case under a folder.
     Build(cmd::build::Args),
     /// Rebuild the report on every save of the case or its templates.
@@ -44,6 +46,7 @@ fn main() -> ExitCode {
         Command::Solve(args) => cmd::solve::run(args),
         Command::Check(args) => cmd::check::run(args),
         Command::Init(args) => cmd::init::run(args),
+        Command::Schema(args) => cmd::schema::run(args),
         Command::Build(args) => cmd::build::run(args),
         Command::Watch(args) => cmd::watch::run(args),
         Command::Package(args) => cmd::package::run(args),

@@ -104,6 +104,12 @@ impl Kind {
         )
     }
 
+    /// The unit names accepted for this kind in case files (none for roll
+    /// numbers and plain numbers).
+    pub fn unit_names(self) -> Vec<&'static str> {
+        self.units().iter().map(|(name, _)| *name).collect()
+    }
+
     /// True for kinds written with a unit (`106 ft`); roll numbers and
     /// plain numbers are written bare.
     pub fn has_unit(self) -> bool {
@@ -176,7 +182,9 @@ impl Kind {
 }
 
 /// The units a report or table shows its numbers in (`units:` in the case file).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize, serde::Serialize)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize, serde::Serialize, schemars::JsonSchema,
+)]
 #[serde(rename_all = "lowercase")]
 pub enum UnitSystem {
     /// Feet, inches (launch radius), mph, degrees.

@@ -13,6 +13,7 @@ mod error;
 mod locate;
 pub mod raw;
 mod read;
+pub mod schema;
 pub mod template;
 
 pub use check::{Checker, Sign, deserialize_document};
@@ -248,6 +249,11 @@ impl ConstrainedQuantity {
         ("time_in_air", ConstrainedQuantity::TimeInAir),
     ];
 
+    /// Every name a case file may use, in order.
+    pub fn names() -> Vec<&'static str> {
+        Self::ALL.iter().map(|(name, _)| *name).collect()
+    }
+
     /// The name used in the case file.
     pub fn name(self) -> &'static str {
         Self::ALL
@@ -318,4 +324,16 @@ pub fn parse(text: &str, file: &str) -> Result<Case, CaseErrors> {
         Some(case) if checker.errors.is_empty() => Ok(case),
         _ => Err(checker.finish(file)),
     }
+}
+
+/// The schema of the whole case file, as pretty-printed JSON.
+pub fn case_file_schema() -> String {
+    let mut schema = schemars::schema_for!(raw::CaseFile);
+    schema.insert(
+        "title".into(),
+        "ejreport case file (Funk's occupant-ejection model)".into(),
+    );
+    let mut text = serde_json::to_string_pretty(&schema).unwrap_or_default();
+    text.push('\n');
+    text
 }

@@ -7,6 +7,7 @@
 
 use std::fmt;
 
+use schemars::JsonSchema;
 use serde::Deserialize;
 use serde::de::{self, Deserializer, MapAccess, SeqAccess, Visitor};
 
@@ -138,14 +139,14 @@ impl<'de> Deserialize<'de> for RestPosition {
     }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum Side {
     Leading,
     Trailing,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum Launch {
     Up,
@@ -172,17 +173,19 @@ impl Launch {
     }
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct CaseFile {
     pub title: String,
     #[serde(default)]
     pub analyst: Option<String>,
     #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::date")]
     pub date: Option<String>,
     #[serde(default)]
     pub units: crate::units::UnitSystem,
     #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::acceleration")]
     pub gravity: Option<Scalar>,
     pub vehicle: Vehicle,
     #[serde(default)]
@@ -190,23 +193,29 @@ pub struct CaseFile {
     pub occupants: Vec<Occupant>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Vehicle {
+    #[schemars(schema_with = "super::schema::field::length")]
     pub roll_distance: Scalar,
     #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::rolls")]
     pub rolls: Option<Scalar>,
     #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::angle")]
     pub roll_angle: Option<Scalar>,
+    #[schemars(schema_with = "super::schema::field::plain_or_range")]
     pub drag_factor: Param,
     #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::angle")]
     pub heading_change: Option<Scalar>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Evidence {
     #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::rolls")]
     pub min_roll: Option<Scalar>,
     #[serde(default)]
     pub glazing: Vec<Glazing>,
@@ -215,36 +224,46 @@ pub struct Evidence {
     #[serde(default)]
     pub forward_release_only: bool,
     #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::angle")]
     pub direction_tolerance: Option<Scalar>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Glazing {
     pub portal: String,
+    #[schemars(schema_with = "super::schema::field::opened_at")]
     pub opened_at: Scalar,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Obstacle {
     pub name: String,
+    #[schemars(schema_with = "super::schema::field::length")]
     pub from: Scalar,
+    #[schemars(schema_with = "super::schema::field::length")]
     pub to: Scalar,
+    #[schemars(schema_with = "super::schema::field::length")]
     pub height: Scalar,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Occupant {
+    #[schemars(schema_with = "super::schema::field::id")]
     pub id: Scalar,
     pub side: Side,
     #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::angle")]
     pub portal_angle: Option<Scalar>,
     #[serde(default)]
     pub portal: Option<String>,
+    #[schemars(schema_with = "super::schema::field::length_or_range")]
     pub launch_radius: Param,
+    #[schemars(schema_with = "super::schema::field::plain_or_range")]
     pub slide_friction: Param,
+    #[schemars(schema_with = "super::schema::field::rest_position")]
     pub rest_position: RestPosition,
     #[serde(default)]
     pub observed: Option<Observed>,
@@ -254,40 +273,49 @@ pub struct Occupant {
     pub constraints: Vec<Constraint>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Observed {
+    #[schemars(schema_with = "super::schema::field::rolls")]
     pub roll: Scalar,
     pub launch: Launch,
     #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::length")]
     pub throw: Option<Scalar>,
     #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::length")]
     pub max_height: Option<Scalar>,
     #[serde(default)]
     pub published: Option<Published>,
 }
 
 /// Predicted ranges published elsewhere (e.g. the paper's Table 3), to compare.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Published {
     #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::length_or_range")]
     pub throw: Option<Param>,
     #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::length_or_range")]
     pub max_height: Option<Param>,
     #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::rolls_or_range")]
     pub roll: Option<Param>,
     #[serde(default)]
     pub source: Option<String>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Constraint {
+    #[schemars(schema_with = "super::schema::field::quantity")]
     pub quantity: String,
     #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::bound")]
     pub min: Option<Scalar>,
     #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::bound")]
     pub max: Option<Scalar>,
     #[serde(default)]
     pub because: Option<String>,

@@ -102,7 +102,21 @@ pub fn file_name(name: &str) -> String {
 /// holds. Pure: the same name always gives the same text.
 pub fn template(name: &str) -> String {
     let title = format!("{name} – replace with the case title");
-    TEMPLATE.replacen(TITLE_PLACEHOLDER, &yaml_quoted(&title), 1)
+    format!(
+        "{}\n{}",
+        schema_modeline(),
+        TEMPLATE.replacen(TITLE_PLACEHOLDER, &yaml_quoted(&title), 1)
+    )
+}
+
+/// The file name of the case-file JSON Schema that `init` writes beside
+/// the case ([`super::case_file_schema`]).
+pub const SCHEMA_FILE: &str = "ejreport-case.schema.json";
+
+/// The first line of a new case file: tells YAML editors (through the YAML
+/// language server) to validate and complete it with the schema beside it.
+pub fn schema_modeline() -> String {
+    format!("# yaml-language-server: $schema={SCHEMA_FILE}")
 }
 
 /// `text` as a YAML double-quoted scalar: `\` and `"` escaped, and every

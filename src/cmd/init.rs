@@ -1,5 +1,6 @@
 //! `ejreport init NAME [--dir DIR] [--force]`: write a commented case-file
-//! template, DIR/NAME.yaml (DIR defaults to `cases`). The text is
+//! template, DIR/NAME.yaml (DIR defaults to `cases`), and beside it the
+//! case-file JSON Schema its first line names for editors. The text is
 //! [`ejreport::case::template::template`]; this file only checks the name and writes
 //! the file atomically, never over an existing one without `--force`.
 
@@ -7,6 +8,7 @@ use std::io::{ErrorKind, Write};
 use std::path::{Path, PathBuf};
 
 use super::{Failure, emit};
+use ejreport::case::case_file_schema;
 use ejreport::case::template as init;
 
 #[derive(clap::Args)]
@@ -40,9 +42,14 @@ pub fn run(args: Args) -> Result<(), Failure> {
             _ => Failure::other(format!("cannot write {}: {e}", path.display())),
         },
     )?;
+    // The schema the case's first line names, for editors; always current.
+    let schema_path = args.dir.join(init::SCHEMA_FILE);
+    write_atomically(&args.dir, &schema_path, &case_file_schema(), true)
+        .map_err(|e| Failure::other(format!("cannot write {}: {e}", schema_path.display())))?;
     let shown = path.display().to_string();
     emit(&format!(
-        "wrote {shown}\nedit it, then: ejreport check {}\n",
+        "wrote {shown} (and its schema, {})\nedit it, then: ejreport check {}\n",
+        schema_path.display(),
         shell_word(&shown)
     ))
 }

@@ -5,6 +5,7 @@ pub mod calibrate;
 pub mod check;
 pub mod init;
 pub mod package;
+pub mod schema;
 pub mod solve;
 pub mod verify;
 pub mod watch;

@@ -40,11 +40,12 @@ pub fn solve_occupant(case: &Case, occupant: &Occupant) -> (Vec<CornerSolution>,
         &occupant.launch_radius,
         &occupant.slide_friction,
     );
-    let revolutions = case.vehicle.total_roll / std::f64::consts::TAU;
     let mut solutions = Vec::new();
     let mut candidates = Vec::new();
     for corner in &corners {
         let model = CornerModel::new(case, occupant, corner);
+        // The search grid follows the motion's own roll (see [`SAMPLES_PER_ROLL`]).
+        let revolutions = model.motion.total_roll() / std::f64::consts::TAU;
         let residual = Residual {
             model: &model,
             target: &occupant.rest_position,

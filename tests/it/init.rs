@@ -1,7 +1,7 @@
 //! `ejreport init NAME`: the template it writes is a valid case, names every
-//! key of the case-file schema (read from `src/case/raw.rs`, so a new field
-//! without a template line fails here), and its commented-out examples are
-//! valid too. Plus the command's behaviour: names, `--force`, `--dir`,
+//! key of the case-file JSON Schema (the one `ejreport schema` prints,
+//! generated from the reader's types, so a new field without a template line
+//! fails here), and its commented-out examples are valid too. Plus the command's behaviour: names, `--force`, `--dir`,
 //! determinism.
 //!
 //! The template's line convention (documented at its top):
@@ -12,18 +12,17 @@
 //! * `#|yaml` (column 0): another form of the nearest YAML or optional line
 //!   above it, at the same indentation, to be used instead of it;
 //! * anything else not starting with `#`: YAML as written.
+//!
+//! The first line is the editor's schema modeline,
+//! `# yaml-language-server: $schema=...`, and not an optional field.
 
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::BTreeSet;
 use std::path::Path;
 
 use serde_yaml_ng::Value;
 
 use crate::common::{ejreport_in as ejreport, text};
 
-/// The serde shape of a case file, as written in its source.
-const RAW_SOURCE: &str = include_str!("../../src/case/raw.rs");
-/// The validator, for the names of the constrained quantities.
-const CASE_SOURCE: &str = include_str!("../../src/case/mod.rs");
 
 /// Files in a folder, sorted (to see that no temporary file is left).
 fn listing(dir: &Path) -> Vec<String> {
@@ -44,11 +43,14 @@ fn init_writes_a_valid_case_titled_by_its_name() {
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     assert_eq!(
         text(&out.stdout),
-        "wrote cases/smith-2027.yaml\nedit it, then: ejreport check cases/smith-2027.yaml\n"
+        "wrote cases/smith-2027.yaml (and its schema, cases/ejreport-case.schema.json)\nedit it, then: ejreport check cases/smith-2027.yaml\n"
     );
     let written = std::fs::read_to_string(dir.path().join("cases/smith-2027.yaml")).unwrap();
     assert_eq!(written, ejreport::case::template::template("smith-2027"));
-    assert_eq!(listing(&dir.path().join("cases")), ["smith-2027.yaml"]);
+    assert_eq!(
+        listing(&dir.path().join("cases")),
+        ["ejreport-case.schema.json", "smith-2027.yaml"]
+    );
 
     let case = ejreport::case::parse(&written, "smith-2027.yaml").expect("a valid case");
     assert_eq!(case.title, "smith-2027 – replace with the case title");
@@ -116,7 +118,11 @@ fn an_existing_file_is_replaced_only_with_force() {
         std::fs::read_to_string(&path).unwrap(),
         ejreport::case::template::template("x")
     );
-    assert_eq!(listing(&cases), ["x.yaml"], "no temporary file is left");
+    assert_eq!(
+        listing(&cases),
+        ["ejreport-case.schema.json", "x.yaml"],
+        "no temporary file is left"
+    );
 }
 
 #[test]
@@ -126,7 +132,7 @@ fn dir_chooses_the_folder_and_creates_it() {
     assert!(out.status.success(), "{}", text(&out.stderr));
     assert_eq!(
         text(&out.stdout),
-        "wrote work/new cases/x.yaml\nedit it, then: ejreport check 'work/new cases/x.yaml'\n"
+        "wrote work/new cases/x.yaml (and its schema, work/new cases/ejreport-case.schema.json)\nedit it, then: ejreport check 'work/new cases/x.yaml'\n"
     );
     assert!(dir.path().join("work/new cases/x.yaml").is_file());
     assert!(!dir.path().join("cases").exists());
@@ -201,7 +207,9 @@ fn kinds(template: &str) -> Result<Vec<Kind>, String> {
                 let rest = line[2..].trim_start();
                 !rest.is_empty() && !rest.starts_with('#')
             };
-            if trimmed.is_empty() {
+            if i == 0 && line == ejreport::case::template::schema_modeline() {
+                Ok(Kind::Prose)
+            } else if trimmed.is_empty() {
                 Ok(Kind::Blank)
             } else if trimmed == "##" || trimmed.starts_with("## ") {
                 Ok(Kind::Prose)
@@ -311,142 +319,15 @@ fn every_line_follows_the_convention_and_every_example_is_valid() {
 
 // ------------------------------------------------------ the schema's keys
 
-/// The case file's schema read from `src/case/raw.rs`: for each struct that
-/// derives `Deserialize`, its keys (with `#[serde(rename = "…")]` applied)
-/// and their Rust types; for each enum, the types its variants hold (the
-/// case file's enums are read by custom visitors that try each variant).
-struct Schema {
-    structs: BTreeMap<String, Vec<(String, String)>>,
-    enums: BTreeMap<String, Vec<String>>,
-    /// The values of the unit-variant enums, as written in a case file.
-    words: BTreeMap<String, Vec<String>>,
-}
-
 fn identifier(text: &str) -> String {
     text.chars()
         .take_while(|c| c.is_alphanumeric() || *c == '_')
         .collect()
 }
 
-fn quoted_after<'a>(attribute: &'a str, key: &str) -> Option<&'a str> {
-    let start = attribute.find(&format!("{key} = \""))? + key.len() + 4;
-    let end = attribute[start..].find('"')? + start;
-    Some(&attribute[start..end])
-}
-
-fn schema(source: &str) -> Schema {
-    let mut schema = Schema {
-        structs: BTreeMap::new(),
-        enums: BTreeMap::new(),
-        words: BTreeMap::new(),
-    };
-    let mut attributes: Vec<String> = Vec::new();
-    let mut lines = source.lines();
-    while let Some(line) = lines.next() {
-        let t = line.trim();
-        if t.starts_with("#[") {
-            assert!(
-                t.ends_with(']'),
-                "multi-line attribute, update this test: {t}"
-            );
-            attributes.push(t.to_string());
-            continue;
-        }
-        if t.starts_with("//") || t.is_empty() {
-            continue;
-        }
-        let item = std::mem::take(&mut attributes);
-        let deserialize = item
-            .iter()
-            .any(|a| a.starts_with("#[derive") && a.contains("Deserialize"));
-        let rename_all = item.iter().find_map(|a| quoted_after(a, "rename_all"));
-        if let Some(rest) = t.strip_prefix("pub struct ") {
-            let name = identifier(rest);
-            assert!(
-                rest.ends_with('{'),
-                "struct {name}: only braced structs are understood, update this test"
-            );
-            assert!(
-                rename_all.is_none() || !deserialize,
-                "struct {name}: `rename_all`, update this test"
-            );
-            let mut fields = Vec::new();
-            let mut field_attributes: Vec<String> = Vec::new();
-            for line in lines.by_ref() {
-                let t = line.trim();
-                if t == "}" {
-                    break;
-                }
-                if t.starts_with("#[") {
-                    field_attributes.push(t.to_string());
-                    continue;
-                }
-                if t.starts_with("//") || t.is_empty() {
-                    continue;
-                }
-                let attrs = std::mem::take(&mut field_attributes);
-                let t = t.strip_prefix("pub(crate) ").unwrap_or(t);
-                let t = t.strip_prefix("pub ").unwrap_or(t);
-                let (field, ty) = t.split_once(':').expect("a `name: Type,` field");
-                assert!(
-                    !attrs.iter().any(|a| a.contains("flatten")),
-                    "{name}.{field}: `flatten`, update this test"
-                );
-                if attrs.iter().any(|a| a.contains("skip")) {
-                    continue;
-                }
-                let key = attrs
-                    .iter()
-                    .find_map(|a| quoted_after(a, "rename"))
-                    .unwrap_or(field.trim());
-                let ty = ty.trim().trim_end_matches(',').trim();
-                fields.push((key.to_string(), ty.to_string()));
-            }
-            if deserialize {
-                schema.structs.insert(name, fields);
-            }
-        } else if let Some(rest) = t.strip_prefix("pub enum ") {
-            let name = identifier(rest);
-            let mut payloads = Vec::new();
-            let mut words = Vec::new();
-            for line in lines.by_ref() {
-                let t = line.trim();
-                if t == "}" {
-                    break;
-                }
-                if t.starts_with("//") || t.starts_with("#[") || t.is_empty() {
-                    continue;
-                }
-                let variant = identifier(t);
-                let rest = &t[variant.len()..];
-                if let Some(payload) = rest.strip_prefix('(') {
-                    assert!(
-                        !deserialize,
-                        "enum {name}: a derived Deserialize with data, update this test"
-                    );
-                    payloads.push(
-                        payload
-                            .trim_end_matches(',')
-                            .trim_end_matches(')')
-                            .to_string(),
-                    );
-                } else {
-                    assert!(rest == "," || rest.is_empty(), "enum {name}: {t}");
-                    let word = match rename_all {
-                        Some("lowercase") => variant.to_lowercase(),
-                        None => variant.clone(),
-                        Some(other) => panic!("enum {name}: rename_all {other}, update this test"),
-                    };
-                    words.push(word);
-                }
-            }
-            schema.enums.insert(name.clone(), payloads);
-            if deserialize && !words.is_empty() {
-                schema.words.insert(name, words);
-            }
-        }
-    }
-    schema
+/// The case file's JSON Schema, as `ejreport schema` prints it.
+fn json_schema() -> serde_json::Value {
+    serde_json::from_str(&ejreport::case::case_file_schema()).unwrap()
 }
 
 fn join(path: &str, key: &str) -> String {
@@ -457,33 +338,56 @@ fn join(path: &str, key: &str) -> String {
     }
 }
 
-fn generic<'a>(ty: &'a str, wrapper: &str) -> Option<&'a str> {
-    ty.strip_prefix(wrapper)?
-        .strip_prefix('<')?
-        .strip_suffix('>')
+/// Every key path a case file may hold, like `occupants[].rest_position.x`:
+/// the schema's properties, through `$ref`s, alternatives and array items.
+fn expected_paths(
+    root: &serde_json::Value,
+    node: &serde_json::Value,
+    path: &str,
+    out: &mut BTreeSet<String>,
+    depth: usize,
+) {
+    assert!(depth < 32, "the schema nests too deep at {path}");
+    if let Some(reference) = node.get("$ref").and_then(|r| r.as_str()) {
+        let name = reference
+            .strip_prefix("#/$defs/")
+            .unwrap_or_else(|| panic!("unexpected $ref {reference}"));
+        expected_paths(root, &root["$defs"][name], path, out, depth + 1);
+    }
+    for key in ["anyOf", "oneOf", "allOf"] {
+        for alternative in node.get(key).and_then(|a| a.as_array()).into_iter().flatten() {
+            expected_paths(root, alternative, path, out, depth + 1);
+        }
+    }
+    if let Some(properties) = node.get("properties").and_then(|p| p.as_object()) {
+        for (key, property) in properties {
+            let path = join(path, key);
+            out.insert(path.clone());
+            expected_paths(root, property, &path, out, depth + 1);
+        }
+    }
+    if let Some(items) = node.get("items") {
+        expected_paths(root, items, &format!("{path}[]"), out, depth + 1);
+    }
 }
 
-/// Every key path a case file may hold, like `occupants[].rest_position.x`.
-fn expected_paths(schema: &Schema, ty: &str, path: &str, out: &mut BTreeSet<String>, depth: usize) {
-    assert!(depth < 16, "the schema nests too deep at {path}");
-    let ty = ty.trim();
-    if let Some(inner) = generic(ty, "Option") {
-        expected_paths(schema, inner, path, out, depth + 1);
-    } else if let Some(inner) = generic(ty, "Vec") {
-        expected_paths(schema, inner, &format!("{path}[]"), out, depth + 1);
-    } else {
-        let name = ty.rsplit("::").next().unwrap_or(ty);
-        if let Some(fields) = schema.structs.get(name) {
-            for (key, field_type) in fields {
-                let path = join(path, key);
-                out.insert(path.clone());
-                expected_paths(schema, field_type, &path, out, depth + 1);
+/// The words a field of the schema may hold (`side`: leading, trailing):
+/// every string `const` and `enum` value anywhere in the schema.
+fn schema_words(node: &serde_json::Value, out: &mut BTreeSet<String>) {
+    match node {
+        serde_json::Value::Object(map) => {
+            if let Some(word) = map.get("const").and_then(|c| c.as_str()) {
+                out.insert(word.to_string());
             }
-        } else if let Some(payloads) = schema.enums.get(name) {
-            for payload in payloads {
-                expected_paths(schema, payload, path, out, depth + 1);
+            for word in map.get("enum").and_then(|e| e.as_array()).into_iter().flatten() {
+                out.extend(word.as_str().map(str::to_string));
+            }
+            for value in map.values() {
+                schema_words(value, out);
             }
         }
+        serde_json::Value::Array(items) => items.iter().for_each(|v| schema_words(v, out)),
+        _ => {}
     }
 }
 
@@ -507,15 +411,14 @@ fn actual_paths(value: &Value, path: &str, out: &mut BTreeSet<String>) {
     }
 }
 
-fn case_schema() -> (Schema, BTreeSet<String>) {
-    let schema = schema(RAW_SOURCE);
-    assert!(
-        schema.structs.contains_key("CaseFile"),
-        "the case file's root struct is `CaseFile`; update this test if it was renamed"
-    );
+/// The schema's words and every key path it allows.
+fn case_schema() -> (BTreeSet<String>, BTreeSet<String>) {
+    let schema = json_schema();
     let mut expected = BTreeSet::new();
-    expected_paths(&schema, "CaseFile", "", &mut expected, 0);
-    (schema, expected)
+    expected_paths(&schema, &schema, "", &mut expected, 0);
+    let mut words = BTreeSet::new();
+    schema_words(&schema, &mut words);
+    (words, expected)
 }
 
 /// What the template lacks: schema key paths found in none of its documents
@@ -570,8 +473,8 @@ fn gaps(template: &str) -> Vec<String> {
 }
 
 #[test]
-fn the_schema_is_read_from_the_source() {
-    let (schema, expected) = case_schema();
+fn the_schema_lists_every_key_and_word() {
+    let (words, expected) = case_schema();
     for path in [
         "title",
         "vehicle.roll_angle",
@@ -587,8 +490,9 @@ fn the_schema_is_read_from_the_source() {
         assert!(expected.contains(path), "{path} in {expected:#?}");
     }
     assert!(expected.len() >= 45, "{} paths", expected.len());
-    assert_eq!(schema.words["Side"], ["leading", "trailing"]);
-    assert_eq!(schema.words["Launch"], ["up", "down"]);
+    for word in ["leading", "trailing", "up", "down", "us", "si", "open", "time_in_air"] {
+        assert!(words.contains(word), "{word} in {words:?}");
+    }
 }
 
 #[test]
@@ -601,25 +505,12 @@ fn the_template_has_every_key_of_the_schema() {
 #[test]
 fn the_template_names_every_value_of_the_word_fields() {
     let template = ejreport::case::template::template("words");
-    let (schema, _) = case_schema();
-    let quantities: Vec<&str> = CASE_SOURCE
-        .lines()
-        .filter_map(|line| {
-            let rest = line.trim().strip_prefix("(\"")?;
-            let (name, after) = rest.split_once('"')?;
-            after.contains("ConstrainedQuantity::").then_some(name)
-        })
-        .collect();
-    assert_eq!(quantities.len(), 6, "{quantities:?}");
-    let words = schema.words.values().flatten().map(String::as_str);
-    for word in quantities
-        .into_iter()
-        .chain(words)
-        .chain(["us", "si", "open"])
-    {
+    let (words, _) = case_schema();
+    assert!(words.len() >= 11, "{words:?}");
+    for word in &words {
         let is_word = |c: char| !(c.is_alphanumeric() || c == '_');
         assert!(
-            template.split(is_word).any(|w| w == word),
+            template.split(is_word).any(|w| w == word.as_str()),
             "`{word}` is not mentioned"
         );
     }

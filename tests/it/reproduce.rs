@@ -528,7 +528,12 @@ fn user_templates_travel_with_the_build_folder() {
 fn build_cases_then_verify_as_a_reviewer_would() {
     let work = tempfile::tempdir().unwrap();
     copy_dir(&repo("cases"), &work.path().join("cases"));
-    let shipped = files_of(&work.path().join("cases")).len();
+    // Every case file (the schema beside them is not one).
+    let case_files: Vec<String> = files_of(&work.path().join("cases"))
+        .into_iter()
+        .filter(|f| f.ends_with(".yaml"))
+        .collect();
+    let shipped = case_files.len();
     let run = ejreport(work.path(), &["build", "cases", "--jobs", "2"]);
     assert!(run.status.success(), "{}", text(&run.stderr));
     let stdout = text(&run.stdout);
@@ -538,7 +543,7 @@ fn build_cases_then_verify_as_a_reviewer_would() {
         )),
         "{stdout}"
     );
-    for case in files_of(&work.path().join("cases")) {
+    for case in &case_files {
         let stem = case.trim_end_matches(".yaml");
         assert!(
             work.path()

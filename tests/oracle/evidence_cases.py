@@ -6,7 +6,7 @@ For each example case (cases/evidence-*.yaml) this script solves J. R. Funk's
 every bracketing corner, finds every ejection time whose predicted rest
 position is the documented one, applies the evidence rules of issue 3 (as
 documented in src/verdict.rs and the README) and prints the expected tables of
-tests/evidence.rs in Rust syntax.  With --check it parses those tables out of
+tests/it/evidence/examples/expected.rs in Rust syntax.  With --check it parses those tables out of
 Rust files instead and compares them with what it computes.
 
 It shares nothing with the Rust code but the case files: its own YAML reading
@@ -19,7 +19,7 @@ by densely sampling the flight (instead of the concavity argument).
 Python 3.11, standard library plus PyYAML.  From the repository root:
 
     python3 tests/oracle/evidence_cases.py                  # print the tables
-    python3 tests/oracle/evidence_cases.py --check tests/evidence.rs
+    python3 tests/oracle/evidence_cases.py --check tests/it/evidence/
 """
 
 import argparse
@@ -398,7 +398,7 @@ def constrained_value(e, quantity):
             "time_in_air": e.time_in_air}[quantity]
 
 def reasons(case, occupant, radius, e, direction):
-    """The rule tokens of a candidate, as tests/evidence.rs `tokens()` writes them."""
+    """The rule tokens of a candidate, as tests/it/evidence/examples.rs `tokens()` writes them."""
     out = []
     if case.min_roll > 0.0 and e.roll < case.min_roll:
         out.append("QuarterTurn")

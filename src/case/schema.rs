@@ -1,0 +1,171 @@
+//! The schemas of the case file's values, for the JSON Schema of the case
+//! file that [`super::case_file_schema`] generates from the types serde reads
+//! it with ([`super::raw`]), so the two cannot drift apart. Editors use it
+//! (through the `# yaml-language-server: $schema=...` line that `init`
+//! writes) to validate and complete case files as they are typed.
+//!
+//! Every value that carries a unit is a string with a pattern naming the
+//! units its field accepts (`106 ft`, `467 deg/s`), built from the one unit
+//! table of [`crate::units::Kind`]. The schema checks shape and spelling;
+//! ranges, signs and cross-checks stay the case reader's, with their field
+//! path, line and column.
+
+use schemars::{Schema, SchemaGenerator, json_schema};
+
+use crate::units::Kind;
+
+/// A decimal number as the case reader accepts it, as a regular expression.
+const NUMBER: &str = r"[-+]?(\d+(\.\d*)?|\.\d+)([eE][-+]?\d+)?";
+
+/// A regular-expression alternative of unit names, escaped.
+fn unit_alternatives(kind: Kind) -> String {
+    kind.unit_names()
+        .iter()
+        .map(|name| {
+            name.chars()
+                .map(|c| match c {
+                    '^' | '/' | '.' | '(' | ')' | '[' | ']' | '*' | '+' | '?' => format!("\\{c}"),
+                    c => c.to_string(),
+                })
+                .collect::<String>()
+        })
+        .collect::<Vec<_>>()
+        .join("|")
+}
+
+/// A value of `kind` written with one of its units, e.g. `106 ft`.
+fn with_unit(kind: Kind) -> Schema {
+    let pattern = format!(r"^\s*{NUMBER}\s*({})\s*$", unit_alternatives(kind));
+    let example = match kind {
+        Kind::Length | Kind::Radius => "106 ft",
+        Kind::Speed => "43 mph",
+        Kind::Angle => "130 deg",
+        Kind::RollRate => "467 deg/s",
+        Kind::Time => "0.9 s",
+        Kind::Acceleration => "32.2 ft/s^2",
+        Kind::Rolls | Kind::Plain => "1",
+    };
+    json_schema!({
+        "type": "string",
+        "pattern": pattern,
+        "description": kind.expected(),
+        "examples": [example],
+    })
+}
+
+/// A plain number, written bare (or quoted).
+fn plain_number() -> Schema {
+    json_schema!({
+        "anyOf": [
+            {"type": "number"},
+            {"type": "string", "pattern": format!(r"^\s*{NUMBER}\s*$")},
+        ],
+        "description": "a plain number",
+    })
+}
+
+/// A roll number: bare, or with its unit (`0.25 rolls`).
+fn roll_number() -> Schema {
+    json_schema!({
+        "anyOf": [
+            {"type": "number"},
+            {"type": "string", "pattern": format!(r"^\s*{NUMBER}\s*(rolls?)?\s*$")},
+        ],
+        "description": Kind::Rolls.expected(),
+    })
+}
+
+/// One value or a `[low, high]` range of `item`.
+fn value_or_range(item: Schema) -> Schema {
+    json_schema!({
+        "anyOf": [
+            item.clone(),
+            {"type": "array", "items": item, "minItems": 2, "maxItems": 2},
+        ],
+    })
+}
+
+/// Schema functions for `#[schemars(schema_with = ...)]` on the raw case types.
+pub mod field {
+    use super::*;
+
+    pub fn length(_: &mut SchemaGenerator) -> Schema {
+        with_unit(Kind::Length)
+    }
+    pub fn length_or_range(_: &mut SchemaGenerator) -> Schema {
+        value_or_range(with_unit(Kind::Length))
+    }
+    pub fn angle(_: &mut SchemaGenerator) -> Schema {
+        with_unit(Kind::Angle)
+    }
+    pub fn acceleration(_: &mut SchemaGenerator) -> Schema {
+        with_unit(Kind::Acceleration)
+    }
+    pub fn rolls(_: &mut SchemaGenerator) -> Schema {
+        roll_number()
+    }
+    pub fn rolls_or_range(_: &mut SchemaGenerator) -> Schema {
+        value_or_range(roll_number())
+    }
+    pub fn plain_or_range(_: &mut SchemaGenerator) -> Schema {
+        value_or_range(plain_number())
+    }
+    /// A constraint bound: its kind depends on the quantity it bounds.
+    pub fn bound(_: &mut SchemaGenerator) -> Schema {
+        json_schema!({
+            "anyOf": [
+                roll_number(),
+                with_unit(Kind::Length),
+                with_unit(Kind::Speed),
+                with_unit(Kind::Time),
+            ],
+            "description": "a bound in the unit of its quantity: a length, a speed, a time or a roll number",
+        })
+    }
+    /// The quantity a constraint bounds.
+    pub fn quantity(_: &mut SchemaGenerator) -> Schema {
+        json_schema!({
+            "type": "string",
+            "enum": crate::case::ConstrainedQuantity::names(),
+            "description": "the predicted quantity the constraint bounds",
+        })
+    }
+    /// When glazing opened: `open`, a time or a roll number.
+    pub fn opened_at(_: &mut SchemaGenerator) -> Schema {
+        json_schema!({
+            "anyOf": [
+                {"const": "open"},
+                with_unit(Kind::Time),
+                {"type": "string", "pattern": format!(r"^\s*{NUMBER}\s*rolls?\s*$")},
+            ],
+            "description": "`open`, a time like `0.5 s`, or a roll number like `0.6 rolls`",
+        })
+    }
+    /// A case date, `YYYY-MM-DD`.
+    pub fn date(_: &mut SchemaGenerator) -> Schema {
+        json_schema!({
+            "type": "string",
+            "pattern": r"^\d{4}-\d{2}-\d{2}$",
+            "description": "the case date, YYYY-MM-DD",
+        })
+    }
+    /// An occupant id: text, or a number written bare.
+    pub fn id(_: &mut SchemaGenerator) -> Schema {
+        json_schema!({"type": ["string", "number"], "description": "the occupant's id, e.g. `1L`"})
+    }
+    /// A rest position: a length along the path, or a plan point `{x, y}`.
+    pub fn rest_position(_: &mut SchemaGenerator) -> Schema {
+        json_schema!({
+            "anyOf": [
+                with_unit(Kind::Length),
+                {
+                    "type": "object",
+                    "properties": {"x": with_unit(Kind::Length), "y": with_unit(Kind::Length)},
+                    "required": ["x", "y"],
+                    "additionalProperties": false,
+                },
+            ],
+            "description": "a distance along the path like `191 ft`, or a plan position like `{x: 140 ft, y: 12 ft}`",
+        })
+    }
+}
