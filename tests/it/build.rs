@@ -1,9 +1,15 @@
 //! `ejreport build`: golden files, reproducible PDFs, escaping, atomic
 //! output and the external Typst path.
 //!
-//! The golden files (`tests/snapshots/`) lock `report.typ`, `candidates.csv`
-//! and `results.json` of the validation case and of an evidence example; a
-//! change to any of them shows as a reviewable diff (`cargo insta review`).
+//! The golden files (`tests/it/snapshots/`) lock the outputs so that any
+//! change shows as a reviewable diff (`cargo insta review`):
+//! * `report.typ` in full, of the validation case and of an evidence example;
+//! * `candidates.csv` and `results.json` in full of a one-corner case
+//!   (`tests/it/data/one-corner.yaml`), small enough to read;
+//! * of the two large cases, a projection a reviewer can read: each
+//!   candidate's key quantities and each scenario's ranges, to six
+//!   significant digits. (Full precision is the one-corner case's job, and
+//!   `exports` checks that CSV and JSON agree to the bit.)
 
 use std::fs;
 use std::path::PathBuf;
@@ -38,13 +44,129 @@ fn validation_case_golden_files() {
         read(&built.dir, "report.typ")
     );
     insta::assert_snapshot!(
-        "expedition-dolly.candidates.csv",
-        read(&built.dir, "candidates.csv")
+        "expedition-dolly.candidates",
+        candidate_digest(&read(&built.dir, "candidates.csv"))
     );
     insta::assert_snapshot!(
-        "expedition-dolly.results.json",
-        read(&built.dir, "results.json")
+        "expedition-dolly.scenarios",
+        scenario_digest(&read(&built.dir, "results.json"))
     );
+}
+
+#[test]
+fn one_corner_case_golden_files_in_full() {
+    let out = tempfile::tempdir().unwrap();
+    let built = build(
+        &repo("tests/it/data/one-corner.yaml"),
+        &options(out.path(), None),
+    )
+    .unwrap();
+    insta::assert_snapshot!("one-corner.candidates.csv", read(&built.dir, "candidates.csv"));
+    insta::assert_snapshot!("one-corner.results.json", read(&built.dir, "results.json"));
+}
+
+/// `value` to six significant digits, without exponent.
+fn significant(value: f64) -> String {
+    if value == 0.0 || !value.is_finite() {
+        return format!("{value}");
+    }
+    let magnitude = value.abs().log10().floor() as i32;
+    let decimals = (5 - magnitude).max(0) as usize;
+    let text = format!("{value:.decimals$}");
+    if text.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+        "0".to_string()
+    } else {
+        text
+    }
+}
+
+/// A projection of `candidates.csv` for review: who, corner, scenario and
+/// verdict, and the quantities the paper reports, to six significant digits.
+fn candidate_digest(csv_text: &str) -> String {
+    let mut reader = csv::Reader::from_reader(csv_text.as_bytes());
+    let header = reader.headers().unwrap().clone();
+    let wanted = [
+        "occupant", "corner", "scenario", "time_s", "roll", "throw_ft", "max_height_ft",
+        "slide_ft", "rest_x_ft", "throw_m", "max_height_m", "slide_m", "rest_x_m", "verdict",
+    ];
+    let columns: Vec<usize> = wanted
+        .iter()
+        .filter_map(|w| header.iter().position(|h| h == *w))
+        .collect();
+    let mut out = columns
+        .iter()
+        .map(|&c| header[c].to_string())
+        .collect::<Vec<_>>()
+        .join(" ");
+    out.push('\n');
+    for row in reader.records() {
+        let row = row.unwrap();
+        let cells: Vec<String> = columns
+            .iter()
+            .map(|&c| match row[c].parse::<f64>() {
+                Ok(v) if &header[c] != "occupant" => significant(v),
+                _ => row[c].to_string(),
+            })
+            .collect();
+        out.push_str(&cells.join(" "));
+        out.push('\n');
+    }
+    out
+}
+
+/// A projection of `results.json` for review: each occupant's scenarios,
+/// their corners, whether they survive, and the ranges of roll, throw and
+/// maximum height over all and over kept members, to six significant digits.
+fn scenario_digest(json_text: &str) -> String {
+    let json: serde_json::Value = serde_json::from_str(json_text).unwrap();
+    let range = |ranges: &serde_json::Value, key: &str| -> String {
+        let found = ranges
+            .as_object()
+            .and_then(|m| m.iter().find(|(k, _)| k.as_str() == key || k.starts_with(&format!("{key}_"))));
+        match found {
+            Some((_, r)) => format!(
+                "{}..{}",
+                significant(r["min"].as_f64().unwrap()),
+                significant(r["max"].as_f64().unwrap())
+            ),
+            None => "-".to_string(),
+        }
+    };
+    let mut out = String::new();
+    for occupant in json["occupants"].as_array().unwrap() {
+        out.push_str(&format!("occupant {}\n", occupant["id"].as_str().unwrap()));
+        for s in occupant["scenarios"].as_array().unwrap() {
+            let corners = |key: &str| -> String {
+                s[key]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|c| c.as_str().unwrap())
+                    .collect::<Vec<_>>()
+                    .join(",")
+            };
+            out.push_str(&format!(
+                "  {} {} corners {} kept {} | roll {} throw {} h_max {}",
+                s["scenario"].as_str().unwrap(),
+                if s["survives"].as_bool().unwrap() { "survives" } else { "excluded" },
+                corners("corners"),
+                corners("kept_corners"),
+                range(&s["ranges"], "roll"),
+                range(&s["ranges"], "throw"),
+                range(&s["ranges"], "max_height"),
+            ));
+            if !s["kept_ranges"].is_null() {
+                out.push_str(&format!(
+                    " | kept roll {} throw {} h_max {}",
+                    range(&s["kept_ranges"], "roll"),
+                    range(&s["kept_ranges"], "throw"),
+                    range(&s["kept_ranges"], "max_height"),
+                ));
+            }
+            out.push('\n');
+        }
+    }
+    out
 }
 
 #[test]
@@ -52,8 +174,14 @@ fn evidence_case_golden_files() {
     let out = tempfile::tempdir().unwrap();
     let built = build(&repo("cases/smith.yaml"), &options(out.path(), None)).unwrap();
     insta::assert_snapshot!("smith.report.typ", read(&built.dir, "report.typ"));
-    insta::assert_snapshot!("smith.candidates.csv", read(&built.dir, "candidates.csv"));
-    insta::assert_snapshot!("smith.results.json", read(&built.dir, "results.json"));
+    insta::assert_snapshot!(
+        "smith.candidates",
+        candidate_digest(&read(&built.dir, "candidates.csv"))
+    );
+    insta::assert_snapshot!(
+        "smith.scenarios",
+        scenario_digest(&read(&built.dir, "results.json"))
+    );
 }
 
 #[test]
