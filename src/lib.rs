@@ -18,7 +18,7 @@
 //! | the output folder: build, manifest, batch, package, verify, watch | [`folder`] |
 //!
 //! Shared by all: [`units`] (the one unit system and the kinds of
-//! quantity), [`format`] (the one number-formatting layer), [`tool`] (the
+//! quantity), [`format`](mod@format) (the one number-formatting layer), [`tool`] (the
 //! tool's identity and its output file names), [`error`] (the error
 //! classes and their exit codes).
 //!

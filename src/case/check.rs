@@ -77,7 +77,7 @@ pub enum Sign {
     Any,
 }
 
-/// Collects value errors with their positions while building a [`Case`].
+/// Collects value errors with their positions while building a [`Case`](super::Case).
 pub struct Checker<'a> {
     pub(super) map: &'a SourceMap,
     pub(super) lines: Vec<&'a str>,

@@ -2,7 +2,7 @@
 //!
 //! These types only fix the *structure*: which keys exist (unknown keys are
 //! rejected), which are lists, which are maps. Numbers and units stay raw
-//! ([`Scalar`]) so that [`super::validate`] can check them with their field
+//! ([`Scalar`]) so that the case reader (`case::read`) can check them with their field
 //! path and report the line and column of each mistake.
 
 use std::fmt;

@@ -41,9 +41,9 @@
 //!   (clamped to 0.5–4), so the printed size stays the same for other pixel
 //!   widths.
 //!
-//! The module tree: [`style`] (sizes, fonts, colours), [`scale`] (ranges,
-//! ticks and their labels), [`layout`] (margins, the plot area, clipping and
-//! the legend's place), [`draw`] (plotters calls). Each uses only those
+//! The module tree: `style` (sizes, fonts, colours), `scale` (ranges,
+//! ticks and their labels), `layout` (margins, the plot area, clipping and
+//! the legend's place), `draw` (plotters calls). Each uses only those
 //! before it.
 
 mod draw;

@@ -4,7 +4,7 @@
 //! research object: the case as input, the report and data as results, the
 //! tool as the instrument).
 //!
-//! [`write`] runs last in a build, over the finished staging folder;
+//! [`write`](fn@write) runs last in a build, over the finished staging folder;
 //! [`read`] and [`check_folder`] are what `package` and `verify` build on.
 
 use std::fs;

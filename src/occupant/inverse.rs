@@ -113,7 +113,7 @@ impl fmt::Display for FrictionError {
 /// μ v_z > v_x: the landing loss of eq. 19 would exceed the horizontal
 /// speed, leaving a negative residual speed v_x − μ v_z whose square eq. 20
 /// mistakes for a slide; the model stops such an occupant at the landing
-/// point (eq. 19's limit, [`crate::occupant::slide_distance`]). Only
+/// point (eq. 19's limit, [`crate::occupant::ejection::slide_distance`]). Only
 /// the smaller ("−") root, eq. 25's, slides the occupant d. It is computed
 /// in the algebraically equal form v_x² / [v_x v_z + g d + √(…)] (the
 /// product of the roots over the "+" root), which does not cancel when g d

@@ -61,7 +61,10 @@ fn one_corner_case_golden_files_in_full() {
         &options(out.path(), None),
     )
     .unwrap();
-    insta::assert_snapshot!("one-corner.candidates.csv", read(&built.dir, "candidates.csv"));
+    insta::assert_snapshot!(
+        "one-corner.candidates.csv",
+        read(&built.dir, "candidates.csv")
+    );
     insta::assert_snapshot!("one-corner.results.json", read(&built.dir, "results.json"));
 }
 
@@ -73,7 +76,11 @@ fn significant(value: f64) -> String {
     let magnitude = value.abs().log10().floor() as i32;
     let decimals = (5 - magnitude).max(0) as usize;
     let text = format!("{value:.decimals$}");
-    if text.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+    if text
+        .trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
         "0".to_string()
     } else {
         text
@@ -86,8 +93,20 @@ fn candidate_digest(csv_text: &str) -> String {
     let mut reader = csv::Reader::from_reader(csv_text.as_bytes());
     let header = reader.headers().unwrap().clone();
     let wanted = [
-        "occupant", "corner", "scenario", "time_s", "roll", "throw_ft", "max_height_ft",
-        "slide_ft", "rest_x_ft", "throw_m", "max_height_m", "slide_m", "rest_x_m", "verdict",
+        "occupant",
+        "corner",
+        "scenario",
+        "time_s",
+        "roll",
+        "throw_ft",
+        "max_height_ft",
+        "slide_ft",
+        "rest_x_ft",
+        "throw_m",
+        "max_height_m",
+        "slide_m",
+        "rest_x_m",
+        "verdict",
     ];
     let columns: Vec<usize> = wanted
         .iter()
@@ -120,9 +139,10 @@ fn candidate_digest(csv_text: &str) -> String {
 fn scenario_digest(json_text: &str) -> String {
     let json: serde_json::Value = serde_json::from_str(json_text).unwrap();
     let range = |ranges: &serde_json::Value, key: &str| -> String {
-        let found = ranges
-            .as_object()
-            .and_then(|m| m.iter().find(|(k, _)| k.as_str() == key || k.starts_with(&format!("{key}_"))));
+        let found = ranges.as_object().and_then(|m| {
+            m.iter()
+                .find(|(k, _)| k.as_str() == key || k.starts_with(&format!("{key}_")))
+        });
         match found {
             Some((_, r)) => format!(
                 "{}..{}",
@@ -148,7 +168,11 @@ fn scenario_digest(json_text: &str) -> String {
             out.push_str(&format!(
                 "  {} {} corners {} kept {} | roll {} throw {} h_max {}",
                 s["scenario"].as_str().unwrap(),
-                if s["survives"].as_bool().unwrap() { "survives" } else { "excluded" },
+                if s["survives"].as_bool().unwrap() {
+                    "survives"
+                } else {
+                    "excluded"
+                },
                 corners("corners"),
                 corners("kept_corners"),
                 range(&s["ranges"], "roll"),

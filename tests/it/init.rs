@@ -23,7 +23,6 @@ use serde_yaml_ng::Value;
 
 use crate::common::{ejreport_in as ejreport, text};
 
-
 /// Files in a folder, sorted (to see that no temporary file is left).
 fn listing(dir: &Path) -> Vec<String> {
     let mut names: Vec<String> = std::fs::read_dir(dir)
@@ -355,7 +354,12 @@ fn expected_paths(
         expected_paths(root, &root["$defs"][name], path, out, depth + 1);
     }
     for key in ["anyOf", "oneOf", "allOf"] {
-        for alternative in node.get(key).and_then(|a| a.as_array()).into_iter().flatten() {
+        for alternative in node
+            .get(key)
+            .and_then(|a| a.as_array())
+            .into_iter()
+            .flatten()
+        {
             expected_paths(root, alternative, path, out, depth + 1);
         }
     }
@@ -379,7 +383,12 @@ fn schema_words(node: &serde_json::Value, out: &mut BTreeSet<String>) {
             if let Some(word) = map.get("const").and_then(|c| c.as_str()) {
                 out.insert(word.to_string());
             }
-            for word in map.get("enum").and_then(|e| e.as_array()).into_iter().flatten() {
+            for word in map
+                .get("enum")
+                .and_then(|e| e.as_array())
+                .into_iter()
+                .flatten()
+            {
                 out.extend(word.as_str().map(str::to_string));
             }
             for value in map.values() {
@@ -490,7 +499,16 @@ fn the_schema_lists_every_key_and_word() {
         assert!(expected.contains(path), "{path} in {expected:#?}");
     }
     assert!(expected.len() >= 45, "{} paths", expected.len());
-    for word in ["leading", "trailing", "up", "down", "us", "si", "open", "time_in_air"] {
+    for word in [
+        "leading",
+        "trailing",
+        "up",
+        "down",
+        "us",
+        "si",
+        "open",
+        "time_in_air",
+    ] {
         assert!(words.contains(word), "{word} in {words:?}");
     }
 }

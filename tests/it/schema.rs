@@ -58,7 +58,11 @@ fn unknown_keys_and_values_without_units_are_rejected() {
     let edits = [
         ("vehicle:\n", "vehicle:\n  colour: red\n", "colour"),
         ("title:", "titel: x\ntitle:", "titel"),
-        ("roll_distance: ", "roll_distance: 33 mph #", "roll_distance"),
+        (
+            "roll_distance: ",
+            "roll_distance: 33 mph #",
+            "roll_distance",
+        ),
         ("side: ", "side: left #", "side"),
     ];
     for (from, to, what) in edits {
