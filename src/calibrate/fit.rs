@@ -13,7 +13,7 @@ use std::fmt;
 use crate::case::Launch;
 use crate::format::{Formatter, as_written, fixed};
 
-use crate::occupant::ejection::landing_vertical_speed;
+use crate::occupant::ejection::{self, landing_vertical_speed};
 
 use crate::units::{Kind, UnitSystem};
 
@@ -79,19 +79,19 @@ pub struct Fit {
 impl Fit {
     /// Launch speed, m/s.
     pub fn launch_speed(&self) -> Option<f64> {
-        Some(self.launch_vx?.hypot(self.launch_vz?))
+        Some(ejection::speed(self.launch_vx?, self.launch_vz?))
     }
     /// Launch angle above the horizontal, rad (negative downward).
     pub fn launch_angle(&self) -> Option<f64> {
-        Some(self.launch_vz?.atan2(self.launch_vx?))
+        Some(ejection::launch_angle(self.launch_vx?, self.launch_vz?))
     }
     /// Landing speed, m/s.
     pub fn landing_speed(&self) -> Option<f64> {
-        Some(self.landing_vx?.hypot(self.landing_vz?))
+        Some(ejection::speed(self.landing_vx?, self.landing_vz?))
     }
     /// Landing angle below the horizontal, rad.
     pub fn landing_angle(&self) -> Option<f64> {
-        Some(self.landing_vz?.atan2(self.landing_vx?.abs()))
+        Some(ejection::landing_angle(self.landing_vx?, self.landing_vz?))
     }
     /// True when some value could not be computed.
     pub fn has_errors(&self) -> bool {

@@ -102,17 +102,7 @@ pub fn csv_records(c: &Calibrated) -> Vec<Vec<String>> {
 
 /// The whole CSV document.
 pub fn to_csv(c: &Calibrated) -> Result<String, csv::Error> {
-    let mut writer = csv::WriterBuilder::new()
-        .terminator(csv::Terminator::Any(b'\n'))
-        .from_writer(Vec::new());
-    writer.write_record(csv_header(c.calibration.units))?;
-    for row in csv_records(c) {
-        writer.write_record(row)?;
-    }
-    let bytes = writer
-        .into_inner()
-        .map_err(|e| csv::Error::from(e.into_error()))?;
-    Ok(String::from_utf8_lossy(&bytes).into_owned())
+    super::csv_document(&csv_header(c.calibration.units), &csv_records(c))
 }
 
 fn stats_json(s: &Option<Stats>, kind: Kind, units: UnitSystem) -> Value {

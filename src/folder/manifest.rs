@@ -26,8 +26,7 @@ pub const TEMPLATES_DIR: &str = "templates";
 /// The version of the manifest's layout; bumped on incompatible changes.
 pub const FORMAT_VERSION: u32 = 1;
 /// The tool's name and version as manifests record them.
-pub const TOOL_NAME: &str = env!("CARGO_PKG_NAME");
-pub const TOOL_VERSION: &str = env!("CARGO_PKG_VERSION");
+pub use crate::tool::{NAME as TOOL_NAME, VERSION as TOOL_VERSION};
 
 /// `manifest.json`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -58,6 +58,23 @@ pub struct Ejection {
     pub rest_x: f64,
 }
 
+/// The speed of a velocity (v_x, v_z), m/s.
+pub fn speed(vx: f64, vz: f64) -> f64 {
+    vx.hypot(vz)
+}
+
+/// Launch angle above the horizontal of a launch velocity (v_x, v_z), rad,
+/// in (−π, π]: positive upward, beyond ±π/2 when thrown backwards.
+pub fn launch_angle(vx: f64, vz: f64) -> f64 {
+    vz.atan2(vx)
+}
+
+/// Landing angle below the horizontal of a landing velocity (v_x, v_z
+/// downward), rad, in [0, π/2].
+pub fn landing_angle(vx: f64, vz_down: f64) -> f64 {
+    vz_down.atan2(vx.abs())
+}
+
 impl Ejection {
     /// Roll number at ejection: the roll angle in revolutions.
     pub fn roll_number(&self) -> f64 {
@@ -65,20 +82,19 @@ impl Ejection {
     }
     /// Launch speed, m/s.
     pub fn launch_speed(&self) -> f64 {
-        self.launch_vx.hypot(self.launch_vz)
+        speed(self.launch_vx, self.launch_vz)
     }
-    /// Launch angle above the horizontal, rad, in (−π, π]: positive upward,
-    /// beyond ±π/2 when the occupant is thrown backwards.
+    /// Launch angle above the horizontal ([`launch_angle`]).
     pub fn launch_angle(&self) -> f64 {
-        self.launch_vz.atan2(self.launch_vx)
+        launch_angle(self.launch_vx, self.launch_vz)
     }
     /// Landing speed, m/s.
     pub fn landing_speed(&self) -> f64 {
-        self.landing_vx.hypot(self.landing_vz)
+        speed(self.landing_vx, self.landing_vz)
     }
-    /// Landing angle below the horizontal, rad, in [0, π/2].
+    /// Landing angle below the horizontal ([`landing_angle`]).
     pub fn landing_angle(&self) -> f64 {
-        self.landing_vz.atan2(self.landing_vx.abs())
+        landing_angle(self.landing_vx, self.landing_vz)
     }
     /// True when the launch velocity points up (v_z_launch > 0).
     pub fn launched_up(&self) -> bool {
