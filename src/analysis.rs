@@ -98,7 +98,6 @@ fn analyse_occupant(case: &Case, occupant: &Occupant) -> OccupantAnalysis {
         occupant,
         glazing,
         roll_distance: case.vehicle.roll_distance,
-        gravity: case.gravity,
     };
     let validation = occupant
         .observed

@@ -157,7 +157,6 @@ pub struct Context<'a> {
     pub glazing: Option<&'a Glazing>,
     /// Roll distance d_roll (the vehicle's final CG position), m.
     pub roll_distance: f64,
-    pub gravity: f64,
 }
 
 /// Applies every rule to a candidate.

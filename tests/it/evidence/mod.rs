@@ -84,7 +84,6 @@ impl Fixture {
             occupant: &self.occupant,
             glazing: self.glazing.as_ref(),
             roll_distance: 106.0 * FOOT,
-            gravity: G,
         }
     }
 }
