@@ -79,9 +79,10 @@ impl Classify for TypesetError {
 impl Classify for BuildError {
     fn class(&self) -> ErrorClass {
         match self {
-            BuildError::ReadCase(..) | BuildError::Case(_) | BuildError::Date(_) => {
-                ErrorClass::BadInput
-            }
+            BuildError::ReadCase(..)
+            | BuildError::Case(_)
+            | BuildError::Date(_)
+            | BuildError::NotOurs { .. } => ErrorClass::BadInput,
             BuildError::Render(e) => e.class(),
             BuildError::Typeset(e) => e.class(),
             BuildError::Csv(_) | BuildError::Io { .. } => ErrorClass::Failure,
@@ -92,7 +93,9 @@ impl Classify for BuildError {
 impl Classify for BatchError {
     fn class(&self) -> ErrorClass {
         match self {
-            BatchError::Walk { .. } | BatchError::SameOutput { .. } => ErrorClass::BadInput,
+            BatchError::Walk { .. }
+            | BatchError::SameOutput { .. }
+            | BatchError::NestedOutput { .. } => ErrorClass::BadInput,
             BatchError::Threads { .. } => ErrorClass::Failure,
         }
     }

@@ -44,6 +44,19 @@ pub enum BatchError {
         second: PathBuf,
         out: PathBuf,
     },
+    #[error(
+        "{} would build into {}, inside the output folder {} of {}; a build replaces its whole folder, so rename one",
+        inner_case.display(),
+        inner.display(),
+        outer.display(),
+        outer_case.display()
+    )]
+    NestedOutput {
+        outer_case: PathBuf,
+        outer: PathBuf,
+        inner_case: PathBuf,
+        inner: PathBuf,
+    },
     #[error("cannot start {jobs} build threads: {message}")]
     Threads { jobs: usize, message: String },
 }
@@ -113,6 +126,24 @@ pub fn discover(dir: &Path, out_dir: &Path) -> Result<Vec<Planned>, BatchError> 
             case,
             out_dir: case_out_dir,
         });
+    }
+    // A build replaces its whole output folder, so one case's folder may
+    // not hold another's (`sub.yaml` beside `sub/x.yaml`: `out/sub` and
+    // `out/sub/x`). `claimed` is sorted, so an ancestor comes just before
+    // the folders inside it.
+    let outputs: Vec<(&PathBuf, &PathBuf)> = claimed.iter().collect();
+    for (i, (outer, outer_case)) in outputs.iter().enumerate() {
+        if let Some((inner, inner_case)) = outputs[i + 1..]
+            .iter()
+            .find(|(inner, _)| inner.starts_with(outer))
+        {
+            return Err(BatchError::NestedOutput {
+                outer_case: outer_case.to_path_buf(),
+                outer: outer.to_path_buf(),
+                inner_case: inner_case.to_path_buf(),
+                inner: inner.to_path_buf(),
+            });
+        }
     }
     Ok(planned)
 }

@@ -74,6 +74,46 @@ pub enum BuildError {
     Typeset(#[from] typeset::TypesetError),
     #[error("the PDF date {0} (Unix seconds) is outside the years 0 to 9999")]
     Date(i64),
+    #[error(
+        "{} {why}: it is not an ejreport build folder, so it is not replaced; move it away or build into another folder with -o",
+        path.display()
+    )]
+    NotOurs { path: PathBuf, why: String },
+}
+
+/// Refuses to build into `target` unless it is absent or an ejreport build
+/// folder (a folder whose `manifest.json` ejreport wrote), since a build
+/// replaces the whole folder: a folder of photos, the case's own folder or
+/// a plain file at that path must never be deleted.
+pub fn check_target(target: &Path) -> Result<(), BuildError> {
+    let refuse = |why: &str| {
+        Err(BuildError::NotOurs {
+            path: target.to_path_buf(),
+            why: why.to_string(),
+        })
+    };
+    let metadata = match fs::symlink_metadata(target) {
+        Ok(metadata) => metadata,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(()),
+        Err(source) => {
+            return Err(BuildError::Io {
+                path: target.to_path_buf(),
+                source,
+            });
+        }
+    };
+    if metadata.file_type().is_symlink() {
+        return refuse("is a symbolic link");
+    }
+    if !metadata.is_dir() {
+        return refuse("is a file, not a folder");
+    }
+    match manifest::read(target) {
+        Ok(m) if m.tool.name == crate::tool::NAME => Ok(()),
+        Ok(m) => refuse(&format!("has a manifest written by {}", m.tool.name)),
+        Err(manifest::ManifestError::Missing(_)) => refuse("exists and has no manifest.json"),
+        Err(e) => refuse(&format!("has no manifest ejreport can read ({e})")),
+    }
 }
 
 fn io(path: &Path) -> impl FnOnce(std::io::Error) -> BuildError + '_ {
@@ -94,6 +134,8 @@ pub fn output_name(case_path: &Path) -> String {
 
 /// Builds one case, or the calibration report of a calibration file.
 pub fn build(case_path: &Path, options: &BuildOptions) -> Result<Built, BuildError> {
+    // Before anything is read or written: is the target ours to replace?
+    check_target(&options.out_dir.join(output_name(case_path)))?;
     let source = fs::read_to_string(case_path)
         .map_err(|e| BuildError::ReadCase(case_path.to_path_buf(), e))?;
     let file_name = case_path
@@ -249,6 +291,8 @@ fn write_output(
     )
     .map_err(io(root))?;
     let files = manifest::list_files(root).map_err(io(root))?;
+    // Again, in case something else appeared there while this build ran.
+    check_target(&target)?;
     replace_dir(staging, &target)?;
     Ok(Built {
         dir: target,

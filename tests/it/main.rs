@@ -18,6 +18,7 @@ mod exports;
 mod init;
 mod no_missed_roots;
 mod reproduce;
+mod robustness;
 mod schema;
 mod table3;
 mod typeset;
