@@ -76,6 +76,13 @@ impl Classify for TypesetError {
     }
 }
 
+impl Classify for crate::folder::input::InputError {
+    /// An input the user named that cannot be read is the user's to fix.
+    fn class(&self) -> ErrorClass {
+        ErrorClass::BadInput
+    }
+}
+
 impl Classify for BuildError {
     fn class(&self) -> ErrorClass {
         match self {

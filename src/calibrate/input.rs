@@ -193,6 +193,10 @@ mod raw {
 
 /// Which top-level keys a YAML document has: (`calibration`, `occupants`).
 fn top_level_keys(text: &str) -> (bool, bool) {
+    // Only a document within bounds is read here; the parse reports the rest.
+    if crate::case::limits::check(text).is_err() {
+        return (false, false);
+    }
     match serde_yaml_ng::from_str::<serde_yaml_ng::Value>(text) {
         Ok(serde_yaml_ng::Value::Mapping(map)) => (
             map.contains_key("calibration"),
@@ -221,6 +225,11 @@ pub fn not_a_case(file: &str) -> String {
 /// Reads and validates a calibration file. `file` is the name used in error
 /// messages. Errors name the field path, line and column, as for cases.
 pub fn parse(text: &str, file: &str) -> Result<Calibration, CaseErrors> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    crate::case::limits::check(text).map_err(|error| CaseErrors {
+        file: file.to_string(),
+        errors: vec![error],
+    })?;
     let map = SourceMap::new(text);
     let mut checker = Checker::new(text, &map);
     if top_level_keys(text) == (false, true) {

@@ -10,6 +10,7 @@
 
 mod check;
 mod error;
+pub mod limits;
 mod locate;
 pub mod raw;
 mod read;
@@ -29,6 +30,9 @@ pub const LEADING_PORTAL_ANGLE_DEG: f64 = 130.0;
 /// Nominal ejection portal angle φ for a trailing-side occupant loaded by the
 /// lower window opening: 35°.
 pub const TRAILING_PORTAL_ANGLE_DEG: f64 = 35.0;
+/// The most rolls a case may have: real rollovers have a few (the paper's
+/// test, 4); the bound keeps the solver's work and the outputs bounded.
+pub const MAX_ROLLS: f64 = 100.0;
 /// Default quarter-turn cutoff (rolls), from the paper's Discussion.
 pub const DEFAULT_MIN_ROLL: f64 = 0.25;
 /// Default direction tolerance on a curving path (degrees).
@@ -306,6 +310,12 @@ pub struct Occupant {
 
 /// Reads and validates a case file. `file` is the name used in error messages.
 pub fn parse(text: &str, file: &str) -> Result<Case, CaseErrors> {
+    // A byte-order mark is not part of the document.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    limits::check(text).map_err(|error| CaseErrors {
+        file: file.to_string(),
+        errors: vec![error],
+    })?;
     let map = SourceMap::new(text);
     let mut checker = Checker {
         map: &map,

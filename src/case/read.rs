@@ -133,6 +133,26 @@ impl Checker<'_> {
                 None
             }
         };
+        // The solver's work grows with the number of rolls: bound it.
+        let total_roll = total_roll.and_then(|roll| {
+            if roll <= MAX_ROLLS * TAU {
+                return Some(roll);
+            }
+            let path = if raw.rolls.is_some() {
+                "vehicle.rolls"
+            } else {
+                "vehicle.roll_angle"
+            };
+            self.error(
+                path,
+                format!(
+                    "{} rolls is more than ejreport solves (at most {MAX_ROLLS} rolls, {} deg; real rollovers have a few)",
+                    crate::format::fixed(roll / TAU, 2),
+                    MAX_ROLLS * 360.0
+                ),
+            );
+            None
+        });
         let drag_factor = self.bracket(
             "vehicle.drag_factor",
             &raw.drag_factor,

@@ -127,8 +127,7 @@ fn run_batch(dir: &Path, options: &BuildOptions, jobs: Option<usize>) -> Result<
         Some(n) => n,
         None => std::thread::available_parallelism().map_or(1, usize::from),
     };
-    let plan =
-        batch::discover(dir, &options.out_dir).map_err(|e| Failure::bad_input(e.to_string()))?;
+    let plan = batch::discover(dir, &options.out_dir)?;
     if plan.is_empty() {
         return Err(Failure::bad_input(format!(
             "{} holds no case files (.yaml or .yml)",
@@ -152,6 +151,8 @@ fn run_batch(dir: &Path, options: &BuildOptions, jobs: Option<usize>) -> Result<
         }
         None => println!("{line}"),
     };
+    // No more threads than cases: `--jobs 100000` on three files starts three.
+    let jobs = jobs.min(plan.len());
     let outcomes = batch::build_all(&plan, options, jobs, |outcome| {
         report(match &outcome.result {
             Ok(built) => format!("{}: {}", outcome.case.display(), wrote(built)),

@@ -21,8 +21,7 @@ pub struct Args {
 /// others, and the diagnostics say why).
 pub fn run(args: Args) -> Result<(), Failure> {
     let name = args.file.display().to_string();
-    let text = std::fs::read_to_string(&args.file)
-        .map_err(|e| Failure::bad_input(format!("cannot read calibration file {name}: {e}")))?;
+    let text = ejreport::folder::input::read_input(&args.file, "calibration file")?;
     let calibration = calibrate::parse(&text, &name)?;
     let results = calibrate::calibrate(&calibration);
     let out = match args.format {

@@ -77,9 +77,7 @@ pub fn emit(text: &str) -> Result<(), Failure> {
 
 /// Reads and validates a case file.
 pub fn read_case(path: &Path) -> Result<Case, Failure> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
-        Failure::bad_input(format!("cannot read case file {}: {e}", path.display()))
-    })?;
+    let text = ejreport::folder::input::read_input(path, "case file")?;
     if ejreport::calibrate::is_calibration(&text) {
         return Err(Failure::bad_input(ejreport::calibrate::not_a_case(
             &path.display().to_string(),

@@ -57,8 +57,8 @@ pub struct Built {
 /// Why a build failed.
 #[derive(Debug, thiserror::Error)]
 pub enum BuildError {
-    #[error("cannot read case file {0}: {1}")]
-    ReadCase(PathBuf, std::io::Error),
+    #[error(transparent)]
+    ReadCase(#[from] super::input::InputError),
     #[error("{0}")]
     Case(#[from] CaseErrors),
     #[error("{0}")]
@@ -136,8 +136,7 @@ pub fn output_name(case_path: &Path) -> String {
 pub fn build(case_path: &Path, options: &BuildOptions) -> Result<Built, BuildError> {
     // Before anything is read or written: is the target ours to replace?
     check_target(&options.out_dir.join(output_name(case_path)))?;
-    let source = fs::read_to_string(case_path)
-        .map_err(|e| BuildError::ReadCase(case_path.to_path_buf(), e))?;
+    let source = super::input::read_input(case_path, "case file")?;
     let file_name = case_path
         .file_name()
         .map(|s| s.to_string_lossy().into_owned())

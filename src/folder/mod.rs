@@ -10,6 +10,7 @@
 
 pub mod batch;
 pub mod build;
+pub mod input;
 pub mod manifest;
 pub mod package;
 pub mod verify;

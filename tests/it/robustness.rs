@@ -115,3 +115,123 @@ fn a_batch_refuses_outputs_nested_in_each_other_before_building() {
     );
     assert!(!work.path().join("out").exists(), "nothing was built");
 }
+
+// ---- bounded work on any input (item 3) ----
+
+/// Runs `ejreport check FILE` in `dir`.
+fn check(dir: &Path, file: &str) -> (Option<i32>, String) {
+    let run = ejreport_in(dir, &["check", file]);
+    (run.status.code(), text(&run.stderr))
+}
+
+#[cfg(unix)]
+#[test]
+fn devices_fifos_and_folders_are_not_case_files() {
+    let work = work();
+    let (code, stderr) = check(work.path(), "/dev/zero");
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(stderr.contains("not a regular file"), "{stderr}");
+    let fifo = work.path().join("cases/pipe.yaml");
+    let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+    if made.is_ok_and(|s| s.success()) {
+        // Without the check, reading the FIFO would block forever.
+        let (code, stderr) = check(work.path(), "cases/pipe.yaml");
+        assert_eq!(code, Some(2), "{stderr}");
+        assert!(stderr.contains("not a regular file"), "{stderr}");
+        let (code, stderr) = build(work.path(), &["cases/pipe.yaml"]);
+        assert_eq!(code, Some(2), "{stderr}");
+    }
+    let (code, stderr) = check(work.path(), "cases");
+    assert_eq!(code, Some(2), "{stderr}");
+}
+
+#[test]
+fn a_case_file_over_10_mib_is_refused_unread() {
+    let work = work();
+    let big = work.path().join("cases/big.yaml");
+    let file = fs::File::create(&big).unwrap();
+    file.set_len(10 * 1024 * 1024 + 1).unwrap();
+    let (code, stderr) = check(work.path(), "cases/big.yaml");
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(stderr.contains("larger than the 10 MiB"), "{stderr}");
+}
+
+#[test]
+fn deep_nesting_and_alias_bombs_are_refused_with_their_line() {
+    let work = work();
+    // 200 KB of `- - - …` used to overflow the parser's stack.
+    let deep = format!("title: deep\n{}x\n", "- ".repeat(100_000));
+    fs::write(work.path().join("cases/deep.yaml"), deep).unwrap();
+    let (code, stderr) = check(work.path(), "cases/deep.yaml");
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(
+        stderr.contains("nests") && stderr.contains(":2:"),
+        "{stderr}"
+    );
+    // 100,000 nested flow brackets used to take minutes.
+    let brackets = format!("title: {}{}\n", "[".repeat(100_000), "]".repeat(100_000));
+    fs::write(work.path().join("cases/brackets.yaml"), brackets).unwrap();
+    let (code, stderr) = check(work.path(), "cases/brackets.yaml");
+    assert_eq!(code, Some(2), "{stderr}");
+    // Nine levels of ten aliases each: 10^9 nodes once expanded.
+    let mut bomb = String::from("a: &a [x, x, x, x, x, x, x, x, x, x]\n");
+    let mut previous = 'a';
+    for name in 'b'..='j' {
+        let list = vec![format!("*{previous}"); 10].join(", ");
+        bomb.push_str(&format!("{name}: &{name} [{list}]\n"));
+        previous = name;
+    }
+    fs::write(work.path().join("cases/bomb.yaml"), bomb).unwrap();
+    let (code, stderr) = check(work.path(), "cases/bomb.yaml");
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(stderr.contains("aliases expand"), "{stderr}");
+    // And a batch with them all fails those cases and still builds and sums up.
+    let (code, _) = build(work.path(), &["cases", "--jobs", "100000"]);
+    assert_eq!(code, Some(2));
+    assert!(work.path().join("out/smith/manifest.json").is_file());
+}
+
+#[test]
+fn roll_counts_beyond_the_bound_are_field_errors() {
+    let work = work();
+    let smith = fs::read_to_string(work.path().join("cases/smith.yaml")).unwrap();
+    let line = smith
+        .lines()
+        .find(|l| l.trim_start().starts_with("rolls:") || l.trim_start().starts_with("roll_angle:"))
+        .expect("smith gives its total roll")
+        .to_string();
+    let indent = &line[..line.len() - line.trim_start().len()];
+    for (value, key) in [
+        ("1e15", "rolls"),
+        ("1e18", "rolls"),
+        ("101", "rolls"),
+        ("1e300 deg", "roll_angle"),
+    ] {
+        let edited = smith.replacen(&line, &format!("{indent}{key}: {value}"), 1);
+        fs::write(work.path().join("cases/many.yaml"), edited).unwrap();
+        let (code, stderr) = check(work.path(), "cases/many.yaml");
+        assert_eq!(code, Some(2), "{value}: {stderr}");
+        assert!(
+            stderr.contains(&format!("vehicle.{key}")) && stderr.contains("at most 100 rolls"),
+            "{value}: {stderr}"
+        );
+    }
+    // 100 rolls exactly is solved.
+    let edited = smith.replacen(&line, &format!("{indent}rolls: 100"), 1);
+    fs::write(work.path().join("cases/many.yaml"), edited).unwrap();
+    let (code, stderr) = check(work.path(), "cases/many.yaml");
+    assert_eq!(code, Some(0), "{stderr}");
+}
+
+#[test]
+fn a_byte_order_mark_is_accepted() {
+    let work = work();
+    let smith = fs::read_to_string(work.path().join("cases/smith.yaml")).unwrap();
+    fs::write(
+        work.path().join("cases/bom.yaml"),
+        format!("\u{feff}{smith}"),
+    )
+    .unwrap();
+    let (code, stderr) = check(work.path(), "cases/bom.yaml");
+    assert_eq!(code, Some(0), "{stderr}");
+}
