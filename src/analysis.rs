@@ -82,7 +82,7 @@ fn analyse_occupant(case: &Case, occupant: &Occupant) -> OccupantAnalysis {
     let corners: Vec<Corner> = solutions.iter().map(|s| s.model.corner).collect();
     let ids = scenario::scenario_ids(&candidates, occupant.portal_angle);
     let scenarios = scenario::group(&candidates, &ids, corners.len());
-    let _format = Formatter::new(case.units);
+    let format = Formatter::new(case.units);
     let glazing = occupant
         .portal
         .as_ref()
@@ -91,6 +91,15 @@ fn analyse_occupant(case: &Case, occupant: &Occupant) -> OccupantAnalysis {
     if let (Some(portal), None) = (&occupant.portal, glazing) {
         notes.push(format!(
             "portal `{portal}` has no glazing evidence: treated as open from the start"
+        ));
+    }
+    // A launch radius beyond the roll distance means the vehicle rolled less
+    // than a fraction of a turn of its own perimeter: a unit slip, usually.
+    if occupant.launch_radius.high > case.vehicle.roll_distance {
+        notes.push(format!(
+            "warning: the launch radius ({}) exceeds the roll distance ({}); check both inputs",
+            format.value(crate::units::Kind::Radius, occupant.launch_radius.high, 0),
+            format.length(case.vehicle.roll_distance)
         ));
     }
     let context = verdict::Context {

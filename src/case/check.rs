@@ -221,4 +221,56 @@ impl<'a> Checker<'a> {
             }
         }
     }
+
+    /// `value` when it lies in the plausible `range`; otherwise an error at
+    /// `path` naming the range (never a clamp).
+    pub fn plausible(&mut self, path: &str, value: Option<f64>, range: &Plausible) -> Option<f64> {
+        let value = value?;
+        if value >= range.low && value <= range.high {
+            return Some(value);
+        }
+        self.error(
+            path,
+            format!(
+                "outside the plausible range of {}: {}",
+                range.what, range.text
+            ),
+        );
+        None
+    }
+
+    /// A bracket whose both ends are plausible; errors at `path[0]` and
+    /// `path[1]` for a range.
+    pub fn plausible_bracket(
+        &mut self,
+        path: &str,
+        bracket: Option<Bracket>,
+        range: &Plausible,
+    ) -> Option<Bracket> {
+        let bracket = bracket?;
+        if !bracket.is_range() {
+            return self
+                .plausible(path, Some(bracket.low), range)
+                .map(Bracket::single);
+        }
+        let low = self.plausible(&format!("{path}[0]"), Some(bracket.low), range);
+        let high = self.plausible(&format!("{path}[1]"), Some(bracket.high), range);
+        Some(Bracket {
+            low: low?,
+            high: high?,
+        })
+    }
+}
+
+/// A plausible range of a physical input, SI. Values outside it are errors:
+/// they are typing mistakes or unit slips, and far outside it the model's
+/// arithmetic overflows (a roll distance of 5e-324 m gives NaN).
+#[derive(Debug, Clone, Copy)]
+pub struct Plausible {
+    pub low: f64,
+    pub high: f64,
+    /// What the value is, e.g. "a roll distance".
+    pub what: &'static str,
+    /// The range as the user reads it, in both unit systems.
+    pub text: &'static str,
 }

@@ -17,7 +17,7 @@ mod read;
 pub mod schema;
 pub mod template;
 
-pub use check::{Checker, Sign, deserialize_document};
+pub use check::{Checker, Plausible, Sign, deserialize_document};
 pub use error::{CaseError, CaseErrors};
 pub use locate::{Position, SourceMap};
 pub use raw::{Launch, Side};
@@ -30,6 +30,55 @@ pub const LEADING_PORTAL_ANGLE_DEG: f64 = 130.0;
 /// Nominal ejection portal angle φ for a trailing-side occupant loaded by the
 /// lower window opening: 35°.
 pub const TRAILING_PORTAL_ANGLE_DEG: f64 = 35.0;
+/// The plausible ranges of the physical inputs ([`Plausible`]).
+pub mod plausible {
+    use super::check::Plausible;
+    use crate::units::DEGREE;
+
+    pub const GRAVITY: Plausible = Plausible {
+        low: 1.0,
+        high: 100.0,
+        what: "gravity",
+        text: "1 to 100 m/s^2 (3.3 to 328 ft/s^2)",
+    };
+    pub const ROLL_DISTANCE: Plausible = Plausible {
+        low: 1.0,
+        high: 1000.0,
+        what: "a roll distance",
+        text: "1 m to 1000 m (3.3 ft to 3281 ft)",
+    };
+    pub const DRAG_FACTOR: Plausible = Plausible {
+        low: 0.01,
+        high: 5.0,
+        what: "a drag factor",
+        text: "0.01 to 5 (rollovers are about 0.3 to 0.6)",
+    };
+    pub const LAUNCH_RADIUS: Plausible = Plausible {
+        low: 0.1,
+        high: 5.0,
+        what: "a launch radius",
+        text: "10 cm to 5 m (4 in to 197 in)",
+    };
+    pub const SLIDE_FRICTION: Plausible = Plausible {
+        low: 0.01,
+        high: 5.0,
+        what: "a sliding friction",
+        text: "0.01 to 5 (the paper's occupants, about 0.4 to 0.8)",
+    };
+    pub const ANGLE: Plausible = Plausible {
+        low: -720.0 * DEGREE,
+        high: 720.0 * DEGREE,
+        what: "an angle",
+        text: "-720 deg to 720 deg",
+    };
+    pub const POSITION: Plausible = Plausible {
+        low: -100_000.0,
+        high: 100_000.0,
+        what: "a position or distance on the scene",
+        text: "within 100 km (328,084 ft)",
+    };
+}
+
 /// The most rolls a case may have: real rollovers have a few (the paper's
 /// test, 4); the bound keeps the solver's work and the outputs bounded.
 pub const MAX_ROLLS: f64 = 100.0;

@@ -18,7 +18,10 @@ impl Checker<'_> {
         }
         let date = raw.date.as_deref().and_then(|d| self.date("date", d));
         let gravity = match &raw.gravity {
-            Some(g) => self.value("gravity", g, Kind::Acceleration, Sign::Positive),
+            Some(g) => {
+                let g = self.value("gravity", g, Kind::Acceleration, Sign::Positive);
+                self.plausible("gravity", g, &plausible::GRAVITY)
+            }
             None => Some(PAPER_GRAVITY),
         };
         let vehicle = self.vehicle(&raw.vehicle);
@@ -111,6 +114,11 @@ impl Checker<'_> {
             Kind::Length,
             Sign::Positive,
         );
+        let roll_distance = self.plausible(
+            "vehicle.roll_distance",
+            roll_distance,
+            &plausible::ROLL_DISTANCE,
+        );
         let total_roll = match (&raw.rolls, &raw.roll_angle) {
             (Some(rolls), None) => self
                 .value("vehicle.rolls", rolls, Kind::Rolls, Sign::Positive)
@@ -159,8 +167,13 @@ impl Checker<'_> {
             Kind::Plain,
             Sign::Positive,
         );
+        let drag_factor =
+            self.plausible_bracket("vehicle.drag_factor", drag_factor, &plausible::DRAG_FACTOR);
         let heading_change = match &raw.heading_change {
-            Some(h) => self.value("vehicle.heading_change", h, Kind::Angle, Sign::Any),
+            Some(h) => {
+                let h = self.value("vehicle.heading_change", h, Kind::Angle, Sign::Any);
+                self.plausible("vehicle.heading_change", h, &plausible::ANGLE)
+            }
             None => Some(0.0),
         };
         Some(Vehicle {
@@ -220,8 +233,11 @@ impl Checker<'_> {
             let path = format!("evidence.obstacles[{i}]");
             let length = Kind::Length;
             let from = self.value(&format!("{path}.from"), &o.from, length, Sign::Any);
+            let from = self.plausible(&format!("{path}.from"), from, &plausible::POSITION);
             let to = self.value(&format!("{path}.to"), &o.to, length, Sign::Any);
+            let to = self.plausible(&format!("{path}.to"), to, &plausible::POSITION);
             let height = self.value(&format!("{path}.height"), &o.height, length, Sign::Positive);
+            let height = self.plausible(&format!("{path}.height"), height, &plausible::POSITION);
             if o.name.trim().is_empty() {
                 self.error(
                     &format!("{path}.name"),
@@ -355,7 +371,10 @@ impl Checker<'_> {
             self.error(&format!("{path}.id"), "must not be empty");
         }
         let portal_angle = match &raw.portal_angle {
-            Some(a) => self.value(&format!("{path}.portal_angle"), a, Kind::Angle, Sign::Any),
+            Some(a) => {
+                let a = self.value(&format!("{path}.portal_angle"), a, Kind::Angle, Sign::Any);
+                self.plausible(&format!("{path}.portal_angle"), a, &plausible::ANGLE)
+            }
             None => Some(
                 match raw.side {
                     Side::Leading => LEADING_PORTAL_ANGLE_DEG,
@@ -369,21 +388,36 @@ impl Checker<'_> {
             Kind::Length,
             Sign::Positive,
         );
+        let launch_radius = self.plausible_bracket(
+            &format!("{path}.launch_radius"),
+            launch_radius,
+            &plausible::LAUNCH_RADIUS,
+        );
         let slide_friction = self.bracket(
             &format!("{path}.slide_friction"),
             &raw.slide_friction,
             Kind::Plain,
             Sign::Positive,
         );
+        let slide_friction = self.plausible_bracket(
+            &format!("{path}.slide_friction"),
+            slide_friction,
+            &plausible::SLIDE_FRICTION,
+        );
         let rest_path = format!("{path}.rest_position");
         let length = Kind::Length;
         let rest_position = match &raw.rest_position {
-            raw::RestPosition::Along(s) => self
-                .value(&rest_path, s, length, Sign::Any)
-                .map(RestPosition::Along),
+            raw::RestPosition::Along(s) => {
+                let x = self.value(&rest_path, s, length, Sign::Any);
+                self.plausible(&rest_path, x, &plausible::POSITION)
+                    .map(RestPosition::Along)
+            }
             raw::RestPosition::Plan(p) => {
-                let x = self.value(&format!("{rest_path}.x"), &p.x, length, Sign::Any);
-                let y = self.value(&format!("{rest_path}.y"), &p.y, length, Sign::Any);
+                let (x_path, y_path) = (format!("{rest_path}.x"), format!("{rest_path}.y"));
+                let x = self.value(&x_path, &p.x, length, Sign::Any);
+                let x = self.plausible(&x_path, x, &plausible::POSITION);
+                let y = self.value(&y_path, &p.y, length, Sign::Any);
+                let y = self.plausible(&y_path, y, &plausible::POSITION);
                 match (x, y) {
                     (Some(x), Some(y)) => Some(RestPosition::Plan { x, y }),
                     _ => None,

@@ -43,6 +43,9 @@ pub struct ReportContext {
 #[derive(Debug, Serialize)]
 pub struct SolverInfo {
     pub samples_per_roll: usize,
+    /// The largest miss of the documented rest position a root may have, in
+    /// micrometres ([`crate::solve::search::REST_TOLERANCE`]).
+    pub rest_tolerance_um: f64,
 }
 
 #[derive(Debug, Serialize)]
@@ -457,6 +460,7 @@ pub fn build(analysis: &Analysis, file: &str, source: &str) -> ReportContext {
         figures: vehicle_figure_names(),
         solver: SolverInfo {
             samples_per_roll: crate::solve::SAMPLES_PER_ROLL,
+            rest_tolerance_um: crate::solve::search::REST_TOLERANCE * 1e6,
         },
     }
 }

@@ -31,6 +31,12 @@ use crate::occupant::Ejection;
 pub const SAMPLES_PER_ROLL: usize = 96;
 /// Convergence tolerance in s = √(t/t_roll) (below 1e-13 s in time for any real rollover).
 const S_TOLERANCE: f64 = 1e-14;
+/// The largest miss of the documented rest position a root may have, m.
+/// Brent's method brackets a sign change to [`S_TOLERANCE`], which puts a
+/// true root's residual below 1e-9 m for any plausible case; a sign change
+/// across a jump, or arithmetic that has lost its precision, leaves a
+/// larger one, and is not a candidate.
+pub const REST_TOLERANCE: f64 = 1e-6;
 
 /// The residual of one occupant at one corner, as a function of s.
 pub struct Residual<'a> {
@@ -232,6 +238,8 @@ pub fn find_roots(residual: &Residual, total_roll_revolutions: f64) -> (Vec<Root
         }
     }
 
+    // Only what lands at the documented rest position is a root.
+    roots.retain(|&(s, _)| residual.at(s).abs() <= REST_TOLERANCE);
     roots.sort_by(|x, y| x.0.total_cmp(&y.0));
     roots.dedup_by(|later, earlier| (later.0 - earlier.0).abs() <= 4.0 * S_TOLERANCE);
     let roots = roots

@@ -235,3 +235,142 @@ fn a_byte_order_mark_is_accepted() {
     let (code, stderr) = check(work.path(), "cases/bom.yaml");
     assert_eq!(code, Some(0), "{stderr}");
 }
+
+// ---- finite, plausible numbers only (item 4) ----
+
+#[test]
+fn implausible_inputs_are_refused_with_their_range() {
+    let work = work();
+    let smith = fs::read_to_string(work.path().join("cases/smith.yaml")).unwrap();
+    let roll_distance = smith
+        .lines()
+        .find(|l| l.trim_start().starts_with("roll_distance:"))
+        .unwrap()
+        .to_string();
+    let indent = &roll_distance[..roll_distance.len() - roll_distance.trim_start().len()];
+    for (value, needle) in [("5e-324 m", "1 m to 1000 m"), ("1e9 ft", "1 m to 1000 m")] {
+        let edited = smith.replacen(
+            &roll_distance,
+            &format!("{indent}roll_distance: {value}"),
+            1,
+        );
+        fs::write(work.path().join("cases/odd.yaml"), edited).unwrap();
+        let (code, stderr) = check(work.path(), "cases/odd.yaml");
+        assert_eq!(code, Some(2), "{value}: {stderr}");
+        assert!(
+            stderr.contains("vehicle.roll_distance") && stderr.contains(needle),
+            "{value}: {stderr}"
+        );
+    }
+    let drag = smith
+        .lines()
+        .find(|l| l.trim_start().starts_with("drag_factor:"))
+        .unwrap()
+        .to_string();
+    let edited = smith.replacen(&drag, &format!("{indent}drag_factor: 1e300"), 1);
+    fs::write(work.path().join("cases/odd.yaml"), edited).unwrap();
+    let (code, stderr) = check(work.path(), "cases/odd.yaml");
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(
+        stderr.contains("vehicle.drag_factor") && stderr.contains("0.01 to 5"),
+        "{stderr}"
+    );
+}
+
+/// Every number a build writes, in every output, is finite: no NaN, inf or
+/// null where a number belongs.
+fn assert_all_finite(dir: &Path) {
+    let csv_text = fs::read_to_string(dir.join("candidates.csv")).unwrap();
+    for (row, line) in csv_text.lines().enumerate() {
+        for cell in line.split(',') {
+            let lower = cell.to_ascii_lowercase();
+            assert!(
+                !(lower == "nan" || lower.contains("inf") && cell.parse::<f64>().is_ok()),
+                "{}: candidates.csv row {row}: {cell}",
+                dir.display()
+            );
+        }
+    }
+    let json: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(dir.join("results.json")).unwrap()).unwrap();
+    fn numbers_present(value: &serde_json::Value, path: &str, dir: &Path) {
+        match value {
+            serde_json::Value::Object(map) => {
+                for (key, v) in map {
+                    let numeric = [
+                        "_ft", "_m", "_s", "_deg", "_mph", "_kmh", "_dps", "_in", "_cm",
+                    ]
+                    .iter()
+                    .any(|suffix| key.ends_with(suffix))
+                        || key == "min"
+                        || key == "max";
+                    assert!(
+                        !(numeric && v.is_null()),
+                        "{}: results.json {path}.{key} is null",
+                        dir.display()
+                    );
+                    numbers_present(v, &format!("{path}.{key}"), dir);
+                }
+            }
+            serde_json::Value::Array(items) => {
+                for (i, v) in items.iter().enumerate() {
+                    numbers_present(v, &format!("{path}[{i}]"), dir);
+                }
+            }
+            _ => {}
+        }
+    }
+    numbers_present(&json, "", dir);
+    let typ = fs::read_to_string(dir.join("report.typ")).unwrap();
+    for bad in ["NaN", " inf ", "n/a"] {
+        assert!(
+            !typ.contains(bad),
+            "{}: report.typ holds {bad:?}",
+            dir.display()
+        );
+    }
+}
+
+#[test]
+fn every_output_of_every_case_and_of_the_plausible_extremes_is_finite() {
+    let work = work();
+    for case in crate::common::shipped_cases() {
+        let name = case.file_name().unwrap();
+        fs::copy(&case, work.path().join("cases").join(name)).unwrap();
+    }
+    // The corners of the plausible box, where the arithmetic is most strained.
+    let extremes = [
+        (
+            "short",
+            "1 m",
+            "[0.01, 5]",
+            "[10 cm, 5 m]",
+            "[0.01, 5]",
+            "1 m",
+        ),
+        (
+            "long",
+            "1000 m",
+            "[0.01, 5]",
+            "[10 cm, 5 m]",
+            "[0.01, 5]",
+            "1200 m",
+        ),
+    ];
+    for (name, distance, drag, radius, friction, rest) in extremes {
+        let text = format!(
+            "title: {name}\nvehicle:\n  roll_distance: {distance}\n  rolls: 3\n  drag_factor: {drag}\n\
+             occupants:\n  - id: A\n    side: leading\n    launch_radius: {radius}\n    \
+             slide_friction: {friction}\n    rest_position: {rest}\n"
+        );
+        fs::write(work.path().join(format!("cases/{name}.yaml")), text).unwrap();
+    }
+    let (code, stderr) = build(work.path(), &["cases"]);
+    assert_eq!(code, Some(0), "{stderr}");
+    for entry in fs::read_dir(work.path().join("out")).unwrap() {
+        let dir = entry.unwrap().path();
+        if dir.join("candidates.csv").is_file() {
+            assert_all_finite(&dir);
+        }
+    }
+}
