@@ -19,6 +19,7 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 
+use super::staging;
 use crate::analysis::analyse;
 use crate::calibrate;
 use crate::case::{CaseDate, CaseErrors};
@@ -254,10 +255,32 @@ fn write_output(
         .filter(|d| (0..=9999).contains(&d.year))
         .ok_or(BuildError::Date(output.timestamp))?;
     fs::create_dir_all(&options.out_dir).map_err(io(&options.out_dir))?;
+    // One build of a target at a time; held until the swap is done.
+    let _lock = staging::lock_target(&options.out_dir, &name).map_err(io(&options.out_dir))?;
     let staging = tempfile::Builder::new()
-        .prefix(&format!(".{name}.building-"))
+        .prefix(&staging::building_prefix(&name))
         .tempdir_in(&options.out_dir)
         .map_err(io(&options.out_dir))?;
+    staging::register(staging.path());
+    stage_and_swap(staging, &target, output, options, date)
+}
+
+/// Writes everything into `staging`, typesets, records the manifest and
+/// swaps the result in at `target`. `staging` is removed on any error.
+fn stage_and_swap(
+    staging: tempfile::TempDir,
+    target: &Path,
+    output: Output,
+    options: &BuildOptions,
+    date: CaseDate,
+) -> Result<Built, BuildError> {
+    struct Release(PathBuf);
+    impl Drop for Release {
+        fn drop(&mut self) {
+            staging::release(&self.0);
+        }
+    }
+    let _release = Release(staging.path().to_path_buf());
     let root = staging.path();
     for dir in &output.dirs {
         fs::create_dir_all(root.join(dir)).map_err(io(&root.join(dir)))?;
@@ -291,10 +314,10 @@ fn write_output(
     .map_err(io(root))?;
     let files = manifest::list_files(root).map_err(io(root))?;
     // Again, in case something else appeared there while this build ran.
-    check_target(&target)?;
-    replace_dir(staging, &target)?;
+    check_target(target)?;
+    replace_dir(staging, target)?;
     Ok(Built {
-        dir: target,
+        dir: target.to_path_buf(),
         files,
         pdf,
         warnings: output.warnings,
@@ -341,7 +364,7 @@ fn replace_dir(staging: tempfile::TempDir, target: &Path) -> Result<(), BuildErr
             .map(|n| n.to_string_lossy().into_owned())
             .unwrap_or_default();
         let backup = tempfile::Builder::new()
-            .prefix(&format!(".{name}.previous-"))
+            .prefix(&staging::previous_prefix(&name))
             .tempdir_in(parent)
             .map_err(io(parent))?
             .keep();

@@ -13,5 +13,6 @@ pub mod build;
 pub mod input;
 pub mod manifest;
 pub mod package;
+pub mod staging;
 pub mod verify;
 pub mod watch;

@@ -374,3 +374,117 @@ fn every_output_of_every_case_and_of_the_plausible_extremes_is_finite() {
         }
     }
 }
+
+// ---- concurrent and interrupted builds (item 2) ----
+
+/// The names in `dir`, sorted.
+fn names(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+#[test]
+fn two_builds_of_one_case_at_once_both_end_cleanly() {
+    let work = work();
+    for round in 0..3 {
+        let spawn = || {
+            std::process::Command::new(env!("CARGO_BIN_EXE_ejreport"))
+                .args(["build", "--no-pdf", "cases/smith.yaml"])
+                .current_dir(work.path())
+                .env_remove("SOURCE_DATE_EPOCH")
+                .stdout(std::process::Stdio::null())
+                .stderr(std::process::Stdio::piped())
+                .spawn()
+                .unwrap()
+        };
+        let (first, second) = (spawn(), spawn());
+        for child in [first, second] {
+            let out = child.wait_with_output().unwrap();
+            assert!(out.status.success(), "round {round}: {}", text(&out.stderr));
+        }
+        assert!(work.path().join("out/smith/manifest.json").is_file());
+        assert_eq!(names(&work.path().join("out")), ["smith"], "round {round}");
+    }
+}
+
+#[test]
+fn a_later_build_tidies_what_a_killed_build_left() {
+    let work = work();
+    let out = work.path().join("out");
+    // A build killed while staging, and one killed mid-swap: its previous
+    // result set aside and the target gone.
+    fs::create_dir_all(out.join(".smith.building-k1LLed/figures")).unwrap();
+    fs::write(out.join(".smith.building-k1LLed/report.typ"), "half").unwrap();
+    let (code, stderr) = build(work.path(), &["cases/smith.yaml"]);
+    assert_eq!(code, Some(0), "{stderr}");
+    fs::rename(out.join("smith"), out.join(".smith.previous-k1LLed")).unwrap();
+    // Another case's leftovers are not this build's to touch.
+    fs::create_dir_all(out.join(".other.building-x")).unwrap();
+    let (code, stderr) = build(work.path(), &["cases/smith.yaml"]);
+    assert_eq!(code, Some(0), "{stderr}");
+    assert_eq!(names(&out), [".other.building-x", "smith"]);
+}
+
+#[cfg(unix)]
+#[test]
+fn an_interrupted_build_removes_its_staging_folder() {
+    use std::os::unix::fs::PermissionsExt;
+    let work = work();
+    // A Typst stand-in that takes its time, so the build is caught staging.
+    let slow = work.path().join("slow-typst");
+    fs::write(&slow, "#!/bin/sh\nsleep 5\nexit 1\n").unwrap();
+    fs::set_permissions(&slow, fs::Permissions::from_mode(0o755)).unwrap();
+    let out = work.path().join("out");
+    let staging = || {
+        fs::read_dir(&out)
+            .map(|entries| {
+                entries.flatten().any(|e| {
+                    e.file_name()
+                        .to_string_lossy()
+                        .starts_with(".smith.building-")
+                })
+            })
+            .unwrap_or(false)
+    };
+    let mut child = None;
+    // A freshly written script can be "busy" for a moment (another test
+    // thread forking); try a few times.
+    for _ in 0..20 {
+        let mut started = std::process::Command::new(env!("CARGO_BIN_EXE_ejreport"))
+            .args(["build", "cases/smith.yaml", "--typst"])
+            .arg(&slow)
+            .current_dir(work.path())
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap();
+        let deadline = std::time::Instant::now() + std::time::Duration::from_secs(20);
+        while !staging() && std::time::Instant::now() < deadline {
+            if started.try_wait().unwrap().is_some() {
+                break;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
+        if staging() && started.try_wait().unwrap().is_none() {
+            child = Some(started);
+            break;
+        }
+        let _ = started.kill();
+        let _ = started.wait();
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
+    let mut child = child.expect("the build was caught while staging");
+    let killed = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(130));
+    assert!(!staging(), "{:?}", names(&out));
+    assert_eq!(names(&out), Vec::<String>::new(), "no lock file either");
+}

@@ -1,0 +1,147 @@
+//! Staging folders and the lock on a build's target: where a build writes
+//! before it swaps its result in, and what keeps two builds of one target
+//! from swapping at once.
+//!
+//! A build of `OUT/<stem>` holds an exclusive lock on `OUT/.<stem>.lock`
+//! from before it stages until after its swap; a second build of the same
+//! target waits for it and then replaces its result, so both end cleanly.
+//! The holder removes the lock file before it lets go, so a finished build
+//! leaves nothing beside its folder; a waiter that then holds a lock on the
+//! removed file sees that the path no longer names it, and tries again.
+//! Holding the lock, a build removes the staging folders an interrupted
+//! build left (`.<stem>.building-*`), and puts back a previous result a
+//! build killed mid-swap left aside (`.<stem>.previous-*`). Staging folders
+//! are removed on error (they are temporary folders) and on SIGINT, SIGTERM
+//! or SIGHUP (see [`remove_on_signal`]).
+
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+/// The staging folders and lock files of builds still running in this
+/// process: what an interrupt must remove.
+static ACTIVE: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+/// The prefix of `stem`'s staging folders.
+pub fn building_prefix(stem: &str) -> String {
+    format!(".{stem}.building-")
+}
+
+/// The prefix of `stem`'s set-aside previous results.
+pub fn previous_prefix(stem: &str) -> String {
+    format!(".{stem}.previous-")
+}
+
+/// An exclusive lock on building `OUT/<stem>`, released (and its file
+/// removed) when dropped.
+pub struct TargetLock {
+    file: fs::File,
+    path: PathBuf,
+}
+
+impl Drop for TargetLock {
+    fn drop(&mut self) {
+        // Remove the file while still holding the lock (where a waiter can
+        // tell a removed file from the named one); closing unlocks it.
+        #[cfg(unix)]
+        let _ = fs::remove_file(&self.path);
+        release(&self.path);
+        let _ = self.file.unlock();
+    }
+}
+
+/// True when `path` still names the file `file` is open on.
+#[cfg(unix)]
+fn still_names(file: &fs::File, path: &Path) -> bool {
+    use std::os::unix::fs::MetadataExt;
+    match (file.metadata(), fs::metadata(path)) {
+        (Ok(open), Ok(named)) => open.ino() == named.ino() && open.dev() == named.dev(),
+        _ => false,
+    }
+}
+
+/// Elsewhere the lock file is never removed, so it always names the file.
+#[cfg(not(unix))]
+fn still_names(_file: &fs::File, _path: &Path) -> bool {
+    true
+}
+
+/// Waits for, then takes, the lock on building `stem` in `out_dir`, and
+/// tidies what interrupted builds of it left behind.
+pub fn lock_target(out_dir: &Path, stem: &str) -> std::io::Result<TargetLock> {
+    let path = out_dir.join(format!(".{stem}.lock"));
+    loop {
+        let file = fs::OpenOptions::new()
+            .create(true)
+            .truncate(false)
+            .write(true)
+            .open(&path)?;
+        file.lock()?;
+        if still_names(&file, &path) {
+            tidy(out_dir, stem);
+            register(&path);
+            return Ok(TargetLock { file, path });
+        }
+        // The build before us removed the file as it finished: lock anew.
+    }
+}
+
+/// Removes `stem`'s stale staging folders and restores a previous result
+/// whose swap was interrupted. Only called with the target's lock held, so
+/// no other build of it is running.
+fn tidy(out_dir: &Path, stem: &str) {
+    let Ok(entries) = fs::read_dir(out_dir) else {
+        return;
+    };
+    let mut previous: Vec<PathBuf> = Vec::new();
+    for entry in entries.flatten() {
+        let name = entry.file_name().to_string_lossy().into_owned();
+        if name.starts_with(&building_prefix(stem)) {
+            let _ = fs::remove_dir_all(entry.path());
+        } else if name.starts_with(&previous_prefix(stem)) {
+            previous.push(entry.path());
+        }
+    }
+    let target = out_dir.join(stem);
+    previous.sort();
+    if !target.exists()
+        && let Some(last) = previous.pop()
+    {
+        let _ = fs::rename(&last, &target);
+    }
+    for stale in previous {
+        let _ = fs::remove_dir_all(stale);
+    }
+}
+
+/// Records a staging folder or lock file as in use, until [`release`].
+pub fn register(dir: &Path) {
+    if let Ok(mut active) = ACTIVE.lock() {
+        active.push(dir.to_path_buf());
+    }
+}
+
+/// Forgets a staging folder or lock file (swapped in, or removed).
+pub fn release(dir: &Path) {
+    if let Ok(mut active) = ACTIVE.lock() {
+        active.retain(|d| d != dir);
+    }
+}
+
+/// Installs the handler that removes every registered staging folder when
+/// the process is interrupted, then exits with 130 (the shell's code for an
+/// interrupted command). Called once by the command line.
+pub fn remove_on_signal() -> Result<(), ctrlc::Error> {
+    ctrlc::set_handler(|| {
+        if let Ok(active) = ACTIVE.lock() {
+            for path in active.iter() {
+                if path.is_dir() {
+                    let _ = fs::remove_dir_all(path);
+                } else {
+                    let _ = fs::remove_file(path);
+                }
+            }
+        }
+        std::process::exit(130);
+    })
+}
