@@ -422,6 +422,26 @@ mod tests {
         }
     }
 
+    /// Every path reported within `window`. Under load one save can come
+    /// as two batches (a create and a write more than the debounce apart),
+    /// so silence checks look at *what* is reported, not at whether a late
+    /// repeat of the previous change arrives.
+    fn reported_within(watch: &mut Watch, window: Duration) -> Vec<PathBuf> {
+        let deadline = Instant::now() + window;
+        let mut paths = Vec::new();
+        loop {
+            let left = deadline.saturating_duration_since(Instant::now());
+            if left.is_zero() {
+                return paths;
+            }
+            match watch.next(Some(left)).unwrap() {
+                Some(Event::Changed(changed)) => paths.extend(changed),
+                Some(Event::Trouble(_)) => continue,
+                None => return paths,
+            }
+        }
+    }
+
     #[test]
     fn saves_of_the_case_and_templates_are_reported_and_others_are_not() {
         let tmp = tempfile::tempdir().unwrap();
@@ -439,32 +459,28 @@ mod tests {
         fs::rename(root.join("case.yaml.tmp"), &case).unwrap();
         assert_eq!(next_change(&mut watch), Some(vec![case.clone()]));
 
-        fs::write(root.join("tpl/parts/x.typ.j2"), "t").unwrap();
-        assert_eq!(
-            next_change(&mut watch),
-            Some(vec![root.join("tpl/parts/x.typ.j2")])
-        );
+        let template = root.join("tpl/parts/x.typ.j2");
+        fs::write(&template, "t").unwrap();
+        // A late repeat of the case's save may come first.
+        let mut change = next_change(&mut watch);
+        while change.as_deref() == Some(std::slice::from_ref(&case)) {
+            change = next_change(&mut watch);
+        }
+        assert_eq!(change, Some(vec![template.clone()]));
 
-        // Unrelated files, hidden files and the output folder.
+        // Unrelated files, hidden files and the output folder: none is
+        // reported (a late repeat of the template's save may be).
         fs::write(root.join("notes.txt"), "n").unwrap();
         fs::write(root.join("tpl/.hidden"), "h").unwrap();
         fs::create_dir_all(root.join("out/case")).unwrap();
         fs::write(root.join("out/case/report.typ"), "r").unwrap();
-        assert!(
-            watch
-                .next(Some(Duration::from_millis(800)))
-                .unwrap()
-                .is_none()
-        );
+        let seen = reported_within(&mut watch, Duration::from_millis(800));
+        assert!(seen.iter().all(|p| p == &template), "{seen:?}");
 
         // Missing for a while (renamed away, then written anew): one change, once it is back.
         fs::rename(&case, root.join("case.yaml~")).unwrap();
-        assert!(
-            watch
-                .next(Some(Duration::from_millis(800)))
-                .unwrap()
-                .is_none()
-        );
+        let seen = reported_within(&mut watch, Duration::from_millis(800));
+        assert!(!seen.contains(&case), "reported while missing: {seen:?}");
         fs::write(&case, "d").unwrap();
         assert_eq!(next_change(&mut watch), Some(vec![case.clone()]));
     }
