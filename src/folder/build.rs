@@ -143,11 +143,24 @@ pub fn build(case_path: &Path, options: &BuildOptions) -> Result<Built, BuildErr
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_else(|| "case.yaml".to_string());
     let display = case_path.display().to_string();
-    let output = if calibrate::is_calibration(&source) {
-        calibration_output(&source, &display, &file_name, options)?
-    } else {
-        case_output(&source, &display, &file_name, options)?
+    let user = match &options.templates {
+        Templates::Dir(dir) => Some(super::templates::read(dir)?),
+        Templates::Builtin => None,
     };
+    let texts = user.as_ref().map(|u| &u.texts);
+    let mut output = if calibrate::is_calibration(&source) {
+        calibration_output(&source, &display, &file_name, options, texts)?
+    } else {
+        case_output(&source, &display, &file_name, options, texts)?
+    };
+    // The templates travel with the build, so it can be rebuilt without them.
+    if let Some(user) = user {
+        for (name, bytes) in user.files {
+            output
+                .binary
+                .push((format!("{}/{name}", manifest::TEMPLATES_DIR), bytes));
+        }
+    }
     write_output(case_path, output, options)
 }
 
@@ -155,6 +168,8 @@ pub fn build(case_path: &Path, options: &BuildOptions) -> Result<Built, BuildErr
 struct Output {
     /// Files as (path relative to the output folder, text), `report.typ` among them.
     files: Vec<(String, String)>,
+    /// Files as (path relative to the output folder, bytes): the user templates.
+    binary: Vec<(String, Vec<u8>)>,
     /// Folders to create first, relative to the output folder.
     dirs: Vec<&'static str>,
     /// The PDF's date (Unix seconds).
@@ -174,10 +189,11 @@ fn case_output(
     display: &str,
     file_name: &str,
     options: &BuildOptions,
+    templates: Option<&report::UserTemplates>,
 ) -> Result<Output, BuildError> {
     let case = crate::case::parse(source, display)?;
     let analysis = analyse(&case);
-    let rendered = report::render(&analysis, file_name, source, &options.templates)?;
+    let rendered = report::render(&analysis, file_name, source, templates)?;
     let mut files = vec![
         ("report.typ".to_string(), rendered.typst),
         (
@@ -192,6 +208,7 @@ fn case_output(
     ];
     files.extend(rendered.figures);
     Ok(Output {
+        binary: Vec::new(),
         files,
         dirs: vec!["figures"],
         kind: Kind::Case,
@@ -213,10 +230,11 @@ fn calibration_output(
     display: &str,
     file_name: &str,
     options: &BuildOptions,
+    templates: Option<&report::UserTemplates>,
 ) -> Result<Output, BuildError> {
     let calibration = calibrate::parse(source, display)?;
     let calibrated = calibrate::calibrate(&calibration);
-    let rendered = report::render_calibration(&calibrated, file_name, source, &options.templates)?;
+    let rendered = report::render_calibration(&calibrated, file_name, source, templates)?;
     let mut files = vec![
         ("report.typ".to_string(), rendered.typst),
         (
@@ -232,6 +250,7 @@ fn calibration_output(
     files.extend(rendered.figures);
     let warnings = calibrated.error_messages(display);
     Ok(Output {
+        binary: Vec::new(),
         files,
         dirs: Vec::new(),
         kind: Kind::Calibration,
@@ -296,8 +315,12 @@ fn stage_and_swap(
         }
         None => false,
     };
-    if let Templates::Dir(dir) = &options.templates {
-        copy_templates(dir, &root.join(manifest::TEMPLATES_DIR))?;
+    for (name, bytes) in &output.binary {
+        let path = root.join(name);
+        if let Some(parent) = path.parent() {
+            fs::create_dir_all(parent).map_err(io(parent))?;
+        }
+        fs::write(&path, bytes).map_err(io(&path))?;
     }
     manifest::write(
         root,
@@ -322,29 +345,6 @@ fn stage_and_swap(
         pdf,
         warnings: output.warnings,
     })
-}
-
-/// Copies every file of a user template folder (hidden ones excepted) into
-/// the build, so the folder can be rebuilt without the original templates.
-fn copy_templates(from: &Path, to: &Path) -> Result<(), BuildError> {
-    let walker = walkdir::WalkDir::new(from)
-        .sort_by_file_name()
-        .into_iter()
-        .filter_entry(|e| e.depth() == 0 || !e.file_name().to_string_lossy().starts_with('.'));
-    for entry in walker {
-        let entry = entry.map_err(|e| BuildError::Io {
-            path: from.to_path_buf(),
-            source: e.into(),
-        })?;
-        let relative = entry.path().strip_prefix(from).unwrap_or(entry.path());
-        let destination = to.join(relative);
-        if entry.file_type().is_dir() {
-            fs::create_dir_all(&destination).map_err(io(&destination))?;
-        } else if entry.file_type().is_file() {
-            fs::copy(entry.path(), &destination).map_err(io(entry.path()))?;
-        }
-    }
-    Ok(())
 }
 
 fn write(root: &Path, name: &str, text: &str) -> Result<(), BuildError> {

@@ -430,8 +430,23 @@ pub enum Departure {
     Missing(String),
     /// In the folder with other contents than the manifest records.
     Edited(String),
-    /// In the folder but not listed.
+    /// In the folder but not listed (or not a regular file: a link, a device).
     Unlisted(String),
+    /// In a package but outside its build folder: a second top-level
+    /// folder, or a file beside the build.
+    Outside(String),
+}
+
+impl Departure {
+    /// The path it is about.
+    pub fn path(&self) -> &str {
+        match self {
+            Departure::Missing(p)
+            | Departure::Edited(p)
+            | Departure::Unlisted(p)
+            | Departure::Outside(p) => p,
+        }
+    }
 }
 
 impl std::fmt::Display for Departure {
@@ -447,6 +462,10 @@ impl std::fmt::Display for Departure {
             Departure::Unlisted(p) => {
                 write!(f, "unlisted: {p} (in the folder, not in the manifest)")
             }
+            Departure::Outside(p) => write!(
+                f,
+                "outside the build folder: {p} (the package holds more than the build)"
+            ),
         }
     }
 }
@@ -470,6 +489,14 @@ pub fn check_folder(dir: &Path, manifest: &Manifest) -> io::Result<Vec<Departure
     for name in list_files(dir)? {
         if name != MANIFEST && !listed.contains(name.as_str()) {
             departures.push(Departure::Unlisted(name));
+        }
+    }
+    // Links, devices and pipes are never part of a build.
+    for entry in walkdir::WalkDir::new(dir).sort_by_file_name() {
+        let entry = entry.map_err(io::Error::other)?;
+        let kind = entry.file_type();
+        if !kind.is_file() && !kind.is_dir() {
+            departures.push(Departure::Unlisted(relative_name(dir, entry.path())));
         }
     }
     Ok(departures)

@@ -14,5 +14,6 @@ pub mod input;
 pub mod manifest;
 pub mod package;
 pub mod staging;
+pub mod templates;
 pub mod verify;
 pub mod watch;

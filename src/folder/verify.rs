@@ -94,7 +94,7 @@ impl Verification {
             .departures
             .iter()
             .map(|d| match d {
-                Departure::Missing(p) | Departure::Edited(p) | Departure::Unlisted(p) => p.as_str(),
+                d => d.path(),
             })
             .chain(self.differences.iter().map(|d| match d {
                 Difference::Differs(p) | Difference::NotProduced(p) | Difference::Extra(p) => {
@@ -238,15 +238,18 @@ pub fn verify(input: &Path, engine: &Engine) -> Result<Verification, VerifyError
         .prefix("ejreport-verify-")
         .tempdir()
         .map_err(io(&std::env::temp_dir()))?;
-    let dir = if input.is_dir() {
-        input.to_path_buf()
+    let (dir, outside) = if input.is_dir() {
+        (input.to_path_buf(), Vec::new())
     } else {
         let unpacked = scratch.path().join("package");
         std::fs::create_dir(&unpacked).map_err(io(&unpacked))?;
-        package::unpack(input, &unpacked)?
+        let dir = package::unpack(input, &unpacked)?;
+        let outside = outside_the_build(&unpacked, &dir).map_err(io(&unpacked))?;
+        (dir, outside)
     };
     let recorded = manifest::read(&dir)?;
-    let departures = manifest::check_folder(&dir, &recorded).map_err(io(&dir))?;
+    let mut departures = outside;
+    departures.extend(manifest::check_folder(&dir, &recorded).map_err(io(&dir))?);
     let engine = recorded.engine.as_ref().map(|_| engine.clone());
     let mut verification = Verification {
         dir: dir.clone(),
@@ -258,7 +261,7 @@ pub fn verify(input: &Path, engine: &Engine) -> Result<Verification, VerifyError
     };
     let input_ok = !verification.departures.iter().any(|d| match d {
         Departure::Missing(p) | Departure::Edited(p) => *p == verification.manifest.input.path,
-        Departure::Unlisted(_) => false,
+        Departure::Unlisted(_) | Departure::Outside(_) => false,
     });
     if !input_ok {
         verification.rebuild_error = Some(format!(
@@ -276,6 +279,30 @@ pub fn verify(input: &Path, engine: &Engine) -> Result<Verification, VerifyError
         Err(e) => verification.rebuild_error = Some(e.to_string()),
     }
     Ok(verification)
+}
+
+/// Every entry of an unpacked package that is not inside its build folder
+/// `dir`: a package is the build folder and nothing else.
+fn outside_the_build(package: &Path, dir: &Path) -> std::io::Result<Vec<Departure>> {
+    let mut outside = Vec::new();
+    for entry in walkdir::WalkDir::new(package)
+        .min_depth(1)
+        .sort_by_file_name()
+    {
+        let entry = entry.map_err(std::io::Error::other)?;
+        let path = entry.path();
+        // The build folder itself and its ancestors are the package's frame.
+        if path.starts_with(dir) || dir.starts_with(path) {
+            continue;
+        }
+        let name = path
+            .strip_prefix(package)
+            .unwrap_or(path)
+            .to_string_lossy()
+            .replace('\\', "/");
+        outside.push(Departure::Outside(name));
+    }
+    Ok(outside)
 }
 
 /// Builds the folder's case again into `out_dir`, as the manifest says it was built.

@@ -12,7 +12,7 @@ use serde::Serialize;
 
 use super::context::{Tool, Units};
 use super::filters::filter_for;
-use super::{RenderError, Rendered, Templates};
+use super::{RenderError, Rendered};
 use crate::calibrate::{
     Calibrated, Comparison, ParameterSummary, RESULT_FIELDS, Stats, comparisons,
 };
@@ -414,7 +414,7 @@ pub fn render_calibration(
     calibrated: &Calibrated,
     file: &str,
     source: &str,
-    templates: &Templates,
+    templates: Option<&super::UserTemplates>,
 ) -> Result<Rendered, RenderError> {
     let ctx = build(calibrated, file, source);
     let env = super::environment(calibrated.calibration.units, templates)?;

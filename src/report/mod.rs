@@ -1,16 +1,17 @@
 //! The report: analysis → context → templates → Typst source and figures.
 //!
-//! [`render`] is pure apart from reading a user's template folder: it
-//! returns the Typst source and the SVG figures as strings. Writing them to
-//! disk, typesetting the PDF and moving the result into place is
-//! [`crate::folder::build`]'s job.
+//! [`render`] is pure: it takes the analysis and the user's templates as
+//! text ([`UserTemplates`], read by [`crate::folder::templates`]) and
+//! returns the Typst source and the SVG figures as strings. Reading
+//! templates, writing files, typesetting the PDF and moving the result into
+//! place is [`crate::folder`]'s job.
 
 pub mod calibration;
 pub mod context;
 pub mod figures;
 pub mod filters;
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use crate::analysis::Analysis;
 use crate::units::UnitSystem;
@@ -59,6 +60,12 @@ pub enum Templates {
     Dir(PathBuf),
 }
 
+/// The text of a user's template folder, by name relative to it (`/`
+/// separators), as the output-folder layer read it
+/// ([`crate::folder::templates`]); names it lacks fall back to the built-in
+/// templates.
+pub type UserTemplates = std::collections::BTreeMap<String, String>;
+
 /// The rendered report before typesetting.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Rendered {
@@ -84,7 +91,7 @@ pub fn render(
     analysis: &Analysis,
     file: &str,
     source: &str,
-    templates: &Templates,
+    templates: Option<&UserTemplates>,
 ) -> Result<Rendered, RenderError> {
     let ctx = context::build(analysis, file, source);
     let env = environment(analysis.case.units, templates)?;
@@ -98,25 +105,25 @@ pub fn render(
     Ok(Rendered { typst, figures })
 }
 
-/// The template environment for reports in `units`, loading from `templates`.
-/// A template folder must hold [`MAIN_TEMPLATE`]; every other name, the
-/// calibration report's included, falls back to the built-in one.
+/// The template environment for reports in `units`, with the user's
+/// `templates` first; every name they lack, the calibration report's
+/// included, falls back to the built-in one.
 fn environment(
     units: UnitSystem,
-    templates: &Templates,
+    templates: Option<&UserTemplates>,
 ) -> Result<minijinja::Environment<'static>, RenderError> {
     let mut env = filters::environment(units);
-    if let Templates::Dir(dir) = templates {
-        if !dir.join(MAIN_TEMPLATE).is_file() {
-            return Err(RenderError::TemplateDir(
-                dir.clone(),
-                format!("has no {MAIN_TEMPLATE}"),
-            ));
+    match templates {
+        Some(user) => {
+            let user = std::sync::Arc::new(user.clone());
+            env.set_loader(move |name| {
+                Ok(user
+                    .get(name)
+                    .cloned()
+                    .or_else(|| builtin(name).map(str::to_string)))
+            });
         }
-        let dir = dir.clone();
-        env.set_loader(move |name| load_template(&dir, name));
-    } else {
-        env.set_loader(|name| Ok(builtin(name).map(str::to_string)));
+        None => env.set_loader(|name| Ok(builtin(name).map(str::to_string))),
     }
     Ok(env)
 }
@@ -126,24 +133,4 @@ fn builtin(name: &str) -> Option<&'static str> {
         .iter()
         .find(|(n, _)| *n == name)
         .map(|(_, text)| *text)
-}
-
-/// A user template by name, falling back to the built-in one. Names with
-/// path separators or `..` are refused: templates stay inside their folder.
-fn load_template(dir: &Path, name: &str) -> Result<Option<String>, minijinja::Error> {
-    if name.contains("..") || name.starts_with('/') || name.contains('\\') {
-        return Err(minijinja::Error::new(
-            minijinja::ErrorKind::TemplateNotFound,
-            format!("template name {name:?} leaves the template folder"),
-        ));
-    }
-    let path = dir.join(name);
-    match std::fs::read_to_string(&path) {
-        Ok(text) => Ok(Some(text)),
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(builtin(name).map(str::to_string)),
-        Err(e) => Err(minijinja::Error::new(
-            minijinja::ErrorKind::InvalidOperation,
-            format!("cannot read template {}: {e}", path.display()),
-        )),
-    }
 }

@@ -488,3 +488,94 @@ fn an_interrupted_build_removes_its_staging_folder() {
     assert!(!staging(), "{:?}", names(&out));
     assert_eq!(names(&out), Vec::<String>::new(), "no lock file either");
 }
+
+// ---- a verify that trusts nothing (item 5) ----
+
+/// The zip at `from` with the extra `(name, bytes)` entries added, at `to`.
+fn zip_with(from: &Path, to: &Path, extra: &[(&str, &[u8])]) {
+    use std::io::{Read, Write};
+    let mut archive = zip::ZipArchive::new(fs::File::open(from).unwrap()).unwrap();
+    let mut writer = zip::ZipWriter::new(fs::File::create(to).unwrap());
+    let options = zip::write::SimpleFileOptions::default();
+    for i in 0..archive.len() {
+        let mut entry = archive.by_index(i).unwrap();
+        let name = entry.name().unwrap().into_owned();
+        if entry.is_dir() {
+            writer.add_directory(name, options).unwrap();
+        } else {
+            let mut bytes = Vec::new();
+            entry.read_to_end(&mut bytes).unwrap();
+            writer.start_file(name, options).unwrap();
+            writer.write_all(&bytes).unwrap();
+        }
+    }
+    for (name, bytes) in extra {
+        writer.start_file(*name, options).unwrap();
+        writer.write_all(bytes).unwrap();
+    }
+    writer.finish().unwrap();
+}
+
+#[test]
+fn verify_fails_a_package_that_holds_more_than_its_build() {
+    let work = work();
+    let (code, stderr) = build(work.path(), &["cases/smith.yaml"]);
+    assert_eq!(code, Some(0), "{stderr}");
+    let run = ejreport_in(work.path(), &["package", "out/smith", "-o", "smith.zip"]);
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    let run = ejreport_in(work.path(), &["verify", "smith.zip"]);
+    assert_eq!(run.status.code(), Some(0), "{}", text(&run.stdout));
+    let cases: [(&str, &[(&str, &[u8])], &str); 2] = [
+        ("beside.zip", &[("report.pdf", b"%PDF-fake")], "report.pdf"),
+        ("second.zip", &[("evil/notes.txt", b"unverified")], "evil"),
+    ];
+    for (name, extra, needle) in cases {
+        zip_with(
+            &work.path().join("smith.zip"),
+            &work.path().join(name),
+            extra,
+        );
+        let run = ejreport_in(work.path(), &["verify", name]);
+        let stdout = text(&run.stdout) + &text(&run.stderr);
+        assert_eq!(run.status.code(), Some(1), "{name}: {stdout}");
+        assert!(
+            stdout.contains("outside the build folder") && stdout.contains(needle),
+            "{name}: {stdout}"
+        );
+    }
+}
+
+#[cfg(unix)]
+#[test]
+fn verify_fails_a_folder_with_a_link_in_it() {
+    let work = work();
+    let (code, stderr) = build(work.path(), &["cases/smith.yaml"]);
+    assert_eq!(code, Some(0), "{stderr}");
+    std::os::unix::fs::symlink("/etc/hostname", work.path().join("out/smith/host")).unwrap();
+    let run = ejreport_in(work.path(), &["verify", "out/smith"]);
+    let stdout = text(&run.stdout) + &text(&run.stderr);
+    assert_eq!(run.status.code(), Some(1), "{stdout}");
+    assert!(stdout.contains("unlisted: host"), "{stdout}");
+}
+
+#[cfg(unix)]
+#[test]
+fn a_link_in_a_template_folder_is_refused() {
+    let work = work();
+    let templates = work.path().join("tpl");
+    fs::create_dir_all(&templates).unwrap();
+    fs::write(
+        templates.join("report.typ.j2"),
+        "{% include \"host.j2\" %}\n",
+    )
+    .unwrap();
+    // A template that is a link could bring any file of the machine into a report.
+    std::os::unix::fs::symlink("/etc/hostname", templates.join("host.j2")).unwrap();
+    let (code, stderr) = build(work.path(), &["cases/smith.yaml", "--templates", "tpl"]);
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(
+        stderr.contains("host.j2") && stderr.contains("link"),
+        "{stderr}"
+    );
+    assert!(!work.path().join("out/smith").exists());
+}
