@@ -93,9 +93,7 @@ impl Verification {
         let bad: std::collections::BTreeSet<&str> = self
             .departures
             .iter()
-            .map(|d| match d {
-                d => d.path(),
-            })
+            .map(Departure::path)
             .chain(self.differences.iter().map(|d| match d {
                 Difference::Differs(p) | Difference::NotProduced(p) | Difference::Extra(p) => {
                     p.as_str()
