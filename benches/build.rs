@@ -19,13 +19,7 @@ fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("report");
     group.bench_function("figures and templating (render)", |b| {
         b.iter(|| {
-            render(
-                black_box(&analysis),
-                "expedition-dolly.yaml",
-                &text,
-                &Templates::Builtin,
-            )
-            .expect("renders")
+            render(black_box(&analysis), "expedition-dolly.yaml", &text, None).expect("renders")
         })
     });
     group.sample_size(10);

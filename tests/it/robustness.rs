@@ -525,7 +525,8 @@ fn verify_fails_a_package_that_holds_more_than_its_build() {
     assert!(run.status.success(), "{}", text(&run.stderr));
     let run = ejreport_in(work.path(), &["verify", "smith.zip"]);
     assert_eq!(run.status.code(), Some(0), "{}", text(&run.stdout));
-    let cases: [(&str, &[(&str, &[u8])], &str); 2] = [
+    type Extra<'a> = &'a [(&'a str, &'a [u8])];
+    let cases: [(&str, Extra, &str); 2] = [
         ("beside.zip", &[("report.pdf", b"%PDF-fake")], "report.pdf"),
         ("second.zip", &[("evil/notes.txt", b"unverified")], "evil"),
     ];
