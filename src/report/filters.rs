@@ -31,6 +31,11 @@ use crate::format::Formatter;
 use crate::units::Kind;
 use crate::units::UnitSystem;
 
+/// The most template instructions one render may execute. The validation
+/// report, the largest shipped one, needs between 60,000 and 200,000
+/// (measured), so this leaves a hundredfold margin for firms' templates.
+pub const TEMPLATE_FUEL: u64 = 20_000_000;
+
 /// The template filter of each kind of quantity: `{{ x | dist }}` formats
 /// a length in the case's units.
 pub const QUANTITY_FILTERS: [(&str, Kind); 8] = [
@@ -88,6 +93,9 @@ fn typst_string_body(text: &str) -> String {
 /// A template environment for reports in `units`, with escaping and filters.
 pub fn environment(units: UnitSystem) -> Environment<'static> {
     let mut env = Environment::new();
+    // A bound on the work one render may do, so a hostile template (nested
+    // loops over large ranges) fails instead of hanging a build or `verify`.
+    env.set_fuel(Some(TEMPLATE_FUEL));
     env.set_undefined_behavior(UndefinedBehavior::Strict);
     env.set_keep_trailing_newline(true);
     env.set_trim_blocks(true);
@@ -176,6 +184,25 @@ fn quantity_filter(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_template_that_would_run_for_hours_runs_out_of_fuel() {
+        let mut env = environment(UnitSystem::Us);
+        env.add_template(
+            "loops",
+            "{% for i in range(100000) %}{% for j in range(100000) %}x{% endfor %}{% endfor %}",
+        )
+        .unwrap();
+        let started = std::time::Instant::now();
+        let err = env
+            .get_template("loops")
+            .unwrap()
+            .render(minijinja::context! {})
+            .unwrap_err();
+        assert_eq!(err.kind(), ErrorKind::OutOfFuel, "{err}");
+        // Well within a build's budget (fuel, not wall time, is the bound).
+        assert!(started.elapsed() < std::time::Duration::from_secs(60));
+    }
     use crate::units::FOOT;
 
     #[test]
