@@ -50,7 +50,13 @@ impl Checker<'_> {
             self.cross_check_portals(&raw_evidence.glazing, &raw.occupants);
         }
         if let (Some(vehicle), Some(evidence)) = (&vehicle, &evidence) {
-            self.cross_check_rolls(vehicle, evidence);
+            let min_roll_given = raw.evidence.as_ref().is_some_and(|e| e.min_roll.is_some());
+            let roll_path = if raw.vehicle.rolls.is_some() {
+                "vehicle.rolls"
+            } else {
+                "vehicle.roll_angle"
+            };
+            self.cross_check_rolls(vehicle, evidence, min_roll_given, roll_path);
         }
         Some(Case {
             title,
@@ -311,10 +317,25 @@ impl Checker<'_> {
 
     /// Roll numbers in the evidence beyond the vehicle's total roll would
     /// exclude every candidate (or none): almost certainly a mistake.
-    fn cross_check_rolls(&mut self, vehicle: &Vehicle, evidence: &Evidence) {
+    fn cross_check_rolls(
+        &mut self,
+        vehicle: &Vehicle,
+        evidence: &Evidence,
+        min_roll_given: bool,
+        roll_path: &str,
+    ) {
         let rolls = vehicle.total_roll / TAU;
         let total = crate::format::fixed(rolls, 2);
-        if evidence.min_roll > rolls {
+        // With the default cutoff, the file's own number is the total roll.
+        if evidence.min_roll > rolls && !min_roll_given {
+            self.error(
+                roll_path,
+                format!(
+                    "a total roll of {total} rolls is below the default quarter-turn cutoff of {} rolls, so every candidate would be excluded; if the vehicle rolled that little, set `evidence.min_roll` lower (0 turns the cutoff off)",
+                    crate::format::fixed(evidence.min_roll, 2)
+                ),
+            );
+        } else if evidence.min_roll > rolls {
             self.error(
                 "evidence.min_roll",
                 format!(

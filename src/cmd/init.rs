@@ -60,16 +60,8 @@ pub fn run(args: Args) -> Result<(), Failure> {
 /// meanwhile.
 fn write_atomically(dir: &Path, path: &Path, text: &str, replace: bool) -> std::io::Result<()> {
     std::fs::create_dir_all(dir)?;
-    let mut builder = tempfile::Builder::new();
-    builder.prefix(".ejreport-init-").suffix(".tmp");
-    // A case file is an ordinary file: read-write as the umask allows, not
-    // the owner-only mode of a temporary file.
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        builder.permissions(std::fs::Permissions::from_mode(0o666));
-    }
-    let mut staging = builder.tempfile_in(dir)?;
+    let mut staging =
+        ejreport::folder::staging::ordinary_file(".ejreport-init-").tempfile_in(dir)?;
     staging.write_all(text.as_bytes())?;
     staging.as_file().sync_all()?;
     if replace {

@@ -140,9 +140,8 @@ pub fn package(dir: &Path, zip_path: &Path) -> Result<Packaged, PackageError> {
             dir: dir.to_path_buf(),
         });
     }
-    let staging = tempfile::Builder::new()
-        .prefix(".ejreport-package-")
-        .suffix(".zip")
+    // The zip is an ordinary file of the user's, not an owner-only temporary.
+    let staging = super::staging::ordinary_file(".ejreport-package-")
         .tempfile_in(parent)
         .map_err(io_at(parent))?;
     let names = manifest::list_files(dir).map_err(io_at(dir))?;

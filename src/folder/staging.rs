@@ -128,6 +128,20 @@ pub fn release(dir: &Path) {
     }
 }
 
+/// A builder of temporary files that become ordinary outputs once
+/// persisted (a zip, a case file): created read-write as the user's umask
+/// allows, not with the owner-only mode of a temporary file.
+pub fn ordinary_file(prefix: &str) -> tempfile::Builder<'_, 'static> {
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(prefix).suffix(".tmp");
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        builder.permissions(fs::Permissions::from_mode(0o666));
+    }
+    builder
+}
+
 /// Installs the handler that removes every registered staging folder when
 /// the process is interrupted, then exits with 130 (the shell's code for an
 /// interrupted command). Called once by the command line.

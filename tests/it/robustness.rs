@@ -580,3 +580,41 @@ fn a_link_in_a_template_folder_is_refused() {
     );
     assert!(!work.path().join("out/smith").exists());
 }
+
+// ---- smaller defects (item 6) ----
+
+#[test]
+fn too_few_rolls_for_the_default_cutoff_blame_the_total_roll() {
+    let work = work();
+    // No `evidence:`, so the cutoff is the default 0.25 rolls.
+    let text = "title: few\nvehicle:\n  roll_distance: 30 ft\n  rolls: 0.2\n  drag_factor: 0.4\n\
+                occupants:\n  - id: A\n    side: leading\n    launch_radius: 48 in\n    \
+                slide_friction: 0.6\n    rest_position: 40 ft\n";
+    fs::write(work.path().join("cases/few.yaml"), text).unwrap();
+    let (code, stderr) = check(work.path(), "cases/few.yaml");
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(stderr.contains("vehicle.rolls"), "{stderr}");
+    assert!(!stderr.contains("evidence.min_roll:"), "{stderr}");
+    assert!(stderr.contains(":4:"), "its line: {stderr}");
+}
+
+#[cfg(unix)]
+#[test]
+fn a_package_has_the_users_usual_permissions() {
+    use std::os::unix::fs::PermissionsExt;
+    let work = work();
+    let (code, stderr) = build(work.path(), &["cases/smith.yaml"]);
+    assert_eq!(code, Some(0), "{stderr}");
+    let run = ejreport_in(work.path(), &["package", "out/smith", "-o", "smith.zip"]);
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    // What an ordinary file created here gets (the umask decides).
+    let probe = work.path().join("probe");
+    fs::write(&probe, b"").unwrap();
+    let usual = fs::metadata(&probe).unwrap().permissions().mode() & 0o777;
+    let zip = fs::metadata(work.path().join("smith.zip"))
+        .unwrap()
+        .permissions()
+        .mode()
+        & 0o777;
+    assert_eq!(zip, usual, "zip {zip:o}, usual {usual:o}");
+}
