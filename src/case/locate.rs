@@ -26,14 +26,15 @@ pub struct SourceMap {
 }
 
 impl SourceMap {
-    /// Indexes `text`. A document the parser rejects yields an empty map; the
-    /// serde pass reports the syntax error itself.
+    /// Indexes `text`. Where this parser rejects a document that serde's
+    /// accepts (the two YAML readers differ at the edges), the nodes read
+    /// before the rejection keep their positions, so an error still points
+    /// at its node or at the nearest enclosing one.
     pub fn new(text: &str) -> SourceMap {
         let mut builder = Builder::default();
         let mut parser = Parser::new_from_str(text);
-        if parser.load(&mut builder, false).is_err() {
-            return SourceMap::default();
-        }
+        // On a syntax error, keep what was read; serde reports the error itself.
+        let _ = parser.load(&mut builder, false);
         SourceMap {
             positions: builder.positions,
         }

@@ -17,6 +17,7 @@ mod evidence;
 mod exports;
 mod init;
 mod no_missed_roots;
+mod properties;
 mod reproduce;
 mod robustness;
 mod schema;
