@@ -56,8 +56,15 @@ impl fmt::Display for CaseErrors {
             if let (Some(line), Some(p)) = (&error.source_line, error.position) {
                 let gutter = p.line.to_string();
                 write!(f, "\n {gutter} | {line}")?;
-                let pad = " ".repeat(gutter.len() + p.column.saturating_sub(1));
-                write!(f, "\n {pad}   ^")?;
+                // Under the line, a tab stays a tab, so the caret lands under
+                // its column however the terminal expands tabs.
+                let under: String = line
+                    .chars()
+                    .take(p.column.saturating_sub(1))
+                    .map(|c| if c == '\t' { '\t' } else { ' ' })
+                    .collect();
+                let pad = " ".repeat(gutter.len());
+                write!(f, "\n {pad}   {under}^")?;
             }
         }
         if count > 1 {
@@ -68,3 +75,30 @@ impl fmt::Display for CaseErrors {
 }
 
 impl std::error::Error for CaseErrors {}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_caret_keeps_the_tabs_of_the_line_above_it() {
+        let errors = CaseErrors {
+            file: "case.yaml".to_string(),
+            errors: vec![CaseError {
+                path: "vehicle.drag_factor[1]".to_string(),
+                position: Some(Position {
+                    line: 7,
+                    column: 22,
+                }),
+                message: "must be greater than zero".to_string(),
+                source_line: Some("  drag_factor: [0.3,\t-0.5]".to_string()),
+            }],
+        };
+        let shown = errors.to_string();
+        let lines: Vec<&str> = shown.lines().collect();
+        assert_eq!(lines[1], " 7 |   drag_factor: [0.3,\t-0.5]");
+        // The caret line: the gutter's width, then the line's first 21
+        // characters as blanks with the tab kept, then the caret.
+        assert_eq!(lines[2], format!("     {}\t^", " ".repeat(20)));
+    }
+}

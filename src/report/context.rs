@@ -329,8 +329,12 @@ pub struct OccupantFigures {
 
 /// A safe file-name stem for an occupant id (figures are named after it).
 pub fn file_stem(id: &str) -> String {
+    // Figure names must fit a file name (255 bytes on most systems) with
+    // their index prefix and suffix; the index keeps shortened stems unique.
+    const MAX_STEM: usize = 64;
     let stem: String = id
         .chars()
+        .take(MAX_STEM)
         .map(|c| {
             if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
                 c

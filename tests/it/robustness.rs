@@ -618,3 +618,20 @@ fn a_package_has_the_users_usual_permissions() {
         & 0o777;
     assert_eq!(zip, usual, "zip {zip:o}, usual {usual:o}");
 }
+
+#[test]
+fn an_occupant_id_longer_than_a_file_name_gets_a_shortened_figure_name() {
+    let work = work();
+    let id = "x".repeat(300);
+    let text = format!(
+        "title: long id\nvehicle:\n  roll_distance: 106 ft\n  rolls: 4\n  drag_factor: 0.4\n\
+         occupants:\n  - id: {id}\n    side: leading\n    launch_radius: 48 in\n    \
+         slide_friction: 0.6\n    rest_position: 191 ft\n"
+    );
+    fs::write(work.path().join("cases/long.yaml"), text).unwrap();
+    let (code, stderr) = build(work.path(), &["cases/long.yaml"]);
+    assert_eq!(code, Some(0), "{stderr}");
+    let figures = names(&work.path().join("out/long/figures"));
+    assert!(figures.iter().all(|f| f.len() < 100), "{figures:?}");
+    assert!(figures.iter().any(|f| f.ends_with("-rest.svg")));
+}
