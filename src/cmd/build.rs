@@ -91,13 +91,13 @@ pub fn wrote(built: &Built) -> String {
     if built.pdf {
         format!(
             "wrote {} ({} files)",
-            built.dir.join("report.pdf").display(),
+            built.dir.join(ejreport::tool::files::REPORT_PDF).display(),
             built.files.len()
         )
     } else {
         format!(
             "wrote {} ({} files, no PDF)",
-            built.dir.join("report.typ").display(),
+            built.dir.join(ejreport::tool::files::REPORT_TYP).display(),
             built.files.len()
         )
     }

@@ -26,6 +26,7 @@ use crate::case::{CaseDate, CaseErrors};
 use crate::export;
 use crate::folder::manifest::{self, Kind, Provenance};
 use crate::report::{self, Templates};
+use crate::tool::files;
 use crate::typeset::{self, Engine};
 
 /// Options of one build.
@@ -195,13 +196,13 @@ fn case_output(
     let analysis = analyse(&case);
     let rendered = report::render(&analysis, file_name, source, templates)?;
     let mut files = vec![
-        ("report.typ".to_string(), rendered.typst),
+        (files::REPORT_TYP.to_string(), rendered.typst),
         (
-            "candidates.csv".to_string(),
+            files::CANDIDATES_CSV.to_string(),
             export::solve::to_csv(&analysis)?,
         ),
         (
-            "results.json".to_string(),
+            files::RESULTS_JSON.to_string(),
             export::solve::to_json(&analysis),
         ),
         (file_name.to_string(), source.to_string()),
@@ -236,13 +237,13 @@ fn calibration_output(
     let calibrated = calibrate::calibrate(&calibration);
     let rendered = report::render_calibration(&calibrated, file_name, source, templates)?;
     let mut files = vec![
-        ("report.typ".to_string(), rendered.typst),
+        (files::REPORT_TYP.to_string(), rendered.typst),
         (
-            "calibration.csv".to_string(),
+            files::CALIBRATION_CSV.to_string(),
             export::calibration::to_csv(&calibrated)?,
         ),
         (
-            "calibration.json".to_string(),
+            files::CALIBRATION_JSON.to_string(),
             export::calibration::to_json(&calibrated),
         ),
         (file_name.to_string(), source.to_string()),
@@ -309,8 +310,9 @@ fn stage_and_swap(
     }
     let pdf = match &options.engine {
         Some(engine) => {
-            let bytes = typeset::compile_pdf(engine, root, "report.typ", output.timestamp)?;
-            fs::write(root.join("report.pdf"), bytes).map_err(io(&root.join("report.pdf")))?;
+            let bytes = typeset::compile_pdf(engine, root, files::REPORT_TYP, output.timestamp)?;
+            fs::write(root.join(files::REPORT_PDF), bytes)
+                .map_err(io(&root.join(files::REPORT_PDF)))?;
             true
         }
         None => false,

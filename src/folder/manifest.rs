@@ -15,14 +15,15 @@ use serde::{Deserialize, Serialize};
 use serde_json::json;
 use sha2::{Digest, Sha256};
 
+use crate::tool::files;
 use crate::typeset::Engine;
 
 /// The manifest's file name in a build folder.
-pub const MANIFEST: &str = "manifest.json";
+pub const MANIFEST: &str = crate::tool::files::MANIFEST;
 /// The RO-Crate metadata file's name (fixed by RO-Crate).
-pub const RO_CRATE: &str = "ro-crate-metadata.json";
+pub const RO_CRATE: &str = crate::tool::files::RO_CRATE;
 /// Where a build folder keeps a copy of user templates (`--templates DIR`).
-pub const TEMPLATES_DIR: &str = "templates";
+pub const TEMPLATES_DIR: &str = crate::tool::files::TEMPLATES;
 /// The version of the manifest's layout; bumped on incompatible changes.
 pub const FORMAT_VERSION: u32 = 1;
 /// The tool's name and version as manifests record them.
@@ -272,12 +273,12 @@ fn describe_file(name: &str, provenance: &Provenance) -> String {
         };
     }
     match name {
-        "report.pdf" => "Engineering report (PDF)".to_string(),
-        "report.typ" => "Engineering report (Typst source)".to_string(),
-        "candidates.csv" => "Every candidate ejection with its verdict (CSV)".to_string(),
-        "results.json" => "Scenarios, ranges and verdicts (JSON)".to_string(),
-        "calibration.csv" => "Calibrated friction and launch radius (CSV)".to_string(),
-        "calibration.json" => "Calibrated friction and launch radius (JSON)".to_string(),
+        files::REPORT_PDF => "Engineering report (PDF)".to_string(),
+        files::REPORT_TYP => "Engineering report (Typst source)".to_string(),
+        files::CANDIDATES_CSV => "Every candidate ejection with its verdict (CSV)".to_string(),
+        files::RESULTS_JSON => "Scenarios, ranges and verdicts (JSON)".to_string(),
+        files::CALIBRATION_CSV => "Calibrated friction and launch radius (CSV)".to_string(),
+        files::CALIBRATION_JSON => "Calibrated friction and launch radius (JSON)".to_string(),
         MANIFEST => "Build manifest: size and SHA-256 of every file".to_string(),
         _ if name.starts_with("figures/") => format!("Figure {name}"),
         _ if name.starts_with(&format!("{TEMPLATES_DIR}/")) => format!("Report template {name}"),

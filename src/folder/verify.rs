@@ -17,7 +17,7 @@ use crate::report::Templates;
 use crate::typeset::Engine;
 
 /// The file whose rebuild may differ across platforms without the data differing.
-pub const PDF: &str = "report.pdf";
+pub const PDF: &str = crate::tool::files::REPORT_PDF;
 
 /// A file the rebuild does not reproduce.
 #[derive(Debug, Clone, PartialEq, Eq)]
