@@ -6,7 +6,6 @@
 
 use crate::case::{Case, Occupant};
 use crate::format::Formatter;
-use crate::motion::{self, SharedMotion, VehicleCorner};
 use crate::solve::scenario::{self, Scenario, ScenarioId, Spans};
 use crate::solve::{self, Candidate, Corner, CornerSolution};
 use crate::verdict::validation::{self, Validation};
@@ -51,8 +50,6 @@ pub struct OccupantAnalysis {
 #[derive(Debug, Clone)]
 pub struct Analysis {
     pub case: Case,
-    /// The vehicle's motion at each of its corners (one per drag-factor end).
-    pub vehicle: Vec<(VehicleCorner, SharedMotion)>,
     pub occupants: Vec<OccupantAnalysis>,
 }
 
@@ -63,23 +60,15 @@ pub fn analyse(case: &Case) -> Analysis {
         .iter()
         .map(|o| analyse_occupant(case, o))
         .collect();
-    let vehicle = solve::corner::vehicle_corners(case)
-        .into_iter()
-        .map(|corner| {
-            let motion = motion::for_corner(&case.vehicle, &corner, case.gravity);
-            (corner, motion)
-        })
-        .collect();
     Analysis {
         case: case.clone(),
-        vehicle,
         occupants,
     }
 }
 
 fn analyse_occupant(case: &Case, occupant: &Occupant) -> OccupantAnalysis {
     let (solutions, candidates) = solve::solve_occupant(case, occupant);
-    let corners: Vec<Corner> = solutions.iter().map(|s| s.model.corner).collect();
+    let corners: Vec<Corner> = solutions.iter().map(|s| s.model.corner.clone()).collect();
     let ids = scenario::scenario_ids(&candidates, occupant.portal_angle);
     let scenarios = scenario::group(&candidates, &ids, corners.len());
     let format = Formatter::new(case.units);
@@ -95,18 +84,18 @@ fn analyse_occupant(case: &Case, occupant: &Occupant) -> OccupantAnalysis {
     }
     // A launch radius beyond the roll distance means the vehicle rolled less
     // than a fraction of a turn of its own perimeter: a unit slip, usually.
-    if occupant.launch_radius.high > case.vehicle.roll_distance {
+    if occupant.launch_radius.high > case.vehicle.roll_distance() {
         notes.push(format!(
             "warning: the launch radius ({}) exceeds the roll distance ({}); check both inputs",
             format.value(crate::units::Kind::Radius, occupant.launch_radius.high, 0),
-            format.length(case.vehicle.roll_distance)
+            format.length(case.vehicle.roll_distance())
         ));
     }
     let context = verdict::Context {
         evidence: &case.evidence,
         occupant,
         glazing,
-        roll_distance: case.vehicle.roll_distance,
+        roll_distance: case.vehicle.roll_distance(),
     };
     let validation = occupant
         .observed

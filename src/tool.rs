@@ -47,6 +47,10 @@ pub mod files {
     pub fn vehicle_roll_rate_figure() -> String {
         format!("{FIGURES}/vehicle-roll-rate.svg")
     }
+    /// The figure of the vehicle's roll against time (motions from the evidence).
+    pub fn vehicle_roll_figure() -> String {
+        format!("{FIGURES}/vehicle-roll.svg")
+    }
     /// The rest-position figure of the occupant whose file stem is `stem`.
     pub fn rest_figure(stem: &str) -> String {
         format!("{FIGURES}/{stem}-rest.svg")

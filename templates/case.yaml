@@ -75,8 +75,33 @@ vehicle:
 #|  roll_angle: 1440 deg
   ## drag_factor (required): f_d, the vehicle's drag factor over the roll
   ## distance; a plain number greater than zero, one value or [low, high].
-  ## Table 1: 0.3 to 0.5.
+  ## Table 1: 0.3 to 0.5. Or drag segments along the path, each
+  ## {to, drag_factor}: the segment ends at `to` (strictly increasing, the
+  ## last equal to roll_distance) with its own constant deceleration; each
+  ## ranged segment doubles the corners (at most 1024).
+  ## to (required in a segment): where the segment ends along the path (a length).
   drag_factor: [0.3, 0.5]
+#|  drag_factor: [{to: 40 ft, drag_factor: [0.4, 0.6]}, {to: 106 ft, drag_factor: [0.3, 0.45]}]
+  ## initial_roll (optional): theta_0, the roll angle already reached at the
+  ## start of the roll distance (the paper's test: about 45 deg before the
+  ## tire marks end); an angle from 0 up to the total roll (deg, rad). Roll
+  ## numbers everywhere stay absolute, from upright. Default: 0 deg.
+#   initial_roll: 45 deg
+  ## roll_marks (optional): rolls known along the roll, which replace the
+  ## prescribed roll rate with the monotone cubic (PCHIP) through them. Each
+  ## mark is where the CG was (x, a length along the path: ground marks
+  ## matched to the vehicle) or when (t, a time: video), and the absolute
+  ## roll number there; strictly increasing in time and roll.
+  ## x (optional in a mark, instead of t): the CG's position at the mark.
+  ## t (optional in a mark, instead of x): the time of the mark.
+  ## roll (required in a mark): the absolute roll number at the mark.
+#   roll_marks: [{x: 30 ft, roll: 1.25}, {t: 2.6 s, roll: 3.6}]
+  ## history (optional, instead of all the fields above but heading_change):
+  ## a measured time history, a CSV file relative to this case file with the
+  ## columns `t [s], x [ft], roll [deg]` (any units; `roll [rolls]` too).
+  ## Position and roll are interpolated through the rows (PCHIP); the file
+  ## is copied into the build folder and listed with its SHA-256.
+#   history: histories/test-12.csv
   ## heading_change (optional): a curving path. The yaw over the roll
   ## distance, an angle of any sign (deg, rad), positive turning left; the
   ## CG then follows a constant-curvature arc. Give occupants' rest

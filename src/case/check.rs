@@ -82,6 +82,8 @@ pub struct Checker<'a> {
     pub(super) map: &'a SourceMap,
     pub(super) lines: Vec<&'a str>,
     pub(super) errors: Vec<CaseError>,
+    /// Where files the case refers to are read from.
+    pub(super) attachments: &'a dyn super::Attachments,
 }
 
 impl<'a> Checker<'a> {
@@ -91,6 +93,7 @@ impl<'a> Checker<'a> {
             map,
             lines: text.lines().collect(),
             errors: Vec::new(),
+            attachments: &super::NoAttachments,
         }
     }
 

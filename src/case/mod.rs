@@ -10,17 +10,25 @@
 
 mod check;
 mod error;
+pub mod history;
 pub mod limits;
 mod locate;
 pub mod raw;
 mod read;
+mod read_vehicle;
 pub mod schema;
 pub mod template;
+pub mod vehicle;
 
 pub use check::{Checker, Plausible, Sign, deserialize_document};
 pub use error::{CaseError, CaseErrors};
 pub use locate::{Position, SourceMap};
 pub use raw::{Launch, Side};
+pub use read_vehicle::{Attachments, NoAttachments, check_relative};
+pub use vehicle::{
+    DragSegment, End, HistoryInput, MarkAt, MotionInput, Reconstructed, RollMark, Vehicle,
+    VehicleCorner,
+};
 
 use crate::units::{DEGREE, Kind, UnitSystem};
 
@@ -181,19 +189,6 @@ impl std::fmt::Display for CaseDate {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(f, "{:04}-{:02}-{:02}", self.year, self.month, self.day)
     }
-}
-
-/// The generalized vehicle dynamics inputs (eqs. 1 to 7).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Vehicle {
-    /// Roll distance d_roll, m.
-    pub roll_distance: f64,
-    /// Total roll angle θ_roll, rad.
-    pub total_roll: f64,
-    /// Vehicle drag factor f_d (dimensionless), as a bracket.
-    pub drag_factor: Bracket,
-    /// Heading change over the roll distance, rad (positive: turning left).
-    pub heading_change: f64,
 }
 
 /// Evidence that narrows the candidates (the paper's Discussion).
@@ -357,8 +352,19 @@ pub struct Occupant {
     pub constraints: Vec<Constraint>,
 }
 
-/// Reads and validates a case file. `file` is the name used in error messages.
+/// Reads and validates a case file given as text alone (it may refer to no
+/// other file). `file` is the name used in error messages.
 pub fn parse(text: &str, file: &str) -> Result<Case, CaseErrors> {
+    parse_with(text, file, &NoAttachments)
+}
+
+/// Reads and validates a case file whose measured histories `attachments`
+/// reads. `file` is the name used in error messages.
+pub fn parse_with(
+    text: &str,
+    file: &str,
+    attachments: &dyn Attachments,
+) -> Result<Case, CaseErrors> {
     // A byte-order mark is not part of the document.
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     limits::check(text).map_err(|error| CaseErrors {
@@ -370,6 +376,7 @@ pub fn parse(text: &str, file: &str) -> Result<Case, CaseErrors> {
         map: &map,
         lines: text.lines().collect(),
         errors: Vec::new(),
+        attachments,
     };
     let raw: raw::CaseFile = match check::deserialize(text) {
         Ok(raw) => raw,

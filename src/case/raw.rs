@@ -196,19 +196,147 @@ pub struct CaseFile {
 #[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Vehicle {
+    #[serde(default)]
     #[schemars(schema_with = "super::schema::field::length")]
-    pub roll_distance: Scalar,
+    pub roll_distance: Option<Scalar>,
     #[serde(default)]
     #[schemars(schema_with = "super::schema::field::rolls")]
     pub rolls: Option<Scalar>,
     #[serde(default)]
     #[schemars(schema_with = "super::schema::field::angle")]
     pub roll_angle: Option<Scalar>,
-    #[schemars(schema_with = "super::schema::field::plain_or_range")]
-    pub drag_factor: Param,
+    #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::drag_factor")]
+    pub drag_factor: Option<DragFactor>,
+    /// The roll angle at t = 0, where the roll distance begins.
+    #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::angle")]
+    pub initial_roll: Option<Scalar>,
+    /// Rolls known at positions along the path or at times.
+    #[serde(default)]
+    pub roll_marks: Option<Vec<RollMark>>,
+    /// A measured history (CSV), relative to the case file.
+    #[serde(default)]
+    pub history: Option<String>,
     #[serde(default)]
     #[schemars(schema_with = "super::schema::field::angle")]
     pub heading_change: Option<Scalar>,
+}
+
+/// A vehicle drag factor: one value, a `[low, high]` range, or drag segments
+/// along the path.
+#[derive(Debug, Clone, PartialEq)]
+pub enum DragFactor {
+    Param(Param),
+    Segments(Vec<DragSegment>),
+}
+
+/// One drag segment: up to `to` along the path, at `drag_factor` (its
+/// schema is `schema::field::drag_factor`'s).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DragSegment {
+    pub to: Scalar,
+    pub drag_factor: Param,
+}
+
+/// An element of a `drag_factor` list: a number (of a range) or a segment.
+enum DragItem {
+    Scalar(Scalar),
+    Segment(DragSegment),
+}
+
+struct DragItemVisitor;
+
+impl<'de> Visitor<'de> for DragItemVisitor {
+    type Value = DragItem;
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("a drag factor, or a segment like `{to: 40 ft, drag_factor: 0.5}`")
+    }
+    fn visit_i64<E: de::Error>(self, v: i64) -> Result<DragItem, E> {
+        ScalarVisitor.visit_i64(v).map(DragItem::Scalar)
+    }
+    fn visit_u64<E: de::Error>(self, v: u64) -> Result<DragItem, E> {
+        ScalarVisitor.visit_u64(v).map(DragItem::Scalar)
+    }
+    fn visit_f64<E: de::Error>(self, v: f64) -> Result<DragItem, E> {
+        ScalarVisitor.visit_f64(v).map(DragItem::Scalar)
+    }
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<DragItem, E> {
+        ScalarVisitor.visit_str(v).map(DragItem::Scalar)
+    }
+    fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<DragItem, A::Error> {
+        DragSegment::deserialize(de::value::MapAccessDeserializer::new(map)).map(DragItem::Segment)
+    }
+}
+
+impl<'de> Deserialize<'de> for DragItem {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        deserializer.deserialize_any(DragItemVisitor)
+    }
+}
+
+struct DragFactorVisitor;
+
+impl<'de> Visitor<'de> for DragFactorVisitor {
+    type Value = DragFactor;
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str(
+            "a drag factor, a `[low, high]` range, or a list of segments like `{to: 40 ft, drag_factor: 0.5}`",
+        )
+    }
+    fn visit_i64<E: de::Error>(self, v: i64) -> Result<DragFactor, E> {
+        ParamVisitor.visit_i64(v).map(DragFactor::Param)
+    }
+    fn visit_u64<E: de::Error>(self, v: u64) -> Result<DragFactor, E> {
+        ParamVisitor.visit_u64(v).map(DragFactor::Param)
+    }
+    fn visit_f64<E: de::Error>(self, v: f64) -> Result<DragFactor, E> {
+        ParamVisitor.visit_f64(v).map(DragFactor::Param)
+    }
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<DragFactor, E> {
+        ParamVisitor.visit_str(v).map(DragFactor::Param)
+    }
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<DragFactor, A::Error> {
+        let (mut scalars, mut segments) = (Vec::new(), Vec::new());
+        while let Some(item) = seq.next_element::<DragItem>()? {
+            match item {
+                DragItem::Scalar(s) => scalars.push(s),
+                DragItem::Segment(s) => segments.push(s),
+            }
+            if !scalars.is_empty() && !segments.is_empty() {
+                return Err(de::Error::custom(
+                    "a drag factor list is either a `[low, high]` range or a list of segments, not both",
+                ));
+            }
+        }
+        if segments.is_empty() {
+            Ok(DragFactor::Param(Param::List(scalars)))
+        } else {
+            Ok(DragFactor::Segments(segments))
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for DragFactor {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        deserializer.deserialize_any(DragFactorVisitor)
+    }
+}
+
+/// A roll known at a position along the path (`x`) or at a time (`t`).
+#[derive(Debug, Clone, PartialEq, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct RollMark {
+    #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::length")]
+    pub x: Option<Scalar>,
+    #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::time")]
+    pub t: Option<Scalar>,
+    /// The roll number there (absolute, from upright).
+    #[schemars(schema_with = "super::schema::field::rolls")]
+    pub roll: Scalar,
 }
 
 #[derive(Debug, Deserialize, JsonSchema)]

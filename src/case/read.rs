@@ -24,7 +24,7 @@ impl Checker<'_> {
             }
             None => Some(PAPER_GRAVITY),
         };
-        let vehicle = self.vehicle(&raw.vehicle);
+        let vehicle = self.vehicle(&raw.vehicle, gravity);
         let evidence = match &raw.evidence {
             Some(e) => self.evidence(e),
             None => Some(Evidence::default()),
@@ -51,7 +51,9 @@ impl Checker<'_> {
         }
         if let (Some(vehicle), Some(evidence)) = (&vehicle, &evidence) {
             let min_roll_given = raw.evidence.as_ref().is_some_and(|e| e.min_roll.is_some());
-            let roll_path = if raw.vehicle.rolls.is_some() {
+            let roll_path = if raw.vehicle.history.is_some() {
+                "vehicle.history"
+            } else if raw.vehicle.rolls.is_some() {
                 "vehicle.rolls"
             } else {
                 "vehicle.roll_angle"
@@ -111,83 +113,6 @@ impl Checker<'_> {
             );
         }
         valid
-    }
-
-    fn vehicle(&mut self, raw: &raw::Vehicle) -> Option<Vehicle> {
-        let roll_distance = self.value(
-            "vehicle.roll_distance",
-            &raw.roll_distance,
-            Kind::Length,
-            Sign::Positive,
-        );
-        let roll_distance = self.plausible(
-            "vehicle.roll_distance",
-            roll_distance,
-            &plausible::ROLL_DISTANCE,
-        );
-        let total_roll = match (&raw.rolls, &raw.roll_angle) {
-            (Some(rolls), None) => self
-                .value("vehicle.rolls", rolls, Kind::Rolls, Sign::Positive)
-                .map(|r| r * TAU),
-            (None, Some(angle)) => {
-                self.value("vehicle.roll_angle", angle, Kind::Angle, Sign::Positive)
-            }
-            (Some(_), Some(_)) => {
-                self.error(
-                    "vehicle.roll_angle",
-                    "give either `rolls` or `roll_angle`, not both",
-                );
-                None
-            }
-            (None, None) => {
-                self.error(
-                    "vehicle",
-                    "missing the total roll: give `rolls: 4` (revolutions) or `roll_angle: 1440 deg`",
-                );
-                None
-            }
-        };
-        // The solver's work grows with the number of rolls: bound it.
-        let total_roll = total_roll.and_then(|roll| {
-            if roll <= MAX_ROLLS * TAU {
-                return Some(roll);
-            }
-            let path = if raw.rolls.is_some() {
-                "vehicle.rolls"
-            } else {
-                "vehicle.roll_angle"
-            };
-            self.error(
-                path,
-                format!(
-                    "{} rolls is more than ejreport solves (at most {MAX_ROLLS} rolls, {} deg; real rollovers have a few)",
-                    crate::format::fixed(roll / TAU, 2),
-                    MAX_ROLLS * 360.0
-                ),
-            );
-            None
-        });
-        let drag_factor = self.bracket(
-            "vehicle.drag_factor",
-            &raw.drag_factor,
-            Kind::Plain,
-            Sign::Positive,
-        );
-        let drag_factor =
-            self.plausible_bracket("vehicle.drag_factor", drag_factor, &plausible::DRAG_FACTOR);
-        let heading_change = match &raw.heading_change {
-            Some(h) => {
-                let h = self.value("vehicle.heading_change", h, Kind::Angle, Sign::Any);
-                self.plausible("vehicle.heading_change", h, &plausible::ANGLE)
-            }
-            None => Some(0.0),
-        };
-        Some(Vehicle {
-            roll_distance: roll_distance?,
-            total_roll: total_roll?,
-            drag_factor: drag_factor?,
-            heading_change: heading_change?,
-        })
     }
 
     fn evidence(&mut self, raw: &raw::Evidence) -> Option<Evidence> {
@@ -324,7 +249,14 @@ impl Checker<'_> {
         min_roll_given: bool,
         roll_path: &str,
     ) {
-        let rolls = vehicle.total_roll / TAU;
+        let rolls = vehicle.total_roll() / TAU;
+        // The latest any corner's roll ends, s.
+        let end = vehicle
+            .corners
+            .0
+            .iter()
+            .map(|(_, m)| m.duration())
+            .fold(0.0, f64::max);
         let total = crate::format::fixed(rolls, 2);
         // With the default cutoff, the file's own number is the total roll.
         if evidence.min_roll > rolls && !min_roll_given {
@@ -345,6 +277,18 @@ impl Checker<'_> {
             );
         }
         for (i, g) in evidence.glazing.iter().enumerate() {
+            if let OpenedAt::Time(t) = g.opened_at
+                && t > end
+            {
+                self.error(
+                    &format!("evidence.glazing[{i}].opened_at"),
+                    format!(
+                        "opens at {} s, after the vehicle came to rest ({} s at the latest)",
+                        crate::format::fixed(t, 3),
+                        crate::format::fixed(end, 3)
+                    ),
+                );
+            }
             if let OpenedAt::Roll(r) = g.opened_at
                 && r > rolls
             {

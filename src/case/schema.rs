@@ -110,6 +110,29 @@ pub mod field {
     pub fn plain_or_range(_: &mut SchemaGenerator) -> Schema {
         value_or_range(plain_number())
     }
+    pub fn time(_: &mut SchemaGenerator) -> Schema {
+        with_unit(Kind::Time)
+    }
+    /// A drag factor, a range, or a list of drag segments.
+    pub fn drag_factor(_: &mut SchemaGenerator) -> Schema {
+        let segment = json_schema!({
+            "type": "object",
+            "properties": {
+                "to": with_unit(Kind::Length),
+                "drag_factor": value_or_range(plain_number()),
+            },
+            "required": ["to", "drag_factor"],
+            "additionalProperties": false,
+            "description": "a drag segment: up to `to` along the path at `drag_factor`",
+        });
+        json_schema!({
+            "anyOf": [
+                value_or_range(plain_number()),
+                {"type": "array", "items": segment, "minItems": 1},
+            ],
+            "description": "a drag factor, a `[low, high]` range, or drag segments `{to: 40 ft, drag_factor: [0.5, 0.7]}` along the path (the last `to` is the roll distance)",
+        })
+    }
     /// A constraint bound: its kind depends on the quantity it bounds.
     pub fn bound(_: &mut SchemaGenerator) -> Schema {
         json_schema!({

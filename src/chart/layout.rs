@@ -400,13 +400,13 @@ pub(super) fn legend_entries(chart: &Chart, y_range: (f64, f64)) -> Vec<(String,
     let finite = |m: &&Marker| m.x.is_finite() && m.y.is_finite();
     if chart.markers.iter().filter(finite).any(|m| m.filled) {
         entries.push((
-            "kept candidate".to_owned(),
+            clean_text(chart.marker_names.0.trim()),
             LegendIcon::Marker { filled: true },
         ));
     }
     if chart.markers.iter().filter(finite).any(|m| !m.filled) {
         entries.push((
-            "excluded candidate".to_owned(),
+            clean_text(chart.marker_names.1.trim()),
             LegendIcon::Marker { filled: false },
         ));
     }

@@ -98,6 +98,9 @@ pub struct Chart {
     pub series: Vec<Series>,
     /// Points (candidates), drawn on top of the lines.
     pub markers: Vec<Marker>,
+    /// What the legend calls filled and hollow markers, e.g. "kept
+    /// candidate" and "excluded candidate".
+    pub marker_names: (String, String),
     /// Horizontal reference lines (e.g. the documented rest position), drawn
     /// under the lines.
     pub hlines: Vec<HLine>,

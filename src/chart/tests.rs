@@ -8,6 +8,10 @@ use super::*;
 
 fn sample() -> Chart {
     Chart {
+        marker_names: (
+            "kept candidate".to_string(),
+            "excluded candidate".to_string(),
+        ),
         x_label: "Roll number".to_owned(),
         y_label: "Vehicle speed (mph)".to_owned(),
         series: vec![
@@ -54,6 +58,10 @@ fn sample() -> Chart {
 
 fn empty(width: u32, height: u32) -> Chart {
     Chart {
+        marker_names: (
+            "kept candidate".to_string(),
+            "excluded candidate".to_string(),
+        ),
         x_label: "Horizontal distance (m)".to_owned(),
         y_label: "Height (m)".to_owned(),
         series: vec![],

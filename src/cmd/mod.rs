@@ -83,5 +83,5 @@ pub fn read_case(path: &Path) -> Result<Case, Failure> {
             &path.display().to_string(),
         )));
     }
-    Ok(ejreport::case::parse(&text, &path.display().to_string())?)
+    Ok(ejreport::folder::input::parse_case(path, &text)?)
 }

@@ -21,17 +21,30 @@ pub const TOOL: &str = concat!("ejreport ", env!("CARGO_PKG_VERSION"));
 /// The CSV header for an analysis in its display units.
 pub fn csv_header(analysis: &Analysis) -> Vec<String> {
     let units = analysis.case.units;
-    let mut header = vec![
-        "occupant".to_string(),
-        "corner".to_string(),
-        "drag_factor".to_string(),
+    let mut header = vec!["occupant".to_string(), "corner".to_string()];
+    header.extend(drag_columns(&analysis.case));
+    header.extend([
         Kind::Radius.column("launch_radius", units),
         "slide_friction".to_string(),
         "scenario".to_string(),
-    ];
+    ]);
     header.extend(CANDIDATE_FIELDS.iter().map(|f| f.unit.column(f.key, units)));
     header.extend(["verdict".to_string(), "reasons".to_string()]);
     header
+}
+
+/// The drag-factor columns: `drag_factor` for one segment (the paper's
+/// model), `drag_factor_1` … for drag segments, none for a measured history.
+fn drag_columns(case: &crate::case::Case) -> Vec<String> {
+    let segments = case
+        .vehicle
+        .vehicle_corners()
+        .next()
+        .map_or(0, |c| c.drag_factors.len());
+    match segments {
+        1 => vec!["drag_factor".to_string()],
+        n => (1..=n).map(|i| format!("drag_factor_{i}")).collect(),
+    }
 }
 
 /// One CSV record per candidate, full precision.
@@ -41,17 +54,16 @@ pub fn csv_records(analysis: &Analysis) -> Vec<Vec<String>> {
     let mut rows = Vec::new();
     for occupant in &analysis.occupants {
         for a in &occupant.candidates {
-            let corner = a.candidate.corner;
-            let mut row = vec![
-                occupant.occupant.id.clone(),
-                corner.code(),
-                corner.drag_factor.to_string(),
+            let corner = &a.candidate.corner;
+            let mut row = vec![occupant.occupant.id.clone(), corner.code()];
+            row.extend(corner.vehicle.drag_factors.iter().map(f64::to_string));
+            row.extend([
                 Kind::Radius
                     .display(units, corner.launch_radius)
                     .to_string(),
                 corner.slide_friction.to_string(),
                 a.scenario.to_string(),
-            ];
+            ]);
             row.extend(
                 CANDIDATE_FIELDS
                     .iter()
@@ -105,7 +117,15 @@ fn candidate_json(a: &Assessed, units: crate::units::UnitSystem) -> Value {
 fn corner_json(corner: &Corner, units: crate::units::UnitSystem) -> Map<String, Value> {
     let mut map = Map::new();
     map.insert("corner".into(), json!(corner.code()));
-    map.insert("drag_factor".into(), json!(corner.drag_factor));
+    match corner.vehicle.drag_factors.as_slice() {
+        [] => {}
+        [one] => {
+            map.insert("drag_factor".into(), json!(one));
+        }
+        many => {
+            map.insert("drag_factors".into(), json!(many));
+        }
+    }
     map.insert(
         Kind::Radius.column("launch_radius", units),
         json!(Kind::Radius.display(units, corner.launch_radius)),
@@ -312,7 +332,7 @@ pub fn to_table(analysis: &Analysis) -> String {
                 },
             ]);
         }
-        out.push_str("  candidates (x = excluded; corner letters: drag factor, launch radius, friction, L low, H high):\n");
+        out.push_str("  candidates (x = excluded; corner letters: drag factor (of each drag segment), launch radius, friction, L low, H high):\n");
         out.push_str(&aligned_columns(&rows));
     }
     out

@@ -152,7 +152,7 @@ pub fn build(case_path: &Path, options: &BuildOptions) -> Result<Built, BuildErr
     let mut output = if calibrate::is_calibration(&source) {
         calibration_output(&source, &display, &file_name, options, texts)?
     } else {
-        case_output(&source, &display, &file_name, options, texts)?
+        case_output(case_path, &source, &file_name, options, texts)?
     };
     // The templates travel with the build, so it can be rebuilt without them.
     if let Some(user) = user {
@@ -169,8 +169,11 @@ pub fn build(case_path: &Path, options: &BuildOptions) -> Result<Built, BuildErr
 struct Output {
     /// Files as (path relative to the output folder, text), `report.typ` among them.
     files: Vec<(String, String)>,
-    /// Files as (path relative to the output folder, bytes): the user templates.
+    /// Files as (path relative to the output folder, bytes): the user
+    /// templates and the case's attachments.
     binary: Vec<(String, Vec<u8>)>,
+    /// The files the case refers to, relative to the output folder.
+    attachments: Vec<String>,
     /// Folders to create first, relative to the output folder.
     dirs: Vec<&'static str>,
     /// The PDF's date (Unix seconds).
@@ -186,13 +189,21 @@ struct Output {
 
 /// A case: `report.typ`, the figures, `candidates.csv`, `results.json` and the case file.
 fn case_output(
+    case_path: &Path,
     source: &str,
-    display: &str,
     file_name: &str,
     options: &BuildOptions,
     templates: Option<&report::UserTemplates>,
 ) -> Result<Output, BuildError> {
-    let case = crate::case::parse(source, display)?;
+    let case = super::input::parse_case(case_path, source)?;
+    // A measured history travels with the build, at the path the case gives.
+    let (binary, attachments) = match &case.vehicle.motion {
+        crate::case::MotionInput::History(h) => (
+            vec![(h.file.clone(), h.bytes.as_ref().clone())],
+            vec![h.file.clone()],
+        ),
+        crate::case::MotionInput::Reconstructed(_) => (Vec::new(), Vec::new()),
+    };
     let analysis = analyse(&case);
     let rendered = report::render(&analysis, file_name, source, templates)?;
     let mut files = vec![
@@ -209,7 +220,8 @@ fn case_output(
     ];
     files.extend(rendered.figures);
     Ok(Output {
-        binary: Vec::new(),
+        binary,
+        attachments,
         files,
         dirs: vec!["figures"],
         kind: Kind::Case,
@@ -252,6 +264,7 @@ fn calibration_output(
     let warnings = calibrated.error_messages(display);
     Ok(Output {
         binary: Vec::new(),
+        attachments: Vec::new(),
         files,
         dirs: Vec::new(),
         kind: Kind::Calibration,
@@ -331,6 +344,7 @@ fn stage_and_swap(
             title: &output.title,
             date: date.to_string(),
             input: &output.input,
+            attachments: &output.attachments,
             engine: options.engine.as_ref(),
             command: &options.command,
             source_date_epoch: options.source_date_epoch,

@@ -49,6 +49,10 @@ pub struct Manifest {
     pub input: FileRecord,
     /// Copies of user templates under `templates/`; empty for the built-in ones.
     pub templates: Vec<FileRecord>,
+    /// Copies of the files the case refers to (measured histories), at the
+    /// paths the case gives, relative to it.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub attachments: Vec<FileRecord>,
     /// Every other file of the folder, sorted by path.
     pub outputs: Vec<FileRecord>,
 }
@@ -120,6 +124,7 @@ impl Manifest {
     pub fn files(&self) -> impl Iterator<Item = &FileRecord> {
         std::iter::once(&self.input)
             .chain(&self.templates)
+            .chain(&self.attachments)
             .chain(&self.outputs)
     }
 }
@@ -190,6 +195,8 @@ pub struct Provenance<'a> {
     pub date: String,
     /// The case file's name inside the folder.
     pub input: &'a str,
+    /// The files the case refers to, inside the folder.
+    pub attachments: &'a [String],
     pub engine: Option<&'a Engine>,
     pub command: &'a [String],
     pub source_date_epoch: Option<i64>,
@@ -202,6 +209,7 @@ pub fn write(root: &Path, provenance: &Provenance) -> io::Result<Manifest> {
     let crate_json = ro_crate(&before, provenance);
     fs::write(root.join(RO_CRATE), crate_json)?;
     let mut templates = Vec::new();
+    let mut attachments = Vec::new();
     let mut outputs = Vec::new();
     for name in list_files(root)? {
         if name == provenance.input || name == MANIFEST {
@@ -210,6 +218,8 @@ pub fn write(root: &Path, provenance: &Provenance) -> io::Result<Manifest> {
         let entry = record(root, &name)?;
         if name.starts_with(&format!("{TEMPLATES_DIR}/")) {
             templates.push(entry);
+        } else if provenance.attachments.contains(&name) {
+            attachments.push(entry);
         } else {
             outputs.push(entry);
         }
@@ -227,6 +237,7 @@ pub fn write(root: &Path, provenance: &Provenance) -> io::Result<Manifest> {
         kind: provenance.kind,
         input: record(root, provenance.input)?,
         templates,
+        attachments,
         outputs,
     };
     let mut text = serde_json::to_string_pretty(&manifest).map_err(io::Error::other)?;
@@ -272,6 +283,9 @@ fn describe_file(name: &str, provenance: &Provenance) -> String {
             Kind::Calibration => "Calibration file: the measured trajectories".to_string(),
         };
     }
+    if provenance.attachments.iter().any(|a| a == name) {
+        return "Measured vehicle history: time, CG position and roll (CSV)".to_string();
+    }
     match name {
         files::REPORT_PDF => "Engineering report (PDF)".to_string(),
         files::REPORT_TYP => "Engineering report (Typst source)".to_string(),
@@ -294,8 +308,11 @@ fn ro_crate(files: &[String], provenance: &Provenance) -> String {
     let mut parts: Vec<String> = files.to_vec();
     parts.push(MANIFEST.to_string());
     parts.sort();
-    let is_input =
-        |name: &str| name == provenance.input || name.starts_with(&format!("{TEMPLATES_DIR}/"));
+    let is_input = |name: &str| {
+        name == provenance.input
+            || name.starts_with(&format!("{TEMPLATES_DIR}/"))
+            || provenance.attachments.iter().any(|a| a == name)
+    };
     let ids = |names: &mut dyn Iterator<Item = &String>| -> Vec<serde_json::Value> {
         names.map(|n| json!({ "@id": uri_path(n) })).collect()
     };

@@ -1,35 +1,44 @@
 //! Vehicle motion: where the vehicle's CG is and how fast it rolls at every
-//! instant of the rollover, for one parameter corner.
+//! instant of the rollover, for one set of vehicle parameters.
 //!
 //! [`Motion`] is the one interface between the vehicle and everything
 //! downstream: the occupant model ([`crate::occupant`]), the solver, the
 //! verdicts, the figures and the report context ask a motion for
 //! x_cg(t), v_cg(t), θ(t), ω(t) and its end time, and never build a vehicle
-//! model of their own. [`for_corner`] is the one constructor: it turns the
-//! validated vehicle inputs and one corner's vehicle parameters into a motion.
-//! The paper's generalized model (eqs. 1 to 8, [`generalized`]) is its first
-//! implementation; motions built from other evidence are added beside it
-//! without changing a caller.
+//! model of their own. Two kinds exist:
+//!
+//! - [`Reconstruction`]: a translation through constant-deceleration drag
+//!   segments ([`segments`]; one segment is the paper's eqs. 1 to 4) and a
+//!   roll ([`roll`]): the paper's prescribed function (eqs. 5 to 7) from an
+//!   initial roll angle, or the PCHIP ([`pchip`]) through roll marks.
+//!   [`generalized`] is the paper's own model.
+//! - [`History`]: a measured time history ([`history`]).
 //!
 //! [`path`] is the plan-view path of the CG (the curving-path rule).
 //!
-//! Pure: SI values in, SI values out; no I/O, no units, no evidence.
+//! Pure: SI values in, SI values out; no I/O, no units, no case file. The
+//! case reader ([`crate::case`]) builds motions to validate its inputs.
 
-pub mod generalized;
+pub mod history;
 pub mod path;
+pub mod pchip;
+pub mod roll;
+pub mod segments;
 
+use std::borrow::Cow;
 use std::fmt;
 use std::sync::Arc;
 
-use crate::case::Vehicle;
-
-pub use generalized::Generalized;
+pub use history::History;
 pub use path::PlanPath;
+pub use pchip::Pchip;
+pub use roll::{Prescribed, Roll, centripetal_acceleration};
+pub use segments::DragSegments;
 
 /// The vehicle's state at one instant, SI.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct State {
-    /// Time since roll initiation t, s.
+    /// Time since the start of the ejection window t, s.
     pub time: f64,
     /// CG position along the path x_cg, m.
     pub position: f64,
@@ -44,7 +53,7 @@ pub struct State {
 /// The vehicle's motion over the ejection window `0 ≤ t ≤ duration()`.
 ///
 /// Implementations must be continuous in t, with `position` and `roll_angle`
-/// non-decreasing, and end at rest (`speed(duration()) = 0`).
+/// non-decreasing, and end at rest.
 pub trait Motion: fmt::Debug + Send + Sync {
     /// The end of the motion (the vehicle at rest), s.
     fn duration(&self) -> f64;
@@ -58,6 +67,12 @@ pub trait Motion: fmt::Debug + Send + Sync {
     fn roll_rate(&self, t: f64) -> f64;
     /// The largest roll rate over the motion, rad/s.
     fn peak_roll_rate(&self) -> f64;
+    /// The times inside the window where the motion changes piece (drag
+    /// segment boundaries, interpolation knots), s: the solver samples every
+    /// interval between them.
+    fn knots(&self) -> Cow<'_, [f64]> {
+        Cow::Borrowed(&[])
+    }
 
     /// Every quantity at `t`.
     fn state(&self, t: f64) -> State {
@@ -69,6 +84,12 @@ pub trait Motion: fmt::Debug + Send + Sync {
             roll_rate: self.roll_rate(t),
         }
     }
+    /// The states at increasing `times`, in order. Motions made of many
+    /// pieces override it to walk their pieces once instead of searching for
+    /// each: the solver samples its whole grid this way.
+    fn states(&self, times: &[f64]) -> Vec<State> {
+        times.iter().map(|&t| self.state(t)).collect()
+    }
     /// The CG's final position (the roll distance), m.
     fn roll_distance(&self) -> f64 {
         self.position(self.duration())
@@ -76,6 +97,10 @@ pub trait Motion: fmt::Debug + Send + Sync {
     /// The total roll angle at rest, rad.
     fn total_roll(&self) -> f64 {
         self.roll_angle(self.duration())
+    }
+    /// The roll angle at the start of the window, rad.
+    fn initial_roll(&self) -> f64 {
+        self.roll_angle(0.0)
     }
     /// CG speed at the start of the window, m/s.
     fn initial_speed(&self) -> f64 {
@@ -86,20 +111,194 @@ pub trait Motion: fmt::Debug + Send + Sync {
 /// A motion shared by every corner that has the same vehicle parameters.
 pub type SharedMotion = Arc<dyn Motion>;
 
-/// The vehicle parameters of one corner: one end of each ranged vehicle input.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct VehicleCorner {
-    /// Drag factor f_d.
-    pub drag_factor: f64,
+/// A motion reconstructed from drag segments and a roll function.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Reconstruction {
+    pub translation: DragSegments,
+    pub roll: Roll,
+    /// θ_roll, rad.
+    total_roll: f64,
 }
 
-/// The motion of the vehicle at one corner: the one place a vehicle model is
-/// built from the case's inputs.
-pub fn for_corner(vehicle: &Vehicle, corner: &VehicleCorner, gravity: f64) -> SharedMotion {
-    Arc::new(Generalized::new(
-        vehicle.roll_distance,
-        vehicle.total_roll,
-        corner.drag_factor,
-        gravity,
-    ))
+impl Reconstruction {
+    /// The motion of `translation` with the prescribed roll (eqs. 5 to 7)
+    /// from `initial_roll` to `total_roll` (rad).
+    pub fn prescribed(translation: DragSegments, initial_roll: f64, total_roll: f64) -> Self {
+        let roll = Prescribed::new(initial_roll, total_roll, translation.duration());
+        Reconstruction {
+            translation,
+            roll: Roll::Prescribed(roll),
+            total_roll,
+        }
+    }
+
+    /// The motion of `translation` with the roll through `marks` (time s,
+    /// roll angle rad, in order), from (0, `initial_roll`) to
+    /// (t_roll, `total_roll`). Fails with the index of the first mark that is
+    /// not strictly inside the roll and after the one before it, in time and
+    /// in roll.
+    pub fn through_marks(
+        translation: DragSegments,
+        initial_roll: f64,
+        total_roll: f64,
+        marks: &[(f64, f64)],
+    ) -> Result<Self, MarkError> {
+        let end = translation.duration();
+        let mut times = vec![0.0];
+        let mut angles = vec![initial_roll];
+        for (index, &(t, angle)) in marks.iter().enumerate() {
+            let (last_t, last_angle) = (times[times.len() - 1], angles[angles.len() - 1]);
+            let problem = if !(t > 0.0 && t < end) {
+                Some(MarkProblem::TimeOutside { time: t, end })
+            } else if !(angle > initial_roll && angle < total_roll) {
+                Some(MarkProblem::RollOutside)
+            } else if t <= last_t {
+                Some(MarkProblem::NotLater {
+                    time: t,
+                    before: last_t,
+                })
+            } else if angle <= last_angle {
+                Some(MarkProblem::NotMoreRoll)
+            } else {
+                None
+            };
+            if let Some(problem) = problem {
+                return Err(MarkError { index, problem });
+            }
+            times.push(t);
+            angles.push(angle);
+        }
+        times.push(end);
+        angles.push(total_roll);
+        let pchip = Pchip::new(times, angles).ok_or(MarkError {
+            index: 0,
+            problem: MarkProblem::RollOutside,
+        })?;
+        Ok(Reconstruction {
+            translation,
+            roll: Roll::Marks(pchip),
+            total_roll,
+        })
+    }
+}
+
+/// Why a roll mark cannot be used.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MarkError {
+    /// Index of the mark in the order given.
+    pub index: usize,
+    pub problem: MarkProblem,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum MarkProblem {
+    /// Its time (s) is not inside (0, t_roll = `end`).
+    TimeOutside { time: f64, end: f64 },
+    /// Its roll is not strictly between the initial and the total roll.
+    RollOutside,
+    /// Its time (s) is not after the previous mark's (`before`, s).
+    NotLater { time: f64, before: f64 },
+    /// Its roll is not more than the previous mark's.
+    NotMoreRoll,
+}
+
+/// The paper's generalized model (eqs. 1 to 7): one drag factor over the
+/// whole roll distance (m), the prescribed roll from upright to `total_roll`
+/// (rad). `None` for inputs the model cannot take (non-positive values).
+pub fn generalized(
+    roll_distance: f64,
+    total_roll: f64,
+    drag_factor: f64,
+    gravity: f64,
+) -> Option<Reconstruction> {
+    let translation = DragSegments::new(&[roll_distance], &[drag_factor], gravity)?;
+    Some(Reconstruction::prescribed(translation, 0.0, total_roll))
+}
+
+impl Motion for Reconstruction {
+    fn duration(&self) -> f64 {
+        self.translation.duration()
+    }
+    fn position(&self, t: f64) -> f64 {
+        self.translation.position(t)
+    }
+    fn speed(&self, t: f64) -> f64 {
+        self.translation.speed(t)
+    }
+    fn roll_angle(&self, t: f64) -> f64 {
+        self.roll.angle(t)
+    }
+    fn roll_rate(&self, t: f64) -> f64 {
+        self.roll.rate(t)
+    }
+    fn peak_roll_rate(&self) -> f64 {
+        self.roll.peak_rate()
+    }
+    fn knots(&self) -> Cow<'_, [f64]> {
+        let mut knots = self.translation.boundary_times();
+        knots.extend_from_slice(self.roll.knots());
+        knots.sort_by(f64::total_cmp);
+        knots.dedup();
+        Cow::Owned(knots)
+    }
+    fn roll_distance(&self) -> f64 {
+        self.translation.roll_distance()
+    }
+    fn total_roll(&self) -> f64 {
+        self.total_roll
+    }
+    fn initial_speed(&self) -> f64 {
+        self.translation.initial_speed()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::units::{FOOT, PAPER_GRAVITY};
+    use std::f64::consts::TAU;
+
+    fn paper(drag: f64) -> Reconstruction {
+        generalized(106.0 * FOOT, 4.0 * TAU, drag, PAPER_GRAVITY).unwrap()
+    }
+
+    #[test]
+    fn ends_at_rest_after_the_roll_distance_and_all_rolls() {
+        for drag in [0.3, 0.5] {
+            let v = paper(drag);
+            let t = v.duration();
+            assert!(v.speed(t).abs() < 1e-12);
+            assert!((v.position(t) - 106.0 * FOOT).abs() < 1e-12);
+            assert!((v.roll_angle(t) - 4.0 * TAU).abs() < 1e-12);
+            assert!(v.roll_rate(t).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn initial_speed_matches_hand_calculation() {
+        // f_d = 0.3: v_init = √(2 · 0.3 · 32.2 · 106) ft/s = 45.26 ft/s = 30.86 mph.
+        let v = paper(0.3);
+        let ftps = v.initial_speed() / FOOT;
+        assert!((ftps - (2.0f64 * 0.3 * 32.2 * 106.0).sqrt()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn marks_are_passed_through_and_bad_ones_named() {
+        let translation = DragSegments::new(&[30.0], &[0.4], 9.81).unwrap();
+        let end = translation.duration();
+        let marks = [(0.3 * end, 2.0), (0.6 * end, 10.0)];
+        let m = Reconstruction::through_marks(translation.clone(), 0.5, 4.0 * TAU, &marks).unwrap();
+        assert_eq!(m.roll_angle(0.0), 0.5);
+        assert!((m.roll_angle(0.3 * end) - 2.0).abs() < 1e-12);
+        assert!((m.total_roll() - 4.0 * TAU).abs() < 1e-12);
+        let backwards = [(0.6 * end, 2.0), (0.3 * end, 10.0)];
+        let error = Reconstruction::through_marks(translation.clone(), 0.5, 4.0 * TAU, &backwards)
+            .unwrap_err();
+        assert_eq!(error.index, 1);
+        assert!(matches!(error.problem, MarkProblem::NotLater { .. }));
+        let less_roll = [(0.3 * end, 10.0), (0.6 * end, 2.0)];
+        let error =
+            Reconstruction::through_marks(translation, 0.5, 4.0 * TAU, &less_roll).unwrap_err();
+        assert_eq!((error.index, error.problem), (1, MarkProblem::NotMoreRoll));
+    }
 }

@@ -5,7 +5,7 @@
 //! x along the direction of travel from the roll initiation point, z up from
 //! the ground.
 
-use crate::motion::Motion;
+use crate::motion::{Motion, State};
 
 /// The occupant-specific model parameters of one bracketing corner.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -114,9 +114,14 @@ impl Ejection {
 /// Predicts the ejection of an occupant at time `t` (0 ≤ t ≤ the motion's
 /// end) from a vehicle in `motion`, under gravity `gravity` (m/s²).
 pub fn eject(motion: &dyn Motion, occupant: &OccupantParams, gravity: f64, t: f64) -> Ejection {
+    eject_from(&motion.state(t), occupant, gravity)
+}
+
+/// Predicts the ejection of an occupant from a vehicle in `state`.
+pub fn eject_from(state: &State, occupant: &OccupantParams, gravity: f64) -> Ejection {
     let g = gravity;
     let r = occupant.launch_radius;
-    let state = motion.state(t);
+    let t = state.time;
     let roll_angle = state.roll_angle;
     let release_angle = roll_angle + occupant.portal_angle;
     let vehicle_x = state.position;

@@ -12,4 +12,4 @@
 pub mod ejection;
 pub mod inverse;
 
-pub use ejection::{Ejection, OccupantParams, eject};
+pub use ejection::{Ejection, OccupantParams, eject, eject_from};

@@ -6,6 +6,7 @@
 //! shape of this context is the documented template interface (README,
 //! "Templates").
 
+use super::vehicle::{VehicleFigures, VehicleInfo};
 use serde::Serialize;
 
 use super::filters::filter_for;
@@ -118,32 +119,6 @@ pub struct FieldInfo {
 }
 
 #[derive(Debug, Serialize)]
-pub struct VehicleInfo {
-    /// m.
-    pub roll_distance: f64,
-    /// Revolutions.
-    pub rolls: f64,
-    /// Degrees (for the inputs table).
-    pub roll_angle_deg: f64,
-    pub drag_factor: Bracket,
-    /// rad.
-    pub heading_change: f64,
-    /// The dynamics at each distinct drag factor.
-    pub dynamics: Vec<DynamicsInfo>,
-}
-
-#[derive(Debug, Serialize)]
-pub struct DynamicsInfo {
-    pub drag_factor: f64,
-    /// m/s (eq. 1).
-    pub initial_speed: f64,
-    /// s (eq. 2).
-    pub roll_duration: f64,
-    /// rad/s (eq. 7).
-    pub peak_roll_rate: f64,
-}
-
-#[derive(Debug, Serialize)]
 pub struct EvidenceInfo {
     pub min_roll: f64,
     pub forward_release_only: bool,
@@ -168,12 +143,6 @@ pub struct ObstacleInfo {
     pub from: f64,
     pub to: f64,
     pub height: f64,
-}
-
-#[derive(Debug, Serialize)]
-pub struct VehicleFigures {
-    pub speed: String,
-    pub roll_rate: String,
 }
 
 #[derive(Debug, Serialize)]
@@ -214,7 +183,10 @@ pub struct ConstraintInfo {
 #[derive(Debug, Serialize)]
 pub struct CornerInfo {
     pub code: String,
-    pub drag_factor: f64,
+    /// The drag factor of a one-segment corner.
+    pub drag_factor: Option<f64>,
+    /// Its drag factors, e.g. `f_d = 0.40, 0.60`.
+    pub drag_label: String,
     pub launch_radius: f64,
     pub slide_friction: f64,
 }
@@ -359,29 +331,11 @@ pub fn occupant_figure_names(index: usize, id: &str) -> OccupantFigures {
     }
 }
 
-/// File names of the vehicle figures.
-pub fn vehicle_figure_names() -> VehicleFigures {
-    VehicleFigures {
-        speed: files::vehicle_speed_figure(),
-        roll_rate: files::vehicle_roll_rate_figure(),
-    }
-}
-
 /// Builds the context of an analysis. `file` and `source` are the case file's name and text.
 pub fn build(analysis: &Analysis, file: &str, source: &str) -> ReportContext {
     let case = &analysis.case;
     let units = case.units;
     let format = Formatter::new(units);
-    let dynamics = analysis
-        .vehicle
-        .iter()
-        .map(|(corner, motion)| DynamicsInfo {
-            drag_factor: corner.drag_factor,
-            initial_speed: motion.initial_speed(),
-            roll_duration: motion.duration(),
-            peak_roll_rate: motion.peak_roll_rate(),
-        })
-        .collect();
     let e = &case.evidence;
     let evidence = EvidenceInfo {
         min_roll: e.min_roll,
@@ -436,14 +390,7 @@ pub fn build(analysis: &Analysis, file: &str, source: &str) -> ReportContext {
         },
         units: Units::of(units),
         gravity: case.gravity,
-        vehicle: VehicleInfo {
-            roll_distance: case.vehicle.roll_distance,
-            rolls: case.vehicle.total_roll / std::f64::consts::TAU,
-            roll_angle_deg: case.vehicle.total_roll / crate::units::DEGREE,
-            drag_factor: case.vehicle.drag_factor,
-            heading_change: case.vehicle.heading_change,
-            dynamics,
-        },
+        vehicle: VehicleInfo::of(case),
         evidence,
         has_validation: occupants.iter().any(|o| o.validation.is_some()),
         has_published: occupants
@@ -461,7 +408,7 @@ pub fn build(analysis: &Analysis, file: &str, source: &str) -> ReportContext {
                 decimals: f.decimals(),
             })
             .collect(),
-        figures: vehicle_figure_names(),
+        figures: super::vehicle::figure_names(case),
         solver: SolverInfo {
             samples_per_roll: crate::solve::SAMPLES_PER_ROLL,
             rest_tolerance_um: crate::solve::search::REST_TOLERANCE * 1e6,
@@ -572,7 +519,11 @@ fn occupant(index: usize, o: &OccupantAnalysis, format: &Formatter) -> OccupantI
             .iter()
             .map(|c| CornerInfo {
                 code: c.code(),
-                drag_factor: c.drag_factor,
+                drag_factor: match c.vehicle.drag_factors.as_slice() {
+                    [one] => Some(*one),
+                    _ => None,
+                },
+                drag_label: c.vehicle.label(),
                 launch_radius: c.launch_radius,
                 slide_friction: c.slide_friction,
             })

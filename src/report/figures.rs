@@ -11,9 +11,10 @@ use std::f64::consts::TAU;
 
 use crate::analysis::{Analysis, OccupantAnalysis};
 use crate::case::RestPosition;
+use crate::case::VehicleCorner;
 use crate::chart::{Chart, HLine, Marker, Series};
 use crate::format::fixed;
-use crate::motion::{Motion, VehicleCorner};
+use crate::motion::{Motion, SharedMotion};
 use crate::units::{DEGREE, UnitSystem};
 
 /// Points per curve: smooth at report size, cheap to draw.
@@ -25,6 +26,10 @@ fn chart(x_label: &str, y_label: String) -> Chart {
         y_label,
         series: Vec::new(),
         markers: Vec::new(),
+        marker_names: (
+            "kept candidate".to_string(),
+            "excluded candidate".to_string(),
+        ),
         hlines: Vec::new(),
         x_range: None,
         y_range: None,
@@ -34,41 +39,77 @@ fn chart(x_label: &str, y_label: String) -> Chart {
     }
 }
 
-/// Samples a vehicle quantity against roll number over the whole roll.
-fn vehicle_curve(motion: &dyn Motion, y: impl Fn(&dyn Motion, f64) -> f64) -> Vec<(f64, f64)> {
-    (0..=CURVE_POINTS)
-        .map(|i| {
-            // Uniform in s = √(t/t_roll), which spreads points evenly in roll angle.
-            let s = i as f64 / CURVE_POINTS as f64;
-            let t = motion.duration() * s * s;
-            (motion.roll_angle(t) / TAU, y(motion, t))
-        })
-        .collect()
+/// The most points of a motion's knots (roll marks, history rows) drawn on
+/// its curve: enough to show where the data are, few enough to read.
+const KNOT_MARKERS: usize = 40;
+
+/// The knot times of a motion to draw (every one up to [`KNOT_MARKERS`],
+/// evenly spaced beyond), with both ends.
+fn knot_times(motion: &dyn Motion) -> Vec<f64> {
+    let knots = motion.knots();
+    if knots.is_empty() {
+        return Vec::new();
+    }
+    let step = knots.len().div_ceil(KNOT_MARKERS).max(1);
+    let mut times: Vec<f64> = knots.iter().step_by(step).copied().collect();
+    if times.last() != knots.last() {
+        times.extend(knots.last());
+    }
+    times
 }
 
-/// One curve per vehicle corner of a vehicle quantity against roll number.
+/// One curve per vehicle corner of a vehicle quantity against `x`, with
+/// the motion's knots (roll marks, history rows) marked on the curves.
 fn vehicle_chart(
-    motions: &[(VehicleCorner, crate::motion::SharedMotion)],
+    motions: &[(VehicleCorner, SharedMotion)],
+    x_label: &str,
+    x: impl Fn(&dyn Motion, f64) -> f64 + Copy,
     y_label: String,
     y: impl Fn(&dyn Motion, f64) -> f64 + Copy,
 ) -> Chart {
-    let mut c = chart("Roll number", y_label);
+    let mut c = chart(x_label, y_label);
+    c.marker_names.0 = "knot (mark, row or segment end)".to_string();
     for (i, (corner, motion)) in motions.iter().enumerate() {
+        let motion = motion.as_ref();
+        let points = (0..=CURVE_POINTS)
+            .map(|k| {
+                // Uniform in s = √(t/t_roll), which spreads points evenly in roll angle.
+                let s = k as f64 / CURVE_POINTS as f64;
+                let t = motion.duration() * s * s;
+                (x(motion, t), y(motion, t))
+            })
+            .collect();
         c.series.push(Series {
-            label: format!("f_d = {}", fixed(corner.drag_factor, 2)),
-            points: vehicle_curve(motion.as_ref(), y),
+            label: corner.label(),
+            points,
             color: i,
             dashed: i > 0,
         });
+        for t in knot_times(motion) {
+            c.markers.push(Marker {
+                label: None,
+                x: x(motion, t),
+                y: y(motion, t),
+                color: i,
+                filled: true,
+            });
+        }
     }
     c
+}
+
+/// Roll number against the motion's time.
+fn roll_number(m: &dyn Motion, t: f64) -> f64 {
+    m.roll_angle(t) / TAU
 }
 
 /// Vehicle speed vs roll number for each drag factor (Figure 3).
 pub fn vehicle_speed(analysis: &Analysis) -> Chart {
     let unit = analysis.case.units.speed();
     vehicle_chart(
-        &analysis.vehicle,
+        &analysis.case.vehicle.corners.0,
+        "Roll number",
+        roll_number,
         format!("Vehicle speed ({unit})"),
         move |m, t| unit.from_si(m.speed(t)),
     )
@@ -77,9 +118,23 @@ pub fn vehicle_speed(analysis: &Analysis) -> Chart {
 /// Roll rate vs roll number for each drag factor (Figure 4).
 pub fn vehicle_roll_rate(analysis: &Analysis) -> Chart {
     vehicle_chart(
-        &analysis.vehicle,
+        &analysis.case.vehicle.corners.0,
+        "Roll number",
+        roll_number,
         "Roll rate (deg/s)".to_string(),
         |m, t| m.roll_rate(t) / DEGREE,
+    )
+}
+
+/// Roll number against time, for a motion from the evidence (roll marks,
+/// drag segments, an initial roll or a history), with its marks or rows.
+pub fn vehicle_roll(analysis: &Analysis) -> Chart {
+    vehicle_chart(
+        &analysis.case.vehicle.corners.0,
+        "Time t (s)",
+        |_, t| t,
+        "Roll number".to_string(),
+        roll_number,
     )
 }
 
@@ -109,14 +164,13 @@ pub fn rest_position(units: UnitSystem, o: &OccupantAnalysis) -> Chart {
         let corner = &solution.model.corner;
         let motion = solution.model.motion.as_ref();
         total_roll = total_roll.max(motion.total_roll());
-        let values = &solution.samples.values;
-        let last = values.len().saturating_sub(1).max(1) as f64;
-        let points = values
+        let points = solution
+            .samples
+            .grid
             .iter()
-            .enumerate()
-            .map(|(i, f)| {
-                // The solver's grid: uniform in s = √(t / t_end).
-                let s = i as f64 / last;
+            .zip(&solution.samples.values)
+            .map(|(s, f)| {
+                // The solver's grid in s = √(t / t_end).
                 let t = motion.duration() * s * s;
                 (motion.roll_angle(t) / TAU, unit.from_si(f + offset))
             })
@@ -207,11 +261,14 @@ pub fn trajectories(units: UnitSystem, o: &OccupantAnalysis) -> Chart {
 /// Every figure of the report as (file name, chart), in a fixed order.
 pub fn all(analysis: &Analysis) -> Vec<(String, Chart)> {
     let units = analysis.case.units;
-    let names = super::context::vehicle_figure_names();
+    let names = super::vehicle::figure_names(&analysis.case);
     let mut out = vec![
         (names.speed, vehicle_speed(analysis)),
         (names.roll_rate, vehicle_roll_rate(analysis)),
     ];
+    if let Some(roll) = names.roll {
+        out.push((roll, vehicle_roll(analysis)));
+    }
     for (i, o) in analysis.occupants.iter().enumerate() {
         let names = super::context::occupant_figure_names(i, &o.occupant.id);
         out.push((names.rest, rest_position(units, o)));

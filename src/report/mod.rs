@@ -10,6 +10,7 @@ pub mod calibration;
 pub mod context;
 pub mod figures;
 pub mod filters;
+pub mod vehicle;
 
 use std::path::PathBuf;
 
@@ -39,6 +40,10 @@ pub const BUILTIN_TEMPLATES: &[(&str, &str)] = &[
     (
         "method.typ.j2",
         include_str!("../../templates/method.typ.j2"),
+    ),
+    (
+        "motion.typ.j2",
+        include_str!("../../templates/motion.typ.j2"),
     ),
     (
         "occupant.typ.j2",

@@ -1,101 +1,58 @@
 //! Corners: the paper's bracketing. Each occupant is solved at every
-//! combination of the low and high ends of drag factor, launch radius and
-//! slide friction (2³ = 8 corners; a parameter given as one value
-//! contributes one end), and [`CornerModel`] is the model of one corner:
-//! its vehicle motion, the occupant's parameters and the plan path, built in
-//! one place for the solver, the figures and the report.
+//! combination of the low and high ends of the drag factor (of each drag
+//! segment), launch radius and slide friction (2³ = 8 corners for the
+//! paper's inputs; a parameter given as one value contributes one end), and
+//! [`CornerModel`] is the model of one corner: its vehicle motion, the
+//! occupant's parameters and the plan path, put together in one place for
+//! the solver, the figures and the report.
 
-use crate::case::{Bracket, Case, Occupant};
-use crate::motion::{self, PlanPath, SharedMotion, VehicleCorner};
+use crate::case::{Case, End, Occupant, VehicleCorner};
+use crate::motion::{PlanPath, SharedMotion};
 use crate::occupant::{Ejection, OccupantParams, eject};
 
-/// Which end of a parameter's bracket a corner uses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, serde::Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum End {
-    Low,
-    High,
-    /// The parameter was given as a single value.
-    Only,
-}
-
-impl End {
-    fn letter(self) -> char {
-        match self {
-            End::Low => 'L',
-            End::High => 'H',
-            End::Only => '-',
-        }
-    }
-}
-
 /// One combination of parameter ends.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Corner {
     /// Position in the corner list (0-based).
     pub index: usize,
-    pub drag_factor: f64,
+    /// The vehicle's parameters at this corner.
+    pub vehicle: VehicleCorner,
     /// Launch radius, m.
     pub launch_radius: f64,
     pub slide_friction: f64,
-    /// Which ends these are: drag factor, launch radius, slide friction.
-    pub ends: [End; 3],
+    /// Which ends the launch radius and slide friction are.
+    pub occupant_ends: [End; 2],
 }
 
 impl Corner {
-    /// A three-letter code such as `LHL` (low f_d, high r, low μ; `-` for a single value).
+    /// A code such as `LHL` (low f_d, high r, low μ; `-` for a single
+    /// value): one letter per drag segment, then r and μ.
     pub fn code(&self) -> String {
-        self.ends.iter().map(|e| e.letter()).collect()
-    }
-
-    /// The vehicle's parameters at this corner.
-    pub fn vehicle(&self) -> VehicleCorner {
-        VehicleCorner {
-            drag_factor: self.drag_factor,
-        }
+        let mut code = self.vehicle.code();
+        code.extend(self.occupant_ends.iter().map(|e| e.letter()));
+        code
     }
 }
 
-/// The ends of a bracket, low before high.
-fn ends(bracket: &Bracket) -> Vec<(End, f64)> {
-    if bracket.is_range() {
-        vec![(End::Low, bracket.low), (End::High, bracket.high)]
-    } else {
-        vec![(End::Only, bracket.low)]
-    }
-}
-
-/// Every corner of an occupant, in the order drag factor, launch radius,
-/// slide friction (low before high).
-pub fn corners(
-    drag_factor: &Bracket,
-    launch_radius: &Bracket,
-    slide_friction: &Bracket,
-) -> Vec<Corner> {
+/// Every corner of an occupant: the vehicle corners (see
+/// [`crate::case::vehicle::vehicle_corners`]), then launch radius, then slide
+/// friction, low before high.
+pub fn corners(case: &Case, occupant: &Occupant) -> Vec<Corner> {
     let mut out = Vec::new();
-    for (fe, f) in ends(drag_factor) {
-        for (re, r) in ends(launch_radius) {
-            for (me, m) in ends(slide_friction) {
+    for vehicle in case.vehicle.vehicle_corners() {
+        for (re, r) in End::of(&occupant.launch_radius) {
+            for (me, m) in End::of(&occupant.slide_friction) {
                 out.push(Corner {
                     index: out.len(),
-                    drag_factor: f,
+                    vehicle: vehicle.clone(),
                     launch_radius: r,
                     slide_friction: m,
-                    ends: [fe, re, me],
+                    occupant_ends: [re, me],
                 });
             }
         }
     }
     out
-}
-
-/// The distinct vehicle parameter sets of a case (one per drag-factor end),
-/// low before high: the corners of the vehicle alone.
-pub fn vehicle_corners(case: &Case) -> Vec<VehicleCorner> {
-    ends(&case.vehicle.drag_factor)
-        .into_iter()
-        .map(|(_, drag_factor)| VehicleCorner { drag_factor })
-        .collect()
 }
 
 /// The model of one occupant at one corner: everything the equations need
@@ -113,20 +70,21 @@ pub struct CornerModel {
 impl CornerModel {
     /// The model of `occupant` at `corner`.
     pub fn new(case: &Case, occupant: &Occupant, corner: &Corner) -> CornerModel {
+        let motion = case.vehicle.motion(corner.vehicle.index).clone();
         CornerModel {
-            corner: *corner,
-            motion: motion::for_corner(&case.vehicle, &corner.vehicle(), case.gravity),
+            corner: corner.clone(),
+            path: PlanPath::new(case.vehicle.heading_change, motion.roll_distance()),
+            motion,
             occupant: OccupantParams {
                 portal_angle: occupant.portal_angle,
                 launch_radius: corner.launch_radius,
                 slide_friction: corner.slide_friction,
             },
-            path: PlanPath::new(case.vehicle.heading_change, case.vehicle.roll_distance),
             gravity: case.gravity,
         }
     }
 
-    /// The ejection at time `t` (eqs. 1 to 21).
+    /// The ejection at time `t` (eqs. 9 to 21 on the corner's motion).
     pub fn eject(&self, t: f64) -> Ejection {
         eject(self.motion.as_ref(), &self.occupant, self.gravity, t)
     }

@@ -18,41 +18,69 @@ pub mod roots;
 pub mod scenario;
 pub mod search;
 
+pub use crate::case::End;
 pub use candidate::{Candidate, Flank};
-pub use corner::{Corner, CornerModel, End, corners};
+pub use corner::{Corner, CornerModel, corners};
 pub use search::{Residual, Root, SAMPLES_PER_ROLL, Samples, find_roots};
 
+use rayon::prelude::*;
+
 use crate::case::{Case, Occupant};
+
+/// The most residual samples kept per corner for the rest-position figure
+/// (a history of 10⁶ rows is searched at 2·10⁶): far more than a figure
+/// resolves, and the extremes of every run are kept.
+pub const FIGURE_SAMPLES: usize = 4096;
 
 /// What the search found at one corner.
 #[derive(Debug, Clone)]
 pub struct CornerSolution {
     pub model: CornerModel,
-    /// The residual on the search grid (drawn by the rest-position figure).
+    /// The residual on the search grid, at most [`FIGURE_SAMPLES`] of it
+    /// (drawn by the rest-position figure).
     pub samples: Samples,
 }
 
 /// All candidates of one occupant over all corners, sorted by corner then
 /// time, and each corner's model and samples.
 pub fn solve_occupant(case: &Case, occupant: &Occupant) -> (Vec<CornerSolution>, Vec<Candidate>) {
-    let corners = corners(
-        &case.vehicle.drag_factor,
-        &occupant.launch_radius,
-        &occupant.slide_friction,
-    );
-    let mut solutions = Vec::new();
+    let corners = corners(case, occupant);
+    // The search grid follows each vehicle motion's own roll and pieces; it
+    // is the same for every corner of that motion.
+    let grids: Vec<search::Grid> = case
+        .vehicle
+        .corners
+        .0
+        .par_iter()
+        .map(|(_, motion)| {
+            let revolutions = motion.total_roll() / std::f64::consts::TAU;
+            search::grid(motion.duration(), revolutions, &motion.knots())
+        })
+        .collect();
+    // Corners are independent: solve them in parallel, collected in order.
+    let solved: Vec<(CornerSolution, Vec<Candidate>)> = corners
+        .par_iter()
+        .map(|corner| {
+            let model = CornerModel::new(case, occupant, corner);
+            let grid = grids[corner.vehicle.index].clone();
+            let residual = Residual {
+                model: &model,
+                target: &occupant.rest_position,
+            };
+            let (roots, samples) = find_roots(&residual, grid);
+            let found = roots
+                .into_iter()
+                .map(|root| residual.candidate(root))
+                .collect();
+            let samples = samples.thinned(FIGURE_SAMPLES);
+            (CornerSolution { model, samples }, found)
+        })
+        .collect();
+    let mut solutions = Vec::with_capacity(solved.len());
     let mut candidates = Vec::new();
-    for corner in &corners {
-        let model = CornerModel::new(case, occupant, corner);
-        // The search grid follows the motion's own roll (see [`SAMPLES_PER_ROLL`]).
-        let revolutions = model.motion.total_roll() / std::f64::consts::TAU;
-        let residual = Residual {
-            model: &model,
-            target: &occupant.rest_position,
-        };
-        let (roots, samples) = find_roots(&residual, revolutions);
-        candidates.extend(roots.into_iter().map(|root| residual.candidate(root)));
-        solutions.push(CornerSolution { model, samples });
+    for (solution, found) in solved {
+        solutions.push(solution);
+        candidates.extend(found);
     }
     (solutions, candidates)
 }

@@ -11,7 +11,10 @@
 //!
 //! 1. samples F at `SAMPLES_PER_ROLL` points per revolution of total roll
 //!    (uniform in s; at least ~54 samples per revolution of the release angle
-//!    where the roll is fastest), so the cost grows with the number of rolls;
+//!    where the roll is fastest), so the cost grows with the number of rolls,
+//!    and, for a motion made of pieces (drag segments, roll marks, a measured
+//!    history), also at every knot and in the middle of every interval
+//!    between knots, so that no piece goes unsampled ([`grid`]);
 //! 2. refines every sign change with Brent's method;
 //! 3. at every sampled local extremum of F that does not cross zero (and at
 //!    both ends of the interval), searches the extremum itself by golden
@@ -25,7 +28,7 @@
 use super::candidate::{Candidate, Flank};
 use super::corner::CornerModel;
 use crate::case::RestPosition;
-use crate::occupant::Ejection;
+use crate::occupant::{Ejection, eject_from};
 
 /// Samples of the residual per revolution of total roll angle.
 pub const SAMPLES_PER_ROLL: usize = 96;
@@ -74,6 +77,19 @@ impl Residual<'_> {
         self.at_time(self.time(s))
     }
 
+    /// F at every s of an increasing `grid`, as [`Residual::at`] gives it,
+    /// with the motion's states taken in one pass.
+    pub fn at_grid(&self, grid: &[f64]) -> Vec<f64> {
+        let model = self.model;
+        let times: Vec<f64> = grid.iter().map(|&s| self.time(s)).collect();
+        model
+            .motion
+            .states(&times)
+            .iter()
+            .map(|state| self.of(&eject_from(state, &model.occupant, model.gravity)))
+            .collect()
+    }
+
     /// Builds the candidate for a root at s.
     pub fn candidate(&self, root: Root) -> Candidate {
         let model = self.model;
@@ -104,7 +120,7 @@ impl Residual<'_> {
             (tx * dy - ty * dx).atan2(tx * dx + ty * dy).abs()
         };
         Candidate {
-            corner: model.corner,
+            corner: model.corner.clone(),
             ejection,
             flank: root.flank,
             peak_release_angle,
@@ -129,9 +145,9 @@ pub struct Root {
 }
 
 /// The sampled local maximum a crossing at `s` belongs to (see [`Root::peak_s`]).
-fn adjacent_peak(values: &[f64], s: f64, flank: Flank) -> f64 {
+fn adjacent_peak(grid: &[f64], values: &[f64], s: f64, flank: Flank) -> f64 {
     let n = values.len() - 1;
-    let at = ((s * n as f64).floor() as usize).min(n);
+    let at = grid.partition_point(|&g| g <= s).saturating_sub(1).min(n);
     let index = match flank {
         Flank::Tangent => return s,
         Flank::Rising => (at + 1..=n)
@@ -142,24 +158,119 @@ fn adjacent_peak(values: &[f64], s: f64, flank: Flank) -> f64 {
             .find(|&j| j == 0 || values[j - 1] < values[j])
             .unwrap_or(0),
     };
-    index as f64 / n as f64
+    grid[index]
 }
 
-/// The residual sampled on the solver's grid, uniform in s ∈ [0, 1].
+/// The residual sampled on the solver's grid in s ∈ [0, 1].
 #[derive(Debug, Clone, PartialEq)]
 pub struct Samples {
-    /// F at s = i / (len − 1), m.
+    /// The grid: increasing s from 0 to 1.
+    pub grid: Vec<f64>,
+    /// F at each s of the grid, m.
     pub values: Vec<f64>,
 }
 
-/// Every root of `residual` in s ∈ [0, 1], sorted by s, and the samples
-/// the search was made from.
-pub fn find_roots(residual: &Residual, total_roll_revolutions: f64) -> (Vec<Root>, Samples) {
+impl Samples {
+    /// At most about `limit` of the samples, for drawing: all of them when
+    /// there are no more, else the lowest and highest of each of `limit / 2`
+    /// consecutive runs, in order, so that the curve keeps its extremes.
+    pub fn thinned(self, limit: usize) -> Samples {
+        let n = self.values.len();
+        if n <= limit || limit < 4 {
+            return self;
+        }
+        let runs = limit / 2;
+        let mut keep = Vec::with_capacity(limit + 2);
+        for r in 0..runs {
+            let (from, to) = (r * n / runs, ((r + 1) * n / runs).max(r * n / runs + 1));
+            let run = from..to;
+            let low = run
+                .clone()
+                .min_by(|&a, &b| self.values[a].total_cmp(&self.values[b]));
+            let high = run.max_by(|&a, &b| self.values[a].total_cmp(&self.values[b]));
+            if let (Some(low), Some(high)) = (low, high) {
+                keep.push(low.min(high));
+                if high != low {
+                    keep.push(low.max(high));
+                }
+            }
+        }
+        Samples {
+            grid: keep.iter().map(|&i| self.grid[i]).collect(),
+            values: keep.iter().map(|&i| self.values[i]).collect(),
+        }
+    }
+}
+
+/// The search grid in s = √(t / t_end).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Grid {
+    /// Increasing s from 0 to 1.
+    pub s: Vec<f64>,
+    /// True where `s` is a knot of the motion (empty when it has none):
+    /// where the residual's slope may jump.
+    pub at_knot: Vec<bool>,
+}
+
+/// The search grid for a motion that lasts `duration` and rolls
+/// `total_roll_revolutions`: [`SAMPLES_PER_ROLL`] per revolution, uniform in
+/// s, and the motion's `knots` (times, s) with the middle of each interval
+/// between them.
+pub fn grid(duration: f64, total_roll_revolutions: f64, knots: &[f64]) -> Grid {
     let n =
         ((total_roll_revolutions * SAMPLES_PER_ROLL as f64).ceil() as usize).max(SAMPLES_PER_ROLL);
-    let s_at = |i: usize| i as f64 / n as f64;
+    let uniform: Vec<f64> = (0..=n).map(|i| i as f64 / n as f64).collect();
+    if knots.is_empty() {
+        return Grid {
+            s: uniform,
+            at_knot: Vec::new(),
+        };
+    }
+    let s_of = |t: f64| (t / duration).clamp(0.0, 1.0).sqrt();
+    // The middles between knots and the knots themselves, increasing (knots
+    // increase and s is monotone in t), merged with the uniform grid in one
+    // pass: a history may have 10⁶ knots.
+    let mut from_knots = Vec::with_capacity(2 * knots.len() + 2);
+    let mut previous = 0.0;
+    for &t in knots {
+        from_knots.push((s_of(previous + (t - previous) / 2.0), false));
+        from_knots.push((s_of(t), true));
+        previous = t;
+    }
+    from_knots.push((s_of(previous + (duration - previous) / 2.0), false));
+    let mut merged: Vec<(f64, bool)> = Vec::with_capacity(uniform.len() + from_knots.len());
+    let (mut a, mut b) = (
+        uniform.into_iter().peekable(),
+        from_knots.into_iter().peekable(),
+    );
+    loop {
+        let next = match (a.peek(), b.peek()) {
+            (Some(&x), Some(&(y, _))) if x <= y => a.next().map(|x| (x, false)),
+            (_, Some(_)) => b.next(),
+            (Some(_), None) => a.next().map(|x| (x, false)),
+            (None, None) => break,
+        };
+        if let Some((s, knot)) = next {
+            match merged.last_mut() {
+                Some(last) if last.0 == s => last.1 |= knot,
+                _ => merged.push((s, knot)),
+            }
+        }
+    }
+    Grid {
+        s: merged.iter().map(|p| p.0).collect(),
+        at_knot: merged.iter().map(|p| p.1).collect(),
+    }
+}
+
+/// Every root of `residual` in s ∈ [0, 1] on the search `grid` (see
+/// [`grid`]), sorted by s, and the samples the search was made from.
+pub fn find_roots(residual: &Residual, grid: Grid) -> (Vec<Root>, Samples) {
+    let Grid { s: grid, at_knot } = grid;
+    let n = grid.len() - 1;
+    let s_at = |i: usize| grid[i];
     let f = |s: f64| residual.at(s);
-    let values: Vec<f64> = (0..=n).map(|i| f(s_at(i))).collect();
+    let values = residual.at_grid(&grid);
     let mut f_mut = f;
     let mut roots: Vec<(f64, Flank)> = Vec::new();
 
@@ -230,6 +341,26 @@ pub fn find_roots(residual: &Residual, total_roll_revolutions: f64) -> (Vec<Root
             probe(i - 1, i + 1, sign, &mut roots);
         }
     }
+    // Beside a knot the residual's slope may jump, so an extremum just past
+    // it shows in no triple of samples: where a knot's sample is a local
+    // minimum of |F|, search each neighbouring interval of its sign.
+    for i in 1..n {
+        let (a, b, c) = (values[i - 1], values[i], values[i + 1]);
+        if !at_knot.get(i).copied().unwrap_or(false)
+            || b == 0.0
+            || b.abs() > a.abs()
+            || b.abs() > c.abs()
+        {
+            continue;
+        }
+        let sign = b.signum();
+        if a.signum() == sign {
+            probe(i - 1, i, sign, &mut roots);
+        }
+        if c.signum() == sign {
+            probe(i, i + 1, sign, &mut roots);
+        }
+    }
     // The end intervals: an extremum there has no sample on its outer side.
     for (lo, hi) in [(0, 1), (n - 1, n)] {
         let (a, b) = (values[lo], values[hi]);
@@ -247,10 +378,10 @@ pub fn find_roots(residual: &Residual, total_roll_revolutions: f64) -> (Vec<Root
         .map(|(s, flank)| Root {
             s,
             flank,
-            peak_s: adjacent_peak(&values, s, flank),
+            peak_s: adjacent_peak(&grid, &values, s, flank),
         })
         .collect();
-    (roots, Samples { values })
+    (roots, Samples { grid, values })
 }
 
 /// A fresh closure over the residual (Brent needs its own `FnMut`).

@@ -32,7 +32,7 @@ fn fails(from: &str, to: &str) -> CaseErrors {
 fn the_fixture_is_valid() {
     let case = parse(GOOD, "case.yaml").unwrap();
     assert_eq!(case.occupants.len(), 1);
-    assert_eq!(case.vehicle.drag_factor.low, 0.3);
+    assert_eq!(case.vehicle.single_drag_factor().unwrap().low, 0.3);
 }
 
 #[test]
@@ -189,7 +189,7 @@ fn exactly_one_of_rolls_and_roll_angle() {
         "case.yaml",
     )
     .unwrap();
-    assert!((ok.vehicle.total_roll - 8.0 * std::f64::consts::PI).abs() < 1e-12);
+    assert!((ok.vehicle.total_roll() - 8.0 * std::f64::consts::PI).abs() < 1e-12);
 }
 
 #[test]
@@ -290,10 +290,10 @@ fn roll_numbers_may_carry_their_unit() {
         "title: Test case\nevidence:\n  min_roll: 0.5 rolls\n",
     );
     let with_unit = parse(&text, "case.yaml").unwrap();
-    assert_eq!(with_unit.vehicle.total_roll, plain.vehicle.total_roll);
+    assert_eq!(with_unit.vehicle.total_roll(), plain.vehicle.total_roll());
     assert_eq!(with_unit.evidence.min_roll, 0.5);
     let one = parse(&GOOD.replace("rolls: 4", "rolls: 1 roll"), "case.yaml").unwrap();
-    assert_eq!(one.vehicle.total_roll, std::f64::consts::TAU);
+    assert_eq!(one.vehicle.total_roll(), std::f64::consts::TAU);
     // Another unit, or none that parses, is an error naming the forms allowed.
     assert_error(
         &fails("  rolls: 4\n", "  rolls: 4 deg\n"),

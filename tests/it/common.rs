@@ -117,5 +117,5 @@ pub fn shipped_cases() -> Vec<PathBuf> {
 /// The validated case of a case file.
 pub fn case(path: &Path) -> ejreport::case::Case {
     let text = fs::read_to_string(path).unwrap();
-    ejreport::case::parse(&text, &path.display().to_string()).unwrap_or_else(|e| panic!("{e}"))
+    ejreport::folder::input::parse_case(path, &text).unwrap_or_else(|e| panic!("{e}"))
 }

@@ -290,7 +290,11 @@ fn every_line_follows_the_convention_and_every_example_is_valid() {
         assert!(head.contains(marker), "the header explains `{marker}`");
     }
 
-    let documents = variants(&template).unwrap();
+    let documents: Vec<(String, String)> = variants(&template)
+        .unwrap()
+        .into_iter()
+        .map(|(label, document)| (label, without_history(&document)))
+        .collect();
     assert!(documents.len() >= 4);
     for (label, document) in &documents {
         if let Err(errors) = ejreport::case::parse(document, label) {
@@ -314,6 +318,46 @@ fn every_line_follows_the_convention_and_every_example_is_valid() {
     assert_eq!(first.constraints.len(), 2);
     assert!(first.launch.is_some() && first.portal.is_some());
     assert!(case.analyst.is_some() && case.date.is_some());
+}
+
+/// The document without its `history:` line: a history replaces the
+/// vehicle's other motion fields (which the template shows) and names a file
+/// the template cannot ship, so it is checked on its own below.
+fn without_history(document: &str) -> String {
+    document
+        .lines()
+        .filter(|line| !line.trim_start().starts_with("history:"))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// In-memory files for a case.
+struct Files(&'static str);
+impl ejreport::case::Attachments for Files {
+    fn read(&self, _: &str) -> Result<Vec<u8>, String> {
+        Ok(self.0.as_bytes().to_vec())
+    }
+}
+
+#[test]
+fn the_templates_history_line_gives_a_valid_case_with_its_file() {
+    let template = ejreport::case::template::template("history");
+    let line = template
+        .lines()
+        .find(|l| l.trim_start_matches(['#', ' ']).starts_with("history:"))
+        .expect("the template shows `history:`");
+    let history = line.trim_start_matches(['#', ' ']);
+    let text = format!(
+        "title: t\nvehicle:\n  {history}\noccupants:\n  - id: A\n    side: leading\n    \
+         launch_radius: 48 in\n    slide_friction: 0.6\n    rest_position: 150 ft\n"
+    );
+    let csv = "t [s], x [ft], roll [deg]\n0, 0, 0\n1, 70, 900\n2, 100, 1400\n3, 106, 1440\n";
+    let case = ejreport::case::parse_with(&text, "history.yaml", &Files(csv))
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert!(matches!(
+        case.vehicle.motion,
+        ejreport::case::MotionInput::History(_)
+    ));
 }
 
 // ------------------------------------------------------ the schema's keys

@@ -16,6 +16,7 @@ mod common;
 mod evidence;
 mod exports;
 mod init;
+mod motion;
 mod no_missed_roots;
 mod properties;
 mod reproduce;

@@ -7,13 +7,18 @@
 //! inside a local extremum of the predicted rest position, so that two roots
 //! lie closer together than the scan (and the solver's own sampling) can
 //! separate; the solver must still report both.
+//!
+//! The vehicle motions are the paper's generalized model, reconstructions
+//! with an initial roll, drag segments and random roll marks (PCHIP), and
+//! random measured histories with few or many rows (issue 11).
 
 use ejreport::case::RestPosition;
 use std::sync::Arc;
 
-use ejreport::motion::{Generalized, PlanPath};
+use ejreport::case::VehicleCorner;
+use ejreport::motion::{self, DragSegments, History, PlanPath, Reconstruction, SharedMotion};
 use ejreport::occupant::OccupantParams;
-use ejreport::solve::{Corner, CornerModel, End, Residual, find_roots};
+use ejreport::solve::{Corner, CornerModel, End, Residual, find_roots, search};
 
 /// A small deterministic generator (SplitMix64), so failures reproduce.
 struct Rng(u64);
@@ -37,16 +42,98 @@ struct Setup {
     revolutions: f64,
 }
 
-fn random_setup(rng: &mut Rng) -> Setup {
+/// A random motion: the generalized model (half the cases), a
+/// reconstruction with initial roll, drag segments and roll marks, or a
+/// measured history. A `rough` history has rows whose steps in x and roll
+/// vary at random from row to row (the roll rate jumps by up to 2x between
+/// rows, as no real rollover does); a smooth one samples a random
+/// reconstruction at uneven times, as a measurement of a real one would.
+fn random_motion(rng: &mut Rng, roll_distance: f64, revolutions: f64, rough: bool) -> SharedMotion {
+    let drag = rng.range(0.2, 0.9);
+    let kind = rng.next();
+    random_kind(rng, roll_distance, revolutions, rough, drag, kind)
+}
+
+/// The motion of `kind` (see [`random_motion`]).
+fn random_kind(
+    rng: &mut Rng,
+    roll_distance: f64,
+    revolutions: f64,
+    rough: bool,
+    drag: f64,
+    kind: f64,
+) -> SharedMotion {
+    use std::f64::consts::TAU;
+    if kind < 0.5 {
+        return Arc::new(
+            motion::generalized(roll_distance, revolutions * TAU, drag, 9.81456).unwrap(),
+        );
+    }
+    if kind < 0.8 {
+        let segments = 1 + (rng.next() * 3.0) as usize;
+        let mut boundaries: Vec<f64> = (1..segments)
+            .map(|i| roll_distance * (i as f64 + rng.range(-0.3, 0.3)) / segments as f64)
+            .collect();
+        boundaries.push(roll_distance);
+        let factors: Vec<f64> = (0..segments).map(|_| rng.range(0.2, 0.9)).collect();
+        let translation = DragSegments::new(&boundaries, &factors, 9.81456).unwrap();
+        let total = revolutions * TAU;
+        let initial = rng.range(0.0, 0.2) * total;
+        let marks = (rng.next() * 5.0) as usize;
+        if marks == 0 {
+            return Arc::new(Reconstruction::prescribed(translation, initial, total));
+        }
+        // Increasing times and rolls, unevenly spaced.
+        let end = translation.duration();
+        let mut times: Vec<f64> = (0..marks).map(|_| rng.range(0.02, 0.98) * end).collect();
+        let mut rolls: Vec<f64> = (0..marks).map(|_| rng.range(initial, total)).collect();
+        times.sort_by(f64::total_cmp);
+        rolls.sort_by(f64::total_cmp);
+        let marks: Vec<(f64, f64)> = times.into_iter().zip(rolls).collect();
+        return match Reconstruction::through_marks(translation.clone(), initial, total, &marks) {
+            Ok(m) => Arc::new(m),
+            // Coincident draws: no marks.
+            Err(_) => Arc::new(Reconstruction::prescribed(translation, initial, total)),
+        };
+    }
+    let rows = if rng.next() < 0.5 {
+        4 + (rng.next() * 20.0) as usize
+    } else {
+        300
+    };
+    if !rough {
+        // A reconstruction (kind 0.5 to 0.8), sampled.
+        let kind = rng.range(0.5, 0.8);
+        let source = random_kind(rng, roll_distance, revolutions, true, 0.5, kind);
+        let end = source.duration();
+        let mut times: Vec<f64> = (1..rows - 1).map(|_| rng.range(0.0, end)).collect();
+        times.extend([0.0, end]);
+        times.sort_by(f64::total_cmp);
+        times.dedup();
+        let xs = times.iter().map(|&t| source.position(t)).collect();
+        let rolls = times.iter().map(|&t| source.roll_angle(t)).collect();
+        return Arc::new(History::new(&times, xs, rolls).unwrap());
+    }
+    // A rough history: rows at uneven times, x and roll rising by random steps.
+    let duration = rng.range(1.0, 4.0);
+    let mut t = 0.0;
+    let (mut times, mut xs, mut rolls) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut x, mut roll) = (0.0, rng.range(0.0, 1.0));
+    for _ in 0..rows {
+        times.push(t);
+        xs.push(x);
+        rolls.push(roll);
+        t += duration / rows as f64 * rng.range(0.3, 1.7);
+        x += roll_distance / rows as f64 * rng.range(0.0, 2.0);
+        roll += revolutions * TAU / rows as f64 * rng.range(0.0, 2.0);
+    }
+    Arc::new(History::new(&times, xs, rolls).unwrap())
+}
+
+fn random_setup(rng: &mut Rng, rough: bool) -> Setup {
     let roll_distance = rng.range(10.0, 80.0);
     let revolutions = rng.range(0.3, 8.0);
-    let drag = rng.range(0.2, 0.9);
-    let vehicle = Generalized::new(
-        roll_distance,
-        revolutions * std::f64::consts::TAU,
-        drag,
-        9.81456,
-    );
+    let vehicle = random_motion(rng, roll_distance, revolutions, rough);
     let params = OccupantParams {
         portal_angle: rng.range(-3.2, 6.4),
         launch_radius: rng.range(0.7, 1.6),
@@ -59,15 +146,20 @@ fn random_setup(rng: &mut Rng) -> Setup {
     };
     let corner = Corner {
         index: 0,
-        drag_factor: drag,
+        vehicle: VehicleCorner {
+            index: 0,
+            drag_factors: Vec::new(),
+            ends: Vec::new(),
+        },
         launch_radius: params.launch_radius,
         slide_friction: params.slide_friction,
-        ends: [End::Only; 3],
+        occupant_ends: [End::Only; 2],
     };
+    let revolutions = vehicle.total_roll() / std::f64::consts::TAU;
     Setup {
         model: CornerModel {
             corner,
-            motion: Arc::new(vehicle),
+            motion: vehicle,
             occupant: params,
             path,
             gravity: 9.81456,
@@ -82,7 +174,9 @@ fn solver_times(setup: &Setup, target: &RestPosition) -> Vec<f64> {
         model: &setup.model,
         target,
     };
-    find_roots(&residual, setup.revolutions)
+    let motion = setup.model.motion.as_ref();
+    let grid = search::grid(motion.duration(), setup.revolutions, &motion.knots());
+    find_roots(&residual, grid)
         .0
         .into_iter()
         .map(|root| residual.time(root.s))
@@ -114,7 +208,7 @@ fn every_brute_force_sign_change_is_a_solver_root() {
     let mut rng = Rng(0x5EED_2007);
     let mut total_roots = 0;
     for case in 0..60 {
-        let setup = random_setup(&mut rng);
+        let setup = random_setup(&mut rng, true);
         // A rest position in the range the residual actually spans.
         let residual_zero = RestPosition::Along(0.0);
         let probe = Residual {
@@ -178,7 +272,10 @@ fn near_tangent_root_pairs_are_both_found() {
     let mut rng = Rng(0xBADC_0FFE);
     let mut pairs = 0;
     for case in 0..40 {
-        let mut setup = random_setup(&mut rng);
+        // Smooth histories: a rough one can hide a near-tangent pair inside
+        // one knot interval whose residual also crosses zero there (see
+        // the README's note on measured histories).
+        let mut setup = random_setup(&mut rng, false);
         // A straight path: the near-tangent pair is built on x_rest itself.
         setup.model.path = PlanPath::new(0.0, 1.0);
         let zero = RestPosition::Along(0.0);
@@ -217,17 +314,22 @@ fn near_tangent_root_pairs_are_both_found() {
         // A target 1 µm below the peak: the two roots are a few microseconds apart.
         let target = RestPosition::Along(peak_value - 1e-6);
         let roots = solver_times(&setup, &target);
-        let near: Vec<f64> = roots
+        // The pair: the nearest root on each side of the peak, both close
+        // to it (a rough history may have a genuine third root nearby).
+        let below = roots
             .iter()
             .copied()
-            .filter(|t| (t - t_peak).abs() < 1e-3 * t_roll)
-            .collect();
-        assert_eq!(
-            near.len(),
-            2,
-            "case {case}: near-tangent pair at t = {t_peak}: found {near:?} among {roots:?}"
+            .filter(|&t| t < t_peak)
+            .fold(f64::NAN, f64::max);
+        let above = roots
+            .iter()
+            .copied()
+            .filter(|&t| t > t_peak)
+            .fold(f64::NAN, f64::min);
+        assert!(
+            (t_peak - below) < 1e-3 * t_roll && (above - t_peak) < 1e-3 * t_roll,
+            "case {case}: near-tangent pair at t = {t_peak}: nearest roots {below}, {above} among {roots:?}"
         );
-        assert!(near[0] < t_peak && near[1] > t_peak);
         pairs += 1;
     }
     assert!(

@@ -338,6 +338,13 @@ fn every_output_of_every_case_and_of_the_plausible_extremes_is_finite() {
         let name = case.file_name().unwrap();
         fs::copy(&case, work.path().join("cases").join(name)).unwrap();
     }
+    // The histories the shipped cases refer to.
+    let histories = work.path().join("cases/histories");
+    fs::create_dir_all(&histories).unwrap();
+    for entry in fs::read_dir(crate::common::repo("cases/histories")).unwrap() {
+        let path = entry.unwrap().path();
+        fs::copy(&path, histories.join(path.file_name().unwrap())).unwrap();
+    }
     // The corners of the plausible box, where the arithmetic is most strained.
     let extremes = [
         (

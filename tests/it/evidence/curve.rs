@@ -96,7 +96,7 @@ pub(super) const CURVE: &str = include_str!("../../../cases/evidence-curve.yaml"
 fn curving_path_candidates_satisfy_the_plan_equation_and_direction_error_by_hand() {
     let case = parse(CURVE, "evidence-curve.yaml").unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(case.vehicle.heading_change, 25.0 * DEGREE);
-    let kappa = case.vehicle.heading_change / case.vehicle.roll_distance;
+    let kappa = case.vehicle.heading_change / case.vehicle.roll_distance();
     for occupant in &case.occupants {
         let RestPosition::Plan { x: rx, y: ry } = occupant.rest_position else {
             panic!()

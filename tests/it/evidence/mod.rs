@@ -149,10 +149,14 @@ pub(super) fn with_radius(e: Ejection, r: f64) -> Candidate {
     Candidate {
         corner: Corner {
             index: 0,
-            drag_factor: 0.4,
+            vehicle: ejreport::case::VehicleCorner {
+                index: 0,
+                drag_factors: vec![0.4],
+                ends: vec![End::Only],
+            },
             launch_radius: r,
             slide_friction: 0.6,
-            ends: [End::Only; 3],
+            occupant_ends: [End::Only; 2],
         },
         ejection: e,
         flank: Flank::Rising,

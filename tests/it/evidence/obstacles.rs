@@ -151,7 +151,7 @@ fn lowest_height_over_matches_a_dense_scan_of_model_flights() {
     // Ejections from the model itself (the paper's vehicle, f_d = 0.4, a
     // trailing occupant) over the whole roll, forward and backward throws,
     // against spans before, across and after the flight.
-    let vehicle = ejreport::motion::Generalized::new(106.0 * FOOT, 4.0 * TAU, 0.4, G);
+    let vehicle = ejreport::motion::generalized(106.0 * FOOT, 4.0 * TAU, 0.4, G).unwrap();
     let params = OccupantParams {
         portal_angle: 35.0 * DEGREE,
         launch_radius: 44.0 * INCH,
@@ -164,7 +164,7 @@ fn lowest_height_over_matches_a_dense_scan_of_model_flights() {
             &vehicle,
             &params,
             G,
-            vehicle.roll_duration * i as f64 / 200.0,
+            ejreport::motion::Motion::duration(&vehicle) * i as f64 / 200.0,
         );
         backwards += usize::from(e.launch_vx < 0.0);
         for (a, b) in [

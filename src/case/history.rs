@@ -1,0 +1,242 @@
+//! A measured history file: a CSV of time, CG position and roll, each
+//! column's unit in its header (`t [s], x [ft], roll [deg]`), read into the
+//! rows of a [`History`] motion. Every bad cell is named by row and column.
+
+use crate::motion::History;
+use crate::units::Kind;
+
+/// The largest history file ejreport reads, bytes: 10⁶ rows of a video or
+/// sensor export fit many times over.
+pub const MAX_HISTORY_BYTES: u64 = 256 * 1024 * 1024;
+
+/// A history read from its CSV.
+#[derive(Debug)]
+pub struct ParsedHistory {
+    pub motion: History,
+    /// The headers as written, in file order.
+    pub headers: Vec<String>,
+}
+
+/// What is wrong with a history file, with the row (1-based, the header is
+/// row 1) and the column header where it is.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HistoryError {
+    pub row: Option<usize>,
+    pub column: Option<String>,
+    pub message: String,
+}
+
+impl std::fmt::Display for HistoryError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match (self.row, &self.column) {
+            (Some(r), Some(c)) => write!(f, "row {r}, column `{c}`: {}", self.message),
+            (Some(r), None) => write!(f, "row {r}: {}", self.message),
+            (None, Some(c)) => write!(f, "column `{c}`: {}", self.message),
+            (None, None) => f.write_str(&self.message),
+        }
+    }
+}
+
+fn error(row: Option<usize>, column: Option<&str>, message: impl Into<String>) -> HistoryError {
+    HistoryError {
+        row,
+        column: column.map(str::to_string),
+        message: message.into(),
+    }
+}
+
+/// The three columns a history has.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Column {
+    Time,
+    Position,
+    Roll,
+}
+
+/// A header `name [unit]`: which column and the factor to SI.
+fn header(text: &str) -> Result<(Column, f64), String> {
+    let trimmed = text.trim();
+    let (name, unit) = match (trimmed.find('['), trimmed.strip_suffix(']')) {
+        (Some(open), Some(inner)) => (trimmed[..open].trim(), inner[open + 1..].trim()),
+        _ => {
+            return Err(format!(
+                "expected a name and its unit like `t [s]`, `x [ft]` or `roll [deg]`, found `{trimmed}`"
+            ));
+        }
+    };
+    let (column, kind) = match name {
+        "t" => (Column::Time, Kind::Time),
+        "x" => (Column::Position, Kind::Length),
+        "roll" => (Column::Roll, Kind::Angle),
+        other => {
+            return Err(format!(
+                "unknown column `{other}`: a history has the columns `t`, `x` and `roll`"
+            ));
+        }
+    };
+    if column == Column::Roll && matches!(unit, "rolls" | "roll") {
+        return Ok((column, std::f64::consts::TAU));
+    }
+    match kind.parse(&format!("1 {unit}")) {
+        Ok(factor) => Ok((column, factor)),
+        Err(_) => {
+            let mut expected = kind.expected();
+            if column == Column::Roll {
+                expected.push_str(", or `rolls`");
+            }
+            Err(format!(
+                "unknown unit `{unit}` for `{name}`: expected {expected}"
+            ))
+        }
+    }
+}
+
+/// Reads a history CSV.
+pub fn parse(bytes: &[u8]) -> Result<ParsedHistory, HistoryError> {
+    let bytes = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(true)
+        .trim(csv::Trim::All)
+        .from_reader(bytes);
+    let headers: Vec<String> = reader
+        .headers()
+        .map_err(|e| error(Some(1), None, format!("cannot read the header: {e}")))?
+        .iter()
+        .map(str::to_string)
+        .collect();
+    // Which header holds each column, and its factor to SI.
+    let mut slots: [Option<(usize, f64)>; 3] = [None; 3];
+    for (i, text) in headers.iter().enumerate() {
+        let (column, factor) =
+            header(text).map_err(|message| error(Some(1), Some(text), message))?;
+        let slot = &mut slots[column as usize];
+        if slot.is_some() {
+            return Err(error(Some(1), Some(text), "this column is given twice"));
+        }
+        *slot = Some((i, factor));
+    }
+    let [time, position, roll] = match slots {
+        [Some(t), Some(x), Some(r)] => [t, x, r],
+        _ => {
+            let missing: Vec<&str> = ["t", "x", "roll"]
+                .iter()
+                .zip(&slots)
+                .filter(|(_, s)| s.is_none())
+                .map(|(n, _)| *n)
+                .collect();
+            return Err(error(
+                Some(1),
+                None,
+                format!(
+                    "missing the column(s) {}: a history has `t [s], x [ft], roll [deg]` (any units)",
+                    missing.join(", ")
+                ),
+            ));
+        }
+    };
+    let (mut times, mut positions, mut rolls) = (Vec::new(), Vec::new(), Vec::new());
+    // One record, reused: a history may have 10⁶ rows.
+    let mut record = csv::StringRecord::new();
+    for row in 2.. {
+        match reader.read_record(&mut record) {
+            Ok(true) => {}
+            Ok(false) => break,
+            Err(e) => return Err(error(Some(row), None, e.to_string())),
+        }
+        let cell = |(index, factor): (usize, f64)| -> Result<f64, HistoryError> {
+            let name = &headers[index];
+            let text = record.get(index).unwrap_or("");
+            match text.parse::<f64>() {
+                Ok(v) if v.is_finite() && (v * factor).is_finite() => Ok(v * factor),
+                _ => Err(error(
+                    Some(row),
+                    Some(name),
+                    format!("expected a finite number, found `{text}`"),
+                )),
+            }
+        };
+        let (t, x, r) = (cell(time)?, cell(position)?, cell(roll)?);
+        if let Some(&last) = times.last() {
+            if t <= last {
+                return Err(error(
+                    Some(row),
+                    Some(&headers[time.0]),
+                    "times must strictly increase from row to row",
+                ));
+            }
+        } else if t < 0.0 {
+            return Err(error(
+                Some(row),
+                Some(&headers[time.0]),
+                "the first time must not be negative",
+            ));
+        }
+        if positions.last().is_some_and(|&last| x < last) {
+            return Err(error(
+                Some(row),
+                Some(&headers[position.0]),
+                "the CG's position must not decrease (the vehicle does not back up)",
+            ));
+        }
+        if rolls.last().is_some_and(|&last| r < last) {
+            return Err(error(
+                Some(row),
+                Some(&headers[roll.0]),
+                "the roll must not decrease",
+            ));
+        }
+        times.push(t);
+        positions.push(x);
+        rolls.push(r);
+    }
+    if times.len() < 3 {
+        return Err(error(
+            None,
+            None,
+            format!(
+                "a history needs at least 3 rows after the header, found {}",
+                times.len()
+            ),
+        ));
+    }
+    if positions.last() <= positions.first() || rolls.last() <= rolls.first() {
+        return Err(error(
+            None,
+            None,
+            "the vehicle neither moves nor rolls over the history",
+        ));
+    }
+    let motion = History::new(&times, positions, rolls)
+        .ok_or_else(|| error(None, None, "the rows cannot be interpolated"))?;
+    Ok(ParsedHistory { motion, headers })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::motion::Motion;
+    use crate::units::FOOT;
+
+    #[test]
+    fn reads_units_from_headers_in_any_order() {
+        let text = "roll [rolls], t [ms], x [ft]\n0, 0, 0\n0.5, 500, 20\n1, 1000, 30\n";
+        let h = parse(text.as_bytes()).unwrap();
+        assert_eq!(h.motion.duration(), 1.0);
+        assert_eq!(h.motion.position(1.0), 30.0 * FOOT);
+        assert!((h.motion.roll_angle(0.5) - std::f64::consts::PI).abs() < 1e-15);
+    }
+
+    #[test]
+    fn names_the_row_and_column_of_a_bad_cell() {
+        let text = "t [s], x [ft], roll [deg]\n0, 0, 0\n0.1, abc, 10\n";
+        let e = parse(text.as_bytes()).unwrap_err();
+        assert_eq!((e.row, e.column.as_deref()), (Some(3), Some("x [ft]")));
+        let text = "t [s], x [ft], roll [deg]\n0, 0, 0\n0.1, 1, 10\n0.1, 2, 20\n";
+        let e = parse(text.as_bytes()).unwrap_err();
+        assert_eq!((e.row, e.column.as_deref()), (Some(4), Some("t [s]")));
+        let e = parse(b"t [s], x [furlong], roll [deg]\n").unwrap_err();
+        assert!(e.to_string().contains("unknown unit `furlong`"), "{e}");
+        let e = parse(b"t [s], roll [deg]\n").unwrap_err();
+        assert!(e.to_string().contains("missing the column(s) x"), "{e}");
+    }
+}

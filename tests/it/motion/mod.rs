@@ -1,0 +1,10 @@
+//! Vehicle motion from the evidence (issue 11): initial roll, drag segments,
+//! roll marks and measured histories.
+//!
+//! [`oracle`] checks every root of randomized cases against an independent
+//! implementation; [`history`] checks that a sampled history reproduces the
+//! generalized model; [`errors`] the messages for bad inputs.
+
+mod errors;
+mod history;
+mod oracle;
