@@ -468,3 +468,49 @@ fn which(name: &str) -> Result<PathBuf, ()> {
         .find(|p| p.is_file())
         .ok_or(())
 }
+
+/// The lines of `text` from the first that starts with `from` up to (not
+/// including) the next that starts with `to`.
+fn section(text: &str, from: &str, to: &str) -> String {
+    let mut out = String::new();
+    let mut inside = false;
+    for line in text.lines() {
+        if inside && line.starts_with(to) {
+            break;
+        }
+        inside |= line.starts_with(from);
+        if inside {
+            out.push_str(line);
+            out.push('\n');
+        }
+    }
+    assert!(!out.is_empty(), "no `{from}` section");
+    out
+}
+
+/// The motion-from-evidence examples (issue 11): the report's inputs,
+/// vehicle-motion method text and vehicle dynamics sections (segment, mark
+/// and history tables), and digests of the candidates and scenarios.
+#[test]
+fn motion_example_golden_files() {
+    for name in ["roll-marks", "history"] {
+        let out = tempfile::tempdir().unwrap();
+        let built = build(&repo(&format!("cases/{name}.yaml")), &options(out.path(), None))
+            .unwrap_or_else(|e| panic!("{e}"));
+        let typ = read(&built.dir, "report.typ");
+        let vehicle = [
+            section(&typ, "== Vehicle motion from the evidence", "== Occupant ejection model"),
+            section(&typ, "= Vehicle dynamics", "#pagebreak"),
+        ]
+        .join("\n");
+        insta::assert_snapshot!(format!("{name}.report.vehicle"), vehicle);
+        insta::assert_snapshot!(
+            format!("{name}.candidates"),
+            candidate_digest(&read(&built.dir, "candidates.csv"))
+        );
+        insta::assert_snapshot!(
+            format!("{name}.scenarios"),
+            scenario_digest(&read(&built.dir, "results.json"))
+        );
+    }
+}
