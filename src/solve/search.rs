@@ -100,8 +100,10 @@ impl Residual<'_> {
         let (px, py) = model.path.position(ejection.vehicle_x);
         let (ux, uy) = model.path.direction(ejection.vehicle_x);
         let heading = model.path.heading(ejection.vehicle_x);
+        // The documented rest in plan: a distance along the path is the
+        // path's point at that arc length ((x, 0) on a straight path).
         let (rx, ry) = match *self.target {
-            RestPosition::Along(x) => (x, 0.0),
+            RestPosition::Along(x) => model.path.position(x),
             RestPosition::Plan { x, y } => (x, y),
         };
         let (dx, dy) = (rx - px, ry - py);

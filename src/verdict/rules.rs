@@ -102,8 +102,10 @@ pub enum Finding {
         backwards: bool,
         tolerance: f64,
     },
-    /// Rest `rest` short of the vehicle's rest plus the launch radius, `reach`.
-    RunOver { rest: f64, reach: f64 },
+    /// The documented rest `rest` lies where the vehicle's body passes after
+    /// the ejection: from its rear at ejection, `from`, to its front at rest,
+    /// `reach` (positions along the path, m).
+    RunOver { rest: f64, from: f64, reach: f64 },
 }
 
 /// One reason: the rule, what it does, and what it found.
@@ -391,19 +393,27 @@ pub fn direction(candidate: &Candidate, ctx: &Context) -> Option<Reason> {
     None
 }
 
-/// Run over (flag): a rest position short of the vehicle's final CG position
-/// plus the launch radius means the vehicle may have struck the occupant after
-/// landing, as happened to 3L and 3R in the test; the slide is then unreliable.
+/// Run over (flag): a documented rest position where the vehicle passed after
+/// the ejection means it may have struck the occupant after landing, as
+/// happened to 3L and 3R in the test; the slide is then unreliable.
 pub fn run_over(e: &Ejection, launch_radius: f64, ctx: &Context) -> Option<Reason> {
+    // The documented position along the path; for a plan position, its
+    // distance along the heading at ejection, which a root's predicted rest
+    // equals.
+    let rest = match ctx.occupant.rest_position {
+        RestPosition::Along(x) => x,
+        RestPosition::Plan { .. } => e.rest_x,
+    };
+    // After the ejection the vehicle's body (the launch radius about its CG)
+    // sweeps from its rear at the ejection to its front at rest: only there
+    // can it strike the occupant.
+    let from = e.vehicle_x - launch_radius;
     let reach = ctx.roll_distance + launch_radius;
-    if e.rest_x < reach {
+    if rest >= from && rest < reach {
         return Some(Reason {
             rule: Rule::RunOver,
             effect: Effect::Flag,
-            finding: Finding::RunOver {
-                rest: e.rest_x,
-                reach,
-            },
+            finding: Finding::RunOver { rest, from, reach },
         });
     }
     None
@@ -505,9 +515,10 @@ fn describe(finding: &Finding, f: &Formatter) -> String {
             if *backwards { "reverse " } else { "" },
             f.plain(tolerance / DEGREE, 1)
         ),
-        Finding::RunOver { rest, reach } => format!(
-            "may have been run over: rest {} is short of vehicle rest + launch radius ({}), slide unreliable",
+        Finding::RunOver { rest, from, reach } => format!(
+            "may have been run over: rest {} lies where the vehicle passed after the ejection ({} to {}, CG ± launch radius), slide unreliable",
             f.length(*rest),
+            f.length(*from),
             f.length(*reach)
         ),
     }

@@ -495,11 +495,18 @@ fn section(text: &str, from: &str, to: &str) -> String {
 fn motion_example_golden_files() {
     for name in ["roll-marks", "history"] {
         let out = tempfile::tempdir().unwrap();
-        let built = build(&repo(&format!("cases/{name}.yaml")), &options(out.path(), None))
-            .unwrap_or_else(|e| panic!("{e}"));
+        let built = build(
+            &repo(&format!("cases/{name}.yaml")),
+            &options(out.path(), None),
+        )
+        .unwrap_or_else(|e| panic!("{e}"));
         let typ = read(&built.dir, "report.typ");
         let vehicle = [
-            section(&typ, "== Vehicle motion from the evidence", "== Occupant ejection model"),
+            section(
+                &typ,
+                "== Vehicle motion from the evidence",
+                "== Occupant ejection model",
+            ),
             section(&typ, "= Vehicle dynamics", "#pagebreak"),
         ]
         .join("\n");

@@ -416,7 +416,11 @@ def reasons(case, occupant, radius, e, direction):
             out.append(f"Constraint:{c.quantity}")
     if occupant.plan and direction > case.direction_tolerance:
         out.append("Direction")
-    if e.rest_x < case.roll_distance + radius:  # a flag, not an exclusion
+    # Run-over, a flag and not an exclusion: the documented rest (for a plan
+    # position, the predicted rest along the heading, which a root equals)
+    # lies where the vehicle's body (CG +- radius) passes after the ejection.
+    rest = e.rest_x if occupant.plan else occupant.rest[0]
+    if e.cg_x - radius <= rest < case.roll_distance + radius:
         out.append("RunOver")
     return out
 

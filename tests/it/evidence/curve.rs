@@ -189,3 +189,47 @@ fn tiny_heading_change_is_continuous_with_the_straight_path() {
         assert!((a.ejection.time - b.ejection.time).abs() < 1e-9);
     }
 }
+
+#[test]
+fn a_rest_along_a_curving_path_is_the_paths_point_for_the_direction_error() {
+    // The validation case on a 25 deg curve with its scalar rest positions:
+    // the documented rest is the path's point at that arc length, so the
+    // direction error is the angle, seen from the CG at ejection, between
+    // the direction of travel and that point (by hand, from the arc).
+    let text = DOLLY.replace(
+        "  drag_factor: [0.3, 0.5]\n",
+        "  drag_factor: [0.3, 0.5]\n  heading_change: 25 deg\n",
+    );
+    let case = parse(&text, "curve.yaml").unwrap_or_else(|e| panic!("{e}"));
+    let kappa = case.vehicle.heading_change / case.vehicle.roll_distance();
+    let mut checked = 0;
+    for occupant in &case.occupants {
+        let RestPosition::Along(r) = occupant.rest_position else {
+            panic!()
+        };
+        let (_, candidates) = solve_occupant(&case, occupant);
+        for c in &candidates {
+            let ((px, py), (ux, uy)) = by_hand(kappa, c.ejection.vehicle_x);
+            let ((rx, ry), _) = by_hand(kappa, r);
+            let travelled = c.ejection.rest_x - c.ejection.vehicle_x;
+            let (tx, ty) = if travelled < 0.0 {
+                (-ux, -uy)
+            } else {
+                (ux, uy)
+            };
+            let (dx, dy) = (rx - px, ry - py);
+            let expected = (tx * dy - ty * dx).atan2(tx * dx + ty * dy).abs();
+            assert!(
+                (c.direction_error - expected).abs() < 1e-9,
+                "{}: {} vs {expected}",
+                occupant.id,
+                c.direction_error
+            );
+            // On the curve the documented point is off the straight line
+            // the occupant travels: the error is not zero.
+            assert!(c.direction_error > 1e-6);
+            checked += 1;
+        }
+    }
+    assert!(checked > 50, "{checked}");
+}

@@ -270,11 +270,14 @@ fn example_curve_case_verdicts() {
         "rest position lies 12.0 deg off the heading at ejection (tolerance 10.0 deg)"
     );
     let l3 = occupant_of(&analysis, "3L");
-    assert!(
-        l3.candidates
-            .iter()
-            .all(|a| a.verdict.reasons.iter().any(|r| r.rule == Rule::RunOver))
-    );
+    // 3L rests short of the vehicle: flagged unless it rests behind where
+    // the vehicle's rear was at the ejection.
+    for a in &l3.candidates {
+        let e = &a.candidate.ejection;
+        let behind_the_rear = e.rest_x < e.vehicle_x - a.candidate.corner.launch_radius;
+        let flagged = a.verdict.reasons.iter().any(|r| r.rule == Rule::RunOver);
+        assert_eq!(flagged, !behind_the_rear, "{} at {}", a.scenario, e.time);
+    }
     // The ejections that end behind the CG at ejection are kept.
     let behind: Vec<_> = l3
         .candidates

@@ -375,24 +375,37 @@ fn direction_of_a_backwards_travel_is_measured_against_the_reverse_heading() {
 // ---------------------------------------------------------------------------
 
 #[test]
-fn run_over_flags_rest_short_of_vehicle_rest_plus_launch_radius() {
-    let f = Fixture::new();
+fn run_over_flags_a_documented_rest_where_the_vehicle_passed_after_the_ejection() {
+    let mut f = Fixture::new();
     let r = 48.0 * INCH;
-    let reach = 106.0 * FOOT + r; // 110 ft
-    let rest = |x: f64| Ejection {
-        rest_x: x,
+    let reach = 106.0 * FOOT + r; // the vehicle's front at rest: 110 ft
+    let at = |vehicle_x: f64| Ejection {
+        vehicle_x,
+        // The predicted rest is not what is compared: the documented one is.
+        rest_x: 1000.0 * FOOT,
         ..standard()
     };
-    assert_eq!(run_over(&rest(reach), r, &f.ctx()), None);
-    let reason = run_over(&rest(91.0 * FOOT), r, &f.ctx()).expect("flagged");
+    let mut flagged = |rest: f64, vehicle_x: f64| {
+        f.occupant.rest_position = RestPosition::Along(rest);
+        run_over(&at(vehicle_x), r, &f.ctx())
+    };
+    // Up to the vehicle's front at rest, not beyond.
+    assert!(flagged(reach - 1e-9, 0.0).is_some());
+    assert_eq!(flagged(reach, 0.0), None);
+    // From the vehicle's rear at the ejection, not behind it: the vehicle
+    // never goes back there.
+    let x = 60.0 * FOOT;
+    assert!(flagged(x - r, x).is_some());
+    assert_eq!(flagged(x - r - 1e-9, x), None);
+    let reason = flagged(91.0 * FOOT, 50.0 * FOOT).expect("flagged");
     assert_eq!((reason.rule, reason.effect), (Rule::RunOver, Effect::Flag));
     assert_eq!(
         f.text(&reason),
-        "may have been run over: rest 91 ft is short of vehicle rest + launch radius (110 ft), slide unreliable"
+        "may have been run over: rest 91 ft lies where the vehicle passed after the ejection (46 ft to 110 ft, CG ± launch radius), slide unreliable"
     );
-    assert!(run_over(&rest(reach - 1e-9), r, &f.ctx()).is_some());
     // A flag keeps the candidate.
-    let c = with_radius(rest(91.0 * FOOT), r);
+    f.occupant.rest_position = RestPosition::Along(91.0 * FOOT);
+    let c = with_radius(at(50.0 * FOOT), r);
     let v = assess(&c, &f.ctx());
     assert!(v.kept());
     assert_eq!(v.label(), "kept");
@@ -420,6 +433,8 @@ fn assess_lists_every_reason_in_rule_order() {
     let mut e = at_roll(0.1);
     e.release_angle = 300.0 * DEGREE; // backwards and upward
     e.rest_x = 50.0 * FOOT;
+    e.vehicle_x = 10.0 * FOOT;
+    f.occupant.rest_position = RestPosition::Along(50.0 * FOOT);
     let v = assess(&candidate(e), &f.ctx());
     let rules: Vec<Rule> = v.reasons.iter().map(|r| r.rule).collect();
     assert_eq!(
@@ -441,7 +456,7 @@ fn assess_lists_every_reason_in_rule_order() {
         joined.contains("(0.10 < 0.60 rolls); airborne path meets pole"),
         "{joined}"
     );
-    assert!(joined.ends_with("; flag: may have been run over: rest 50 ft is short of vehicle rest + launch radius (110 ft), slide unreliable"), "{joined}");
+    assert!(joined.ends_with("; flag: may have been run over: rest 50 ft lies where the vehicle passed after the ejection (6 ft to 110 ft, CG ± launch radius), slide unreliable"), "{joined}");
     assert!(
         joined.contains("time_in_air 1.02 s > 0.50 s max: short flight"),
         "{joined}"

@@ -256,8 +256,8 @@ pub(super) const CURVE_EXPECTED: &[Expected] = &[
     ("3L", "HHL", 1.088233296943568, &["RunOver"]), // direction 3.48 deg
     ("3L", "HHL", 1.4387235992762992, &["RunOver"]), // direction 1.47 deg
     ("3L", "HHL", 1.732440959468588, &["RunOver"]), // direction 0.56 deg
-    ("3L", "HHL", 2.497826640204742, &["RunOver"]), // direction 3.86 deg
-    ("3L", "HHL", 2.5176753861797496, &["RunOver"]), // direction 3.56 deg
+    ("3L", "HHL", 2.497826640204742, &[]), // direction 3.86 deg
+    ("3L", "HHL", 2.5176753861797496, &[]), // direction 3.56 deg
     ("3L", "HHH", 0.002320473735161013, &["QuarterTurn", "Direction", "RunOver"]), // direction 10.29 deg
     ("3L", "HHH", 0.06586402504867203, &["QuarterTurn", "RunOver"]), // direction 9.84 deg
     ("3L", "HHH", 0.4753293068012153, &["RunOver"]), // direction 7.12 deg
@@ -265,6 +265,6 @@ pub(super) const CURVE_EXPECTED: &[Expected] = &[
     ("3L", "HHH", 1.088233296943568, &["RunOver"]), // direction 3.48 deg
     ("3L", "HHH", 1.4148176051654644, &["RunOver"]), // direction 1.61 deg
     ("3L", "HHH", 1.732440959468588, &["RunOver"]), // direction 0.56 deg
-    ("3L", "HHH", 2.4983723672768634, &["RunOver"]), // direction 3.85 deg
-    ("3L", "HHH", 2.5176753861797496, &["RunOver"]), // direction 3.56 deg
+    ("3L", "HHH", 2.4983723672768634, &[]), // direction 3.85 deg
+    ("3L", "HHH", 2.5176753861797496, &[]), // direction 3.56 deg
 ];
