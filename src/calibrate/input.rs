@@ -254,7 +254,10 @@ fn read_file(checker: &mut Checker, raw: raw::File) -> Option<Calibration> {
         checker.error("title", "must not be empty");
     }
     let gravity = match &raw.gravity {
-        Some(g) => checker.value("gravity", g, Kind::Acceleration, Sign::Positive),
+        Some(g) => {
+            let g = checker.value("gravity", g, Kind::Acceleration, Sign::Positive);
+            checker.plausible("gravity", g, &crate::case::plausible::GRAVITY)
+        }
         None => Some(PAPER_GRAVITY),
     };
     if raw.calibration.is_empty() {
@@ -293,7 +296,10 @@ fn read_entry(checker: &mut Checker, path: &str, raw: &raw::Entry) -> Option<Mea
         checker.error(&at("id"), "must not be empty");
     }
     let portal_angle = match (&raw.portal_angle, raw.side) {
-        (Some(a), _) => checker.value(&at("portal_angle"), a, Kind::Angle, Sign::Any),
+        (Some(a), _) => {
+            let a = checker.value(&at("portal_angle"), a, Kind::Angle, Sign::Any);
+            checker.plausible(&at("portal_angle"), a, &crate::case::plausible::ANGLE)
+        }
         (None, Some(Side::Leading)) => Some(LEADING_PORTAL_ANGLE_DEG * DEGREE),
         (None, Some(Side::Trailing)) => Some(TRAILING_PORTAL_ANGLE_DEG * DEGREE),
         (None, None) => {
@@ -305,34 +311,45 @@ fn read_entry(checker: &mut Checker, path: &str, raw: &raw::Entry) -> Option<Mea
             None
         }
     };
+    // Plausible ranges keep every result finite (a time in the air of
+    // 1e-300 s or a launch height of 1e300 ft gave infinities).
+    use crate::case::plausible;
     let vehicle_x = checker.value(&at("vehicle_x"), &raw.vehicle_x, length, Sign::Any);
+    let vehicle_x = checker.plausible(&at("vehicle_x"), vehicle_x, &plausible::POSITION);
     let vehicle_speed = checker.value(
         &at("vehicle_speed"),
         &raw.vehicle_speed,
         Kind::Speed,
         Sign::NonNegative,
     );
+    let vehicle_speed = checker.plausible(&at("vehicle_speed"), vehicle_speed, &plausible::SPEED);
     let roll = checker.value(&at("roll"), &raw.roll, Kind::Rolls, Sign::NonNegative);
+    let roll = checker.plausible(&at("roll"), roll, &plausible::ROLLS);
     let roll_rate = checker.value(
         &at("roll_rate"),
         &raw.roll_rate,
         Kind::RollRate,
         Sign::Positive,
     );
+    let roll_rate = checker.plausible(&at("roll_rate"), roll_rate, &plausible::ROLL_RATE);
     let launch_height = checker.value(
         &at("launch_height"),
         &raw.launch_height,
         length,
         Sign::NonNegative,
     );
+    let launch_height =
+        checker.plausible(&at("launch_height"), launch_height, &plausible::POSITION);
     let time_in_air = checker.value(
         &at("time_in_air"),
         &raw.time_in_air,
         Kind::Time,
         Sign::Positive,
     );
+    let time_in_air = checker.plausible(&at("time_in_air"), time_in_air, &plausible::TIME_IN_AIR);
     let throw = checker
         .value(&at("throw"), &raw.throw, length, Sign::Any)
+        .and_then(|t| checker.plausible(&at("throw"), Some(t), &plausible::POSITION))
         .filter(|&t| {
             if t == 0.0 {
                 checker.error(
@@ -347,6 +364,7 @@ fn read_entry(checker: &mut Checker, path: &str, raw: &raw::Entry) -> Option<Mea
             t != 0.0
         });
     let slide = checker.value(&at("slide"), &raw.slide, length, Sign::Any);
+    let slide = checker.plausible(&at("slide"), slide, &plausible::POSITION);
     let exclusion = match &raw.exclude_from_summary {
         None => Some(Exclusion::default()),
         Some(e) => read_exclusion(checker, &at("exclude_from_summary"), e),
@@ -417,7 +435,17 @@ fn read_published(checker: &mut Checker, path: &str, raw: &raw::Published) -> Op
     let mut ok = true;
     let mut get = |field: &str, scalar: &Option<Scalar>, kind: Kind, sign: Sign| {
         let scalar = scalar.as_ref()?;
-        let value = checker.value(&format!("{path}.{field}"), scalar, kind, sign);
+        let at = format!("{path}.{field}");
+        let value = checker.value(&at, scalar, kind, sign);
+        // Plausible ranges keep the comparison finite.
+        use crate::case::plausible;
+        let range = match kind {
+            Kind::Speed => &plausible::SPEED,
+            Kind::Angle => &plausible::ANGLE,
+            Kind::Plain => &plausible::SLIDE_FRICTION,
+            _ => &plausible::POSITION,
+        };
+        let value = checker.plausible(&at, value, range);
         ok &= value.is_some();
         value
     };

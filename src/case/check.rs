@@ -38,6 +38,15 @@ pub(super) fn deserialize<T: serde::de::DeserializeOwned>(text: &str) -> Result<
                 None => break,
             }
         }
+        // The parser reports a second document without saying where: find
+        // the marker that starts it.
+        let (position, message) = match (position, second_document(text)) {
+            (None, Some(line)) if message.contains("more than one document") => (
+                Some(Position { line, column: 1 }),
+                "a second YAML document starts here: a case file is one document (remove this `---` line, or split the file)".to_string(),
+            ),
+            _ => (position, message),
+        };
         let source_line = position.and_then(|p| text.lines().nth(p.line - 1).map(str::to_string));
         CaseError {
             path,
@@ -46,6 +55,22 @@ pub(super) fn deserialize<T: serde::de::DeserializeOwned>(text: &str) -> Result<
             source_line,
         }
     })
+}
+
+/// The line (1-based) of the `---` marker that starts a second document:
+/// one after some content, or a second marker.
+fn second_document(text: &str) -> Option<usize> {
+    let mut content = false;
+    for (i, line) in text.lines().enumerate() {
+        let marker = line == "---" || line.starts_with("--- ") || line.starts_with("---\t");
+        if marker && content {
+            return Some(i + 1);
+        }
+        let trimmed = line.trim_start();
+        content |=
+            marker || !(trimmed.is_empty() || trimmed.starts_with('#') || trimmed.starts_with('%'));
+    }
+    None
 }
 
 /// Reads a value of a known top-level shape from YAML text with the same

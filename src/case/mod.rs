@@ -79,6 +79,30 @@ pub mod plausible {
         what: "an angle",
         text: "-720 deg to 720 deg",
     };
+    pub const SPEED: Plausible = Plausible {
+        low: 0.0,
+        high: 150.0,
+        what: "a speed",
+        text: "0 to 150 m/s (0 to 336 mph)",
+    };
+    pub const ROLL_RATE: Plausible = Plausible {
+        low: 0.0,
+        high: 3600.0 * DEGREE,
+        what: "a roll rate",
+        text: "0 to 3600 deg/s (10 revolutions a second)",
+    };
+    pub const TIME_IN_AIR: Plausible = Plausible {
+        low: 0.001,
+        high: 60.0,
+        what: "a time in the air",
+        text: "1 ms to 60 s",
+    };
+    pub const ROLLS: Plausible = Plausible {
+        low: 0.0,
+        high: super::MAX_ROLLS,
+        what: "a roll number",
+        text: "0 to 100 rolls",
+    };
     pub const POSITION: Plausible = Plausible {
         low: -100_000.0,
         high: 100_000.0,

@@ -83,12 +83,28 @@ pub struct Rendered {
 /// Why rendering failed.
 #[derive(Debug, thiserror::Error)]
 pub enum RenderError {
-    #[error("template error: {0:#}")]
+    #[error("template error: {}", template_error_chain(.0))]
     Template(#[from] minijinja::Error),
     #[error("template folder {0}: {1}")]
     TemplateDir(PathBuf, String),
     #[error("figure {0}: {1}")]
     Figure(String, crate::chart::FigureError),
+}
+
+/// A template error with every cause under it: an error inside an included
+/// template is the cause of the `include`'s error, and its name, line and
+/// message are what the user needs.
+fn template_error_chain(error: &minijinja::Error) -> String {
+    let mut text = format!("{error:#}");
+    let mut source = std::error::Error::source(error);
+    while let Some(cause) = source {
+        match cause.downcast_ref::<minijinja::Error>() {
+            Some(inner) => text.push_str(&format!("\ncaused by: {inner:#}")),
+            None => text.push_str(&format!("\ncaused by: {cause}")),
+        }
+        source = cause.source();
+    }
+    text
 }
 
 /// Renders the report of `analysis`; `file` and `source` are the case file's name and text.

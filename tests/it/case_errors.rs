@@ -269,6 +269,22 @@ fn evidence_roll_numbers_beyond_the_total_roll_are_errors() {
         46,
         "after the vehicle stopped rolling",
     );
+    // A time after the slowest corner has come to rest (f_d = 0.3: t_roll =
+    // √(2·0.3·32.2·106)/(0.3·32.2) = 4.685 s, eqs. 1 and 2 by hand) is an
+    // error too; a time before it is not.
+    let timed = |at: &str| {
+        GOOD.replace("title: Test case\n", &format!("title: Test case\nevidence:\n  glazing:\n    - {{portal: left front window, opened_at: {at}}}\n"))
+            .replace("    side: leading\n", "    side: leading\n    portal: left front window\n")
+    };
+    let e = parse(&timed("4.7 s"), "case.yaml").unwrap_err();
+    assert_error(
+        &e,
+        "evidence.glazing[0].opened_at",
+        4,
+        46,
+        "opens at 4.700 s, after the vehicle came to rest (4.685 s at the latest)",
+    );
+    assert!(parse(&timed("4.6 s"), "case.yaml").is_ok());
     // Exactly the total roll is allowed.
     assert!(
         parse(

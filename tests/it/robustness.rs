@@ -642,3 +642,89 @@ fn an_occupant_id_longer_than_a_file_name_gets_a_shortened_figure_name() {
     assert!(figures.iter().all(|f| f.len() < 100), "{figures:?}");
     assert!(figures.iter().any(|f| f.ends_with("-rest.svg")));
 }
+
+#[test]
+fn a_second_yaml_document_is_named_at_its_marker() {
+    let work = work();
+    let case = fs::read_to_string(work.path().join("cases/smith.yaml")).unwrap();
+    let lines = case.lines().count();
+    fs::write(
+        work.path().join("cases/smith.yaml"),
+        format!("{case}---\ntitle: another\n"),
+    )
+    .unwrap();
+    let (code, stderr) = build(work.path(), &["cases/smith.yaml"]);
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(
+        stderr.contains(&format!(
+            "cases/smith.yaml:{}:1: a second YAML document starts here",
+            lines + 1
+        )),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn an_error_inside_an_included_template_names_its_file_line_and_cause() {
+    let work = work();
+    let templates = work.path().join("tpl");
+    fs::create_dir_all(&templates).unwrap();
+    fs::write(
+        templates.join("report.typ.j2"),
+        "{% include \"part.typ.j2\" %}\n",
+    )
+    .unwrap();
+    fs::write(
+        templates.join("part.typ.j2"),
+        "line one\n{{ nosuch.attr }}\n",
+    )
+    .unwrap();
+    let (code, stderr) = build(work.path(), &["cases/smith.yaml", "--templates", "tpl"]);
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(
+        stderr.contains("caused by: undefined value (in part.typ.j2:2)"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn calibration_inputs_that_would_give_infinities_are_refused_naming_the_field() {
+    let calibration = fs::read_to_string(repo("cases/expedition-calibration.yaml")).unwrap();
+    for (from, to, field) in [
+        (
+            "time_in_air: 1.62 s",
+            "time_in_air: 1e-300 s",
+            "calibration[0].time_in_air",
+        ),
+        (
+            "launch_height: 6.39 ft",
+            "launch_height: 1e300 ft",
+            "calibration[0].launch_height",
+        ),
+        (
+            "vehicle_speed: 22 mph",
+            "vehicle_speed: 1e300 mph",
+            "calibration[0].vehicle_speed",
+        ),
+        (
+            "roll_rate: 467 deg/s",
+            "roll_rate: 1e300 deg/s",
+            "calibration[0].roll_rate",
+        ),
+    ] {
+        assert!(calibration.contains(from), "{from}");
+        let dir = tempfile::tempdir().unwrap();
+        fs::write(dir.path().join("c.yaml"), calibration.replacen(from, to, 1)).unwrap();
+        let run = ejreport_in(dir.path(), &["calibrate", "c.yaml", "--format", "csv"]);
+        let (stdout, stderr) = (text(&run.stdout), text(&run.stderr));
+        assert_eq!(run.status.code(), Some(2), "{to}: {stderr}");
+        assert!(
+            stderr.contains(&format!(": {field}: outside the plausible range")),
+            "{stderr}"
+        );
+        assert!(
+            !stdout.contains("inf") && !stdout.contains("NaN"),
+            "{stdout}"
+        );
+    }
+}

@@ -130,6 +130,19 @@ impl Watcher {
         }
     }
 
+    /// The rest of a (multi-line) message: lines until 0.5 s of quiet, for
+    /// at most 2 s.
+    fn rest_of_message(&self) -> Vec<Line> {
+        let until = Instant::now() + Duration::from_secs(2);
+        std::iter::from_fn(|| {
+            let left = until.checked_duration_since(Instant::now())?;
+            self.lines
+                .recv_timeout(left.min(Duration::from_millis(500)))
+                .ok()
+        })
+        .collect()
+    }
+
     /// Asserts that nothing is printed for `quiet`.
     fn quiet_for(&self, quiet: Duration, after: &str) {
         if let Ok(line) = self.lines.recv_timeout(quiet) {
@@ -194,15 +207,7 @@ fn watch_rebuilds_on_every_save_and_keeps_the_last_good_report() {
         "error for the broken case",
         |l| matches!(l, Line::Err(s) if s.starts_with("error:")),
     );
-    // The rest of the (multi-line) message, until 0.5 s of quiet (at most 2 s).
-    let until = Instant::now() + Duration::from_secs(2);
-    let rest: Vec<Line> = std::iter::from_fn(|| {
-        let left = until.checked_duration_since(Instant::now())?;
-        w.lines
-            .recv_timeout(left.min(Duration::from_millis(500)))
-            .ok()
-    })
-    .collect();
+    let rest = w.rest_of_message();
     let all = format!("{lines:?}{rest:?}");
     assert!(
         all.contains("drag_factor"),
@@ -315,5 +320,58 @@ fn watch_fails_when_the_case_folder_does_not_exist() {
     assert!(
         stderr.contains("cannot watch") && stderr.contains("nowhere"),
         "{stderr}"
+    );
+}
+
+#[test]
+fn watch_reports_bounded_work_errors_and_goes_on() {
+    // Issue 14: each of these is refused with exit-2 errors in a single
+    // build; in the loop each is reported and the watch goes on to rebuild
+    // the next good save.
+    let (tmp, case, text) = setup();
+    let report = tmp.path().join("out/case/report.typ");
+    let w = Watcher::start(tmp.path(), Path::new("case.yaml"), &[]);
+    w.started("watching case.yaml for changes; Ctrl-C to stop");
+    let deep = format!("title: deep\nvehicle: {}\n", "[".repeat(100_000));
+    let huge_rolls = text.replace("rolls: 4 ", "rolls: 1e15 ");
+    assert_ne!(huge_rolls, text);
+    let bomb = {
+        let mut t = String::from("a: &a [x, x, x, x, x, x, x, x, x, x]\n");
+        for i in 0..12 {
+            t.push_str(&format!(
+                "b{i}: &b{i} [*{}, *{0}, *{0}, *{0}, *{0}, *{0}, *{0}, *{0}, *{0}, *{0}]\n",
+                if i == 0 {
+                    "a".to_string()
+                } else {
+                    format!("b{}", i - 1)
+                }
+            ));
+        }
+        t
+    };
+    for (what, bad, needle) in [
+        ("deep nesting", deep, "nest"),
+        ("too many rolls", huge_rolls, "vehicle.rolls"),
+        ("an alias bomb", bomb, "alias"),
+    ] {
+        w.settle(Duration::from_millis(500));
+        fs::write(&case, &bad).unwrap();
+        let lines = w.until(
+            REBUILD,
+            what,
+            |l| matches!(l, Line::Err(s) if s.starts_with("error:")),
+        );
+        let rest = w.rest_of_message();
+        let all = format!("{lines:?}{rest:?}");
+        let shown: String = all.chars().take(600).collect();
+        assert!(all.contains(needle), "{what}: {shown}");
+        assert!(!all.contains("wrote "), "{what}: {shown}");
+    }
+    save_by_rename(&case, &text.replace(TITLE, "title: Watched again"));
+    w.wrote("rebuild after the errors");
+    assert!(
+        fs::read_to_string(&report)
+            .unwrap()
+            .contains("Watched again")
     );
 }
