@@ -5,8 +5,8 @@
 //!
 //! | stage | module |
 //! |---|---|
-//! | case file → validated model inputs (SI) | [`case`] |
-//! | vehicle motion x_cg(t), v_cg(t), θ(t), ω(t) (eqs. 1 to 8) | [`motion`] |
+//! | vehicle motion x_cg(t), v_cg(t), θ(t), ω(t) (eqs. 1 to 8, drag segments, roll marks, histories) | [`motion`] |
+//! | case file → validated model inputs (SI), with the motion at each vehicle corner | [`case`] |
 //! | occupant ejection model (eqs. 9 to 21; inverse, eqs. 22 to 25) | [`occupant`] |
 //! | corners, every root, candidates and scenarios | [`solve`] |
 //! | evidence → verdicts; validation against Table 3 | [`verdict`] |
