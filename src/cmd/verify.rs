@@ -29,7 +29,26 @@ pub fn run(args: Args) -> Result<u8, Failure> {
         Some(program) => Engine::External { program },
         None => Engine::Embedded,
     };
-    let verification = verify::verify(&args.input, &engine).map_err(Failure::from)?;
+    // A package's templates are untrusted: rebuild in a child process of
+    // this binary under a memory budget.
+    let program = std::env::current_exe()
+        .map_err(|e| Failure::other(format!("cannot find this program for the rebuild: {e}")))?;
+    let memory = match std::env::var("EJREPORT_VERIFY_MEMORY_MIB") {
+        Ok(text) => text
+            .trim()
+            .parse::<u64>()
+            .ok()
+            .filter(|&mib| (64..=1 << 20).contains(&mib))
+            .map(|mib| mib * 1024 * 1024)
+            .ok_or_else(|| {
+                Failure::bad_input(format!(
+                    "EJREPORT_VERIFY_MEMORY_MIB must be a whole number of MiB from 64 to 1048576, found {text:?}"
+                ))
+            })?,
+        Err(_) => ejreport::folder::sandbox::DEFAULT_MEMORY,
+    };
+    let how = verify::Rebuild::Sandboxed { program, memory };
+    let verification = verify::verify_with(&args.input, &engine, &how).map_err(Failure::from)?;
     let verdict = verification.verdict();
     let summary = verification.summary();
     if verdict == Verdict::Reproduced {

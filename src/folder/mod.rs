@@ -13,6 +13,7 @@ pub mod build;
 pub mod input;
 pub mod manifest;
 pub mod package;
+pub mod sandbox;
 pub mod staging;
 pub mod templates;
 pub mod verify;

@@ -225,9 +225,19 @@ pub enum VerifyError {
     },
 }
 
-/// Verifies a build folder or a zip made by [`package::package`]. `engine`
-/// typesets the rebuild's PDF when the build had one.
+/// Verifies a build folder or a zip made by [`package::package`], rebuilding
+/// in this process. `engine` typesets the rebuild's PDF when the build had
+/// one.
 pub fn verify(input: &Path, engine: &Engine) -> Result<Verification, VerifyError> {
+    verify_with(input, engine, &Rebuild::InProcess)
+}
+
+/// Verifies as [`verify`] does, rebuilding as `how` says.
+pub fn verify_with(
+    input: &Path,
+    engine: &Engine,
+    how: &Rebuild,
+) -> Result<Verification, VerifyError> {
     let io = |path: &Path| {
         let path = path.to_path_buf();
         move |source| VerifyError::Io { path, source }
@@ -269,12 +279,25 @@ pub fn verify(input: &Path, engine: &Engine) -> Result<Verification, VerifyError
         return Ok(verification);
     }
     let rebuild_root = scratch.path().join("rebuild");
-    match rebuild(&dir, &verification.manifest, engine, &rebuild_root) {
+    let rebuilt = match how {
+        Rebuild::InProcess => {
+            rebuild(&dir, &verification.manifest, engine, &rebuild_root).map_err(|e| e.to_string())
+        }
+        Rebuild::Sandboxed { program, memory } => super::sandbox::rebuild(
+            program,
+            *memory,
+            &dir,
+            &verification.manifest,
+            engine.as_ref(),
+            &rebuild_root,
+        ),
+    };
+    match rebuilt {
         Ok(rebuilt) => {
             verification.differences =
                 compare(&verification.manifest, &rebuilt).map_err(io(&rebuilt))?;
         }
-        Err(e) => verification.rebuild_error = Some(e.to_string()),
+        Err(e) => verification.rebuild_error = Some(e),
     }
     Ok(verification)
 }
@@ -301,6 +324,18 @@ fn outside_the_build(package: &Path, dir: &Path) -> std::io::Result<Vec<Departur
         outside.push(Departure::Outside(name));
     }
     Ok(outside)
+}
+
+/// How `verify` rebuilds a folder.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Rebuild {
+    /// In this process.
+    InProcess,
+    /// In a child process of `program` (this tool's own binary, `ejreport
+    /// build`) whose address space is limited to `memory` bytes (on Unix): a
+    /// package's templates are untrusted, and fuel bounds their work but
+    /// not the size of the values they build.
+    Sandboxed { program: PathBuf, memory: u64 },
 }
 
 /// Builds the folder's case again into `out_dir`, as the manifest says it was built.

@@ -728,3 +728,40 @@ fn calibration_inputs_that_would_give_infinities_are_refused_naming_the_field() 
         );
     }
 }
+
+#[test]
+fn verify_rebuilds_untrusted_templates_under_a_memory_budget() {
+    // A package whose template doubles a string thirty times (1 GiB at
+    // the end, unbounded by fuel: thirty calls) must end in a verdict
+    // naming the budget, not exhaust the machine.
+    let work = work();
+    let templates = work.path().join("tpl");
+    fs::create_dir_all(&templates).unwrap();
+    fs::write(templates.join("report.typ.j2"), "= {{ case.title }}\n").unwrap();
+    let (code, stderr) = build(work.path(), &["cases/smith.yaml", "--templates", "tpl"]);
+    assert_eq!(code, Some(0), "{stderr}");
+    let verify = |budget: &str| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_ejreport"))
+            .args(["verify", "out/smith"])
+            .current_dir(work.path())
+            .env("EJREPORT_VERIFY_MEMORY_MIB", budget)
+            .output()
+            .unwrap()
+    };
+    // The honest package rebuilds within the same budget: it is the
+    // template, not the budget, that fails below.
+    let run = verify("256");
+    assert_eq!(run.status.code(), Some(0), "{}", text(&run.stderr));
+    fs::write(
+        work.path().join("out/smith/templates/report.typ.j2"),
+        "{% macro double(s, n) %}{% if n > 0 %}{{ double(s ~ s, n - 1) }}{% else %}{{ s | length }}{% endif %}{% endmacro %}= {{ double(\"x\", 30) }}\n",
+    )
+    .unwrap();
+    let run = verify("256");
+    let stderr = text(&run.stderr);
+    assert_eq!(run.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("ran out of its memory budget of 256 MiB"),
+        "{stderr}"
+    );
+}
