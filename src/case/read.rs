@@ -49,6 +49,23 @@ impl Checker<'_> {
         if let Some(raw_evidence) = &raw.evidence {
             self.cross_check_portals(&raw_evidence.glazing, &raw.occupants);
         }
+        // Every corner is solved and reported: bound how many one occupant has.
+        if let Some(vehicle) = &vehicle {
+            let vehicle_corners = vehicle.corners.0.len();
+            for (i, o) in occupants.iter().enumerate() {
+                let ends = |b: &Bracket| if b.is_range() { 2 } else { 1 };
+                let count = vehicle_corners * ends(&o.launch_radius) * ends(&o.slide_friction);
+                if count > vehicle::MAX_CORNERS {
+                    self.error(
+                        &format!("occupants[{i}]"),
+                        format!(
+                            "{count} corners ({vehicle_corners} of the vehicle's drag segments times the ends of launch_radius and slide_friction) are more than ejreport solves and reports (at most {}); give fewer ranged drag segments, or single values",
+                            vehicle::MAX_CORNERS
+                        ),
+                    );
+                }
+            }
+        }
         if let (Some(vehicle), Some(evidence)) = (&vehicle, &evidence) {
             let min_roll_given = raw.evidence.as_ref().is_some_and(|e| e.min_roll.is_some());
             let roll_path = if raw.vehicle.history.is_some() {

@@ -24,37 +24,82 @@ pub struct Args {
 
 pub fn run(args: Args) -> Result<(), Failure> {
     let options = args.flags.options()?;
-    let targets = Targets::new(&args.case, args.flags.templates.as_deref())
-        .map_err(watch_failure)?
-        .ignoring(&options.out_dir);
-    // Watching starts before the first build, so a save during it is not missed.
-    let watch =
-        Watch::start(targets, Duration::from_millis(args.debounce)).map_err(watch_failure)?;
-    rebuild(&args, &options)?;
-    let watched = match &args.flags.templates {
-        Some(dir) => format!("{} (and {})", args.case.display(), dir.display()),
-        None => args.case.display().to_string(),
-    };
-    eprintln!("watching {watched} for changes; Ctrl-C to stop");
-    let mut result = Ok(());
-    watch
-        .run(|event| match event {
-            Event::Changed(_) => {
-                result =
-                    super::emit("changed: rebuilding\n").and_then(|()| rebuild(&args, &options));
-                if result.is_ok() {
-                    Control::Continue
-                } else {
-                    Control::Stop
+    let mut attachments = attachments_of(&args.case, &[]);
+    let mut first = true;
+    // A save that changes which files the case refers to restarts the
+    // watch with them.
+    loop {
+        let targets = Targets::new(&args.case, args.flags.templates.as_deref())
+            .map_err(watch_failure)?
+            .ignoring(&options.out_dir)
+            .with_attachments(&attachments);
+        // Watching starts before the build, so a save during it is not missed.
+        let watch =
+            Watch::start(targets, Duration::from_millis(args.debounce)).map_err(watch_failure)?;
+        if first {
+            rebuild(&args, &options)?;
+            let mut watched = args.case.display().to_string();
+            if let Some(dir) = &args.flags.templates {
+                watched.push_str(&format!(" (and {})", dir.display()));
+            }
+            eprintln!("watching {watched} for changes; Ctrl-C to stop");
+            first = false;
+        }
+        let mut result = Ok(());
+        let mut restart = false;
+        watch
+            .run(|event| match event {
+                Event::Changed(_) => {
+                    result = super::emit("changed: rebuilding\n")
+                        .and_then(|()| rebuild(&args, &options));
+                    let now = attachments_of(&args.case, &attachments);
+                    if now != attachments {
+                        attachments = now;
+                        restart = true;
+                    }
+                    if result.is_ok() && !restart {
+                        Control::Continue
+                    } else {
+                        Control::Stop
+                    }
                 }
-            }
-            Event::Trouble(message) => {
-                eprintln!("warning: watching: {message}");
-                Control::Continue
-            }
-        })
-        .map_err(watch_failure)?;
-    result
+                Event::Trouble(message) => {
+                    eprintln!("warning: watching: {message}");
+                    Control::Continue
+                }
+            })
+            .map_err(watch_failure)?;
+        if !restart || result.is_err() {
+            return result;
+        }
+    }
+}
+
+/// The files the case at `case` refers to (its measured history), read off
+/// its YAML without checking it (a history with a bad cell is still the one
+/// to watch), or `previous` when it is not readable YAML now.
+fn attachments_of(case: &std::path::Path, previous: &[PathBuf]) -> Vec<PathBuf> {
+    let Ok(text) = ejreport::folder::input::read_input(case, "case file") else {
+        return previous.to_vec();
+    };
+    let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
+    // The same bounds as the case reader's, before any parser recurses.
+    if ejreport::case::limits::check(text).is_err() {
+        return previous.to_vec();
+    }
+    let Ok(raw) = ejreport::case::deserialize_document::<ejreport::case::raw::CaseFile>(
+        text,
+        &case.display().to_string(),
+    ) else {
+        return previous.to_vec();
+    };
+    let dir = case.parent().unwrap_or(std::path::Path::new(""));
+    raw.vehicle
+        .history
+        .iter()
+        .filter(|file| ejreport::case::check_relative(file.trim()).is_ok())
+        .map(|file| dir.join(file.trim()))
+        .collect()
 }
 
 /// Builds once and prints the outcome. A failed build is printed, not

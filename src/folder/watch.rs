@@ -7,6 +7,8 @@
 //!   file's inode and silently ends a watch on the file itself. The folder's
 //!   watch sees every such save as an event on the case file's name.
 //! - The template folder, if any, is watched recursively.
+//! - Files the case refers to (measured histories) are watched through
+//!   their folders, non-recursively, like the case file.
 //! - Only events on the case file's name, or on a file inside the template
 //!   folder, matter. Everything else in the case's folder is ignored — the
 //!   output folder above all, which is often inside it (case in `.`, output
@@ -87,6 +89,8 @@ pub struct Targets {
     templates: Option<PathBuf>,
     /// Folders whose events never matter (the output folder).
     ignored: Vec<PathBuf>,
+    /// Files the case refers to, canonical folder and name.
+    attachments: Vec<PathBuf>,
 }
 
 impl Targets {
@@ -114,7 +118,28 @@ impl Targets {
             case_name,
             templates,
             ignored: Vec::new(),
+            attachments: Vec::new(),
         })
+    }
+
+    /// Also watches `files` (paths the case refers to; their folders must
+    /// exist, else that file is left out).
+    pub fn with_attachments(mut self, files: &[PathBuf]) -> Targets {
+        self.attachments = files
+            .iter()
+            .filter_map(|f| {
+                let dir = f.parent()?.canonicalize().ok()?;
+                Some(dir.join(f.file_name()?))
+            })
+            .collect();
+        self.attachments.sort();
+        self.attachments.dedup();
+        self
+    }
+
+    /// The files the case refers to that are watched.
+    pub fn attachments(&self) -> &[PathBuf] {
+        &self.attachments
     }
 
     /// Also ignores every event under `dir` (which need not exist yet).
@@ -134,6 +159,13 @@ impl Targets {
         if let Some(dir) = &self.templates {
             folders.push((dir.as_path(), RecursiveMode::Recursive));
         }
+        for file in &self.attachments {
+            if let Some(dir) = file.parent()
+                && !folders.iter().any(|(d, _)| *d == dir)
+            {
+                folders.push((dir, RecursiveMode::NonRecursive));
+            }
+        }
         folders
     }
 
@@ -146,6 +178,9 @@ impl Targets {
         if path.parent() == Some(self.case_dir.as_path())
             && path.file_name() == Some(self.case_name.as_os_str())
         {
+            return true;
+        }
+        if self.attachments.iter().any(|f| f == path) {
             return true;
         }
         let Some(dir) = &self.templates else {

@@ -375,3 +375,48 @@ fn watch_reports_bounded_work_errors_and_goes_on() {
             .contains("Watched again")
     );
 }
+
+#[test]
+fn watch_rebuilds_when_the_measured_history_changes() {
+    let tmp = tempfile::tempdir().unwrap();
+    let repo = Path::new(env!("CARGO_MANIFEST_DIR"));
+    fs::copy(
+        repo.join("cases/history.yaml"),
+        tmp.path().join("case.yaml"),
+    )
+    .unwrap();
+    fs::create_dir_all(tmp.path().join("histories")).unwrap();
+    let history = tmp.path().join("histories/expedition-video.csv");
+    fs::copy(repo.join("cases/histories/expedition-video.csv"), &history).unwrap();
+    let report = tmp.path().join("out/case/report.typ");
+    let w = Watcher::start(tmp.path(), Path::new("case.yaml"), &[]);
+    w.started("watching case.yaml for changes; Ctrl-C to stop");
+    let first = fs::read_to_string(&report).unwrap();
+
+    // An edited row: rebuilt, and the report names the new file's SHA-256.
+    let csv = fs::read_to_string(&history).unwrap();
+    let edited = csv.replacen("0.020, 1.04, 46.8", "0.020, 1.05, 46.8", 1);
+    assert_ne!(edited, csv);
+    w.settle(Duration::from_millis(500));
+    fs::write(&history, &edited).unwrap();
+    w.wrote("rebuild after editing the history");
+    let second = fs::read_to_string(&report).unwrap();
+    assert_ne!(first, second);
+    assert!(second.contains(&ejreport::tool::sha256_hex(edited.as_bytes())));
+
+    // A bad cell: the error names the row and column; the watch goes on.
+    w.settle(Duration::from_millis(500));
+    fs::write(&history, edited.replacen("1.05", "x1.05", 1)).unwrap();
+    let lines = w.until(
+        REBUILD,
+        "error for the bad cell",
+        |l| matches!(l, Line::Err(s) if s.starts_with("error:")),
+    );
+    let rest = w.rest_of_message();
+    let all = format!("{lines:?}{rest:?}");
+    assert!(all.contains("row 3, column `x [ft]`"), "{all}");
+    w.settle(Duration::from_millis(500));
+    fs::write(&history, &csv).unwrap();
+    w.wrote("rebuild after fixing the history");
+    assert_eq!(fs::read_to_string(&report).unwrap(), first);
+}

@@ -121,6 +121,28 @@ fn bad_segments_are_named() {
         .collect();
     let e = parse(&segments(&many), "c.yaml").unwrap_err();
     assert!(e.to_string().contains("at most 1024 corners"), "{e}");
+    // Nine ranged segments (512 vehicle corners) times a ranged launch
+    // radius (2 ends) is 1024: allowed; with a ranged friction too, 2048:
+    // refused at the occupant, saying why.
+    let nine: String = (1..=9)
+        .map(|i| {
+            let to = if i == 9 {
+                "106".to_string()
+            } else {
+                (11 * i).to_string()
+            };
+            format!("    - {{to: {to} ft, drag_factor: [0.3, 0.5]}}\n")
+        })
+        .collect();
+    let text = segments(&nine).replace("launch_radius: 48 in", "launch_radius: [44 in, 48 in]");
+    assert!(parse(&text, "c.yaml").is_ok());
+    let text = text.replace("slide_friction: 0.6", "slide_friction: [0.5, 0.7]");
+    let e = parse(&text, "c.yaml").unwrap_err();
+    assert!(e.mentions("occupants[0]"), "{e}");
+    assert!(
+        e.to_string().contains("2048 corners (512 of the vehicle's"),
+        "{e}"
+    );
 }
 
 #[test]
