@@ -18,11 +18,40 @@ pub fn fixed(value: f64, decimals: usize) -> String {
         // Never reached with validated inputs; printed plainly rather than panicking.
         return "n/a".to_string();
     }
+    // Rust rounds an exact tie to even (110.5 → "110"); a report rounds it
+    // away from zero, as a reader does by hand (110.5 → "111"). Only exact
+    // ties are moved: the binary value's decimal expansion is exactly
+    // ...d5000... at the first dropped digit.
+    let value = if is_exact_tie(value, decimals) {
+        value + value.signum() * 10f64.powi(-(decimals as i32) - 1)
+    } else {
+        value
+    };
     let text = format!("{value:.decimals$}");
     match text.strip_prefix('-') {
         Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
         _ => text,
     }
+}
+
+/// True when `value` lies exactly halfway between two numbers of `decimals`
+/// decimals (its exact decimal expansion continues with a 5 and then only
+/// zeros).
+fn is_exact_tie(value: f64, decimals: usize) -> bool {
+    // Fast path: a tie shows a 5 as the first dropped digit at one more
+    // decimal (most values do not).
+    let one_more = decimals + 1;
+    if !format!("{value:.one_more$}").ends_with('5') {
+        return false;
+    }
+    // Every finite f64 has an exact decimal expansion; 1100 digits hold any.
+    let precision = decimals + 1100;
+    let text = format!("{value:.precision$}");
+    let Some(point) = text.find('.') else {
+        return false;
+    };
+    let rest = &text[point + 1 + decimals..];
+    rest.starts_with('5') && rest[1..].bytes().all(|b| b == b'0')
 }
 
 /// Formats SI values in one unit system.
@@ -158,6 +187,20 @@ pub fn aligned_columns(rows: &[Vec<String>]) -> String {
 mod tests {
     use super::*;
     use crate::units::FOOT;
+
+    #[test]
+    fn exact_ties_round_away_from_zero_and_nothing_else_moves() {
+        assert_eq!(fixed(110.5, 0), "111");
+        assert_eq!(fixed(-2.5, 0), "-3");
+        assert_eq!(fixed(0.125, 2), "0.13");
+        assert_eq!(fixed(0.375, 2), "0.38");
+        // Not ties in binary: 2.675 is 2.67499999999999982236431605997495353221893310546875.
+        assert_eq!(fixed(2.675, 2), "2.67");
+        assert_eq!(fixed(1.005, 2), "1.00");
+        assert_eq!(fixed(110.49999999999999, 0), "110");
+        assert_eq!(fixed(0.5, 0), "1");
+        assert_eq!(fixed(12.0, 0), "12");
+    }
 
     #[test]
     fn no_negative_zero() {

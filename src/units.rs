@@ -159,9 +159,10 @@ impl Kind {
         }
     }
 
-    /// Converts an SI value into the display unit.
+    /// Converts an SI value into the display unit, without the noise the
+    /// conversion leaves in the last bits ([`denoise`]).
     pub fn display(self, units: UnitSystem, si: f64) -> f64 {
-        self.unit(units).map_or(si, |u| u.from_si(si))
+        denoise(self.unit(units).map_or(si, |u| u.from_si(si)))
     }
 
     /// The column name for a quantity called `key`, e.g. `throw_ft`, `roll`.
@@ -178,6 +179,29 @@ impl Kind {
             Kind::Length | Kind::Radius | Kind::Speed | Kind::Angle | Kind::RollRate => 0,
             Kind::Time | Kind::Acceleration | Kind::Rolls | Kind::Plain => 2,
         }
+    }
+}
+
+/// `x` without the noise a unit conversion leaves in its last bits: a value
+/// within 2 ulps of its rounding to 12 significant digits is that rounding
+/// (48 in is 1.2192 m, which converts back to 47.99999999999999 in and is
+/// shown as 48); every other value keeps all its digits. A value computed
+/// by the model lies that close to a 12-digit decimal about once in a few
+/// thousand, and then moves by at most 2 ulps, less than the conversion's
+/// own rounding.
+pub fn denoise(x: f64) -> f64 {
+    if !x.is_finite() || x == 0.0 {
+        return x;
+    }
+    let rounded: f64 = match format!("{x:.11e}").parse() {
+        Ok(r) => r,
+        Err(_) => return x,
+    };
+    let ulp = x.abs() * f64::EPSILON;
+    if (rounded - x).abs() <= 2.0 * ulp {
+        rounded
+    } else {
+        x
     }
 }
 
@@ -324,6 +348,27 @@ impl UnitSystem {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn conversion_noise_is_removed_and_other_digits_kept() {
+        // 48 in → m → in.
+        let back = UnitSystem::Us.radius().from_si(48.0 * INCH);
+        assert_ne!(back, 48.0, "the noise this removes: {back}");
+        assert_eq!(Kind::Radius.display(UnitSystem::Us, 48.0 * INCH), 48.0);
+        assert_eq!(denoise(47.99999999999999).to_string(), "48");
+        assert_eq!(denoise(0.30000000000000004), 0.3);
+        // A value with information in its last digits keeps them.
+        for x in [
+            123.45678901234567,
+            1.0 / 3.0,
+            std::f64::consts::PI,
+            -std::f64::consts::E,
+        ] {
+            assert_eq!(denoise(x), x);
+        }
+        assert_eq!(denoise(0.0), 0.0);
+        assert!(denoise(f64::NAN).is_nan());
+    }
 
     #[test]
     fn parses_every_unit_exactly() {

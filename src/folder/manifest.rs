@@ -39,7 +39,9 @@ pub struct Manifest {
     pub platform: String,
     /// The Typst engine, or `None` for a build without PDF (`--no-pdf`).
     pub engine: Option<EngineRecord>,
-    /// The command line of the build, as the shell passed it.
+    /// The command line of the build, as the shell passed it but with the
+    /// program as its name and every absolute path as its last component
+    /// (see [`portable_command`]).
     pub command: Vec<String>,
     /// `SOURCE_DATE_EPOCH` at build time, which dates a PDF whose case has no `date`.
     pub source_date_epoch: Option<i64>,
@@ -70,7 +72,7 @@ pub struct Tool {
 pub struct EngineRecord {
     /// `embedded` or `external`.
     pub kind: String,
-    /// The external program as given, absent for the embedded compiler.
+    /// The external program's file name, absent for the embedded compiler.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub program: Option<String>,
     /// Name and version, e.g. `embedded typst 0.15.1`.
@@ -87,11 +89,41 @@ impl EngineRecord {
             },
             Engine::External { program } => EngineRecord {
                 kind: "external".to_string(),
-                program: Some(program.display().to_string()),
+                program: Some(last_component(&program.display().to_string())),
                 version: engine.describe(),
             },
         }
     }
+}
+
+/// The command line as a manifest records it: the program by its name and
+/// every absolute path by its last component, so that a package sent to the
+/// other side carries no folder name of the machine that built it (relative
+/// paths, and every other argument, stay as given).
+pub fn portable_command(command: &[String]) -> Vec<String> {
+    command
+        .iter()
+        .enumerate()
+        .map(|(i, arg)| {
+            if i == 0 || Path::new(arg).is_absolute() {
+                last_component(arg)
+            } else if let Some((flag, value)) = arg.split_once('=')
+                && Path::new(value).is_absolute()
+            {
+                // `--out=/home/alice/out`
+                format!("{flag}={}", last_component(value))
+            } else {
+                arg.clone()
+            }
+        })
+        .collect()
+}
+
+/// The last component of a path (the whole text when it has none).
+fn last_component(path: &str) -> String {
+    Path::new(path)
+        .file_name()
+        .map_or_else(|| path.to_string(), |n| n.to_string_lossy().into_owned())
 }
 
 /// What a folder reports on.
@@ -232,7 +264,7 @@ pub fn write(root: &Path, provenance: &Provenance) -> io::Result<Manifest> {
         },
         platform: platform(),
         engine: provenance.engine.map(EngineRecord::of),
-        command: provenance.command.to_vec(),
+        command: portable_command(provenance.command),
         source_date_epoch: provenance.source_date_epoch,
         kind: provenance.kind,
         input: record(root, provenance.input)?,

@@ -61,3 +61,42 @@ fn csv_and_json_carry_the_same_numbers() {
         );
     }
 }
+
+/// True when `text` is a number that sits within 2 ulps of a decimal of at
+/// most 12 significant digits without being it: the trace of a unit
+/// conversion (47.99999999999999 for 48 in).
+fn conversion_noise(text: &str) -> bool {
+    let Ok(x) = text.parse::<f64>() else {
+        return false;
+    };
+    if !x.is_finite() || x == 0.0 {
+        return false;
+    }
+    let short: f64 = format!("{x:.11e}").parse().unwrap();
+    short != x && (short - x).abs() <= 2.0 * x.abs() * f64::EPSILON
+}
+
+#[test]
+fn no_csv_or_json_value_shows_conversion_noise() {
+    // Issue 13, item 6. The inputs of the shipped cases (48 in, 1.2192 m
+    // inside) gave 47.99999999999999 before.
+    assert!(conversion_noise("47.99999999999999"));
+    assert!(!conversion_noise("48") && !conversion_noise("0.7907199492018344"));
+    let mut values = 0;
+    for path in shipped_cases() {
+        let analysis = analyse(&case(&path));
+        let csv_text = to_csv(&analysis).unwrap();
+        let mut reader = csv::Reader::from_reader(csv_text.as_bytes());
+        for record in reader.records() {
+            for cell in record.unwrap().iter() {
+                assert!(!conversion_noise(cell), "{}: {cell}", path.display());
+                values += 1;
+            }
+        }
+        let json = to_json(&analysis);
+        for token in json.split(|c: char| !(c.is_ascii_digit() || "-+.eE".contains(c))) {
+            assert!(!conversion_noise(token), "{}: {token}", path.display());
+        }
+    }
+    assert!(values > 10_000, "{values}");
+}

@@ -765,3 +765,53 @@ fn verify_rebuilds_untrusted_templates_under_a_memory_budget() {
         "{stderr}"
     );
 }
+
+#[test]
+fn no_output_names_a_folder_of_the_building_machine() {
+    // Issue 13, item 6: absolute paths on the command line (and the
+    // program's own path) must not leak into a package sent to the other side.
+    let work = work();
+    let root = work.path().canonicalize().unwrap();
+    let templates = root.join("tpl");
+    fs::create_dir_all(&templates).unwrap();
+    fs::write(templates.join("report.typ.j2"), "= {{ case.title }}\n").unwrap();
+    let case = root.join("cases/smith.yaml");
+    let out = root.join("out");
+    let run = ejreport_in(
+        &root,
+        &[
+            "build",
+            case.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+            &format!("--templates={}", templates.display()),
+        ],
+    );
+    assert_eq!(run.status.code(), Some(0), "{}", text(&run.stderr));
+    let machine = root.to_string_lossy().into_owned();
+    for entry in walkdir::WalkDir::new(out.join("smith")) {
+        let entry = entry.unwrap();
+        if entry.file_type().is_file() {
+            let bytes = fs::read(entry.path()).unwrap();
+            assert!(
+                !String::from_utf8_lossy(&bytes).contains(&machine),
+                "{} names {machine}",
+                entry.path().display()
+            );
+        }
+    }
+    let manifest: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(out.join("smith/manifest.json")).unwrap())
+            .unwrap();
+    assert_eq!(
+        manifest["command"],
+        serde_json::json!([
+            "ejreport",
+            "build",
+            "smith.yaml",
+            "-o",
+            "out",
+            "--templates=tpl"
+        ])
+    );
+}
