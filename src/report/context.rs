@@ -32,6 +32,9 @@ pub struct ReportContext {
     pub occupants: Vec<OccupantInfo>,
     /// True when some occupant has observed values (a validation case).
     pub has_validation: bool,
+    /// The method's known error: the paper's validation test, solved by
+    /// this build (every report carries it).
+    pub known_error: Option<super::known_error::KnownError>,
     /// True when some validation has a published prediction to compare.
     pub has_published: bool,
     /// The quantities of the summary tables: key, label.
@@ -393,6 +396,7 @@ pub fn build(analysis: &Analysis, file: &str, source: &str) -> ReportContext {
         vehicle: VehicleInfo::of(case),
         evidence,
         has_validation: occupants.iter().any(|o| o.validation.is_some()),
+        known_error: super::known_error::known_error(),
         has_published: occupants
             .iter()
             .any(|o| o.validation.as_ref().is_some_and(|v| v.published.is_some())),

@@ -10,6 +10,7 @@ pub mod calibration;
 pub mod context;
 pub mod figures;
 pub mod filters;
+pub mod known_error;
 pub mod vehicle;
 
 use std::path::PathBuf;
