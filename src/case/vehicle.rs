@@ -138,6 +138,14 @@ impl VehicleCorner {
         self.ends.iter().map(|e| e.letter()).collect()
     }
 
+    /// The drag factor of a one-segment corner (the paper's model).
+    pub fn single_drag_factor(&self) -> Option<f64> {
+        match self.drag_factors.as_slice() {
+            [one] => Some(*one),
+            _ => None,
+        }
+    }
+
     /// `f_d = 0.40` or `f_d = 0.40, 0.60`: the drag factors, for labels.
     pub fn label(&self) -> String {
         if self.drag_factors.is_empty() {

@@ -523,10 +523,7 @@ fn occupant(index: usize, o: &OccupantAnalysis, format: &Formatter) -> OccupantI
             .iter()
             .map(|c| CornerInfo {
                 code: c.code(),
-                drag_factor: match c.vehicle.drag_factors.as_slice() {
-                    [one] => Some(*one),
-                    _ => None,
-                },
+                drag_factor: c.vehicle.single_drag_factor(),
                 drag_label: c.vehicle.label(),
                 launch_radius: c.launch_radius,
                 slide_friction: c.slide_friction,

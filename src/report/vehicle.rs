@@ -191,10 +191,7 @@ impl VehicleInfo {
             .0
             .iter()
             .map(|(corner, motion)| DynamicsInfo {
-                drag_factor: match corner.drag_factors.as_slice() {
-                    [one] => Some(*one),
-                    _ => None,
-                },
+                drag_factor: corner.single_drag_factor(),
                 label: corner.label(),
                 initial_speed: motion.initial_speed(),
                 roll_duration: motion.duration(),

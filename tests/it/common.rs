@@ -119,3 +119,13 @@ pub fn case(path: &Path) -> ejreport::case::Case {
     let text = fs::read_to_string(path).unwrap();
     ejreport::folder::input::parse_case(path, &text).unwrap_or_else(|e| panic!("{e}"))
 }
+
+/// A case's attachments (its measured history) held in memory: every path
+/// reads as the same text.
+pub struct Files(pub String);
+
+impl ejreport::case::Attachments for Files {
+    fn read(&self, _: &str) -> Result<Vec<u8>, String> {
+        Ok(self.0.clone().into_bytes())
+    }
+}

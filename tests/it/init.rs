@@ -331,14 +331,6 @@ fn without_history(document: &str) -> String {
         .join("\n")
 }
 
-/// In-memory files for a case.
-struct Files(&'static str);
-impl ejreport::case::Attachments for Files {
-    fn read(&self, _: &str) -> Result<Vec<u8>, String> {
-        Ok(self.0.as_bytes().to_vec())
-    }
-}
-
 #[test]
 fn the_templates_history_line_gives_a_valid_case_with_its_file() {
     let template = ejreport::case::template::template("history");
@@ -352,8 +344,12 @@ fn the_templates_history_line_gives_a_valid_case_with_its_file() {
          launch_radius: 48 in\n    slide_friction: 0.6\n    rest_position: 150 ft\n"
     );
     let csv = "t [s], x [ft], roll [deg]\n0, 0, 0\n1, 70, 900\n2, 100, 1400\n3, 106, 1440\n";
-    let case = ejreport::case::parse_with(&text, "history.yaml", &Files(csv))
-        .unwrap_or_else(|e| panic!("{e}"));
+    let case = ejreport::case::parse_with(
+        &text,
+        "history.yaml",
+        &crate::common::Files(csv.to_string()),
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
     assert!(matches!(
         case.vehicle.motion,
         ejreport::case::MotionInput::History(_)

@@ -3,8 +3,7 @@
 
 use ejreport::case::{parse, parse_with};
 
-use super::history::Files;
-use crate::common::{assert_error, ejreport_in, repo, text};
+use crate::common::{Files, assert_error, ejreport_in, repo, text};
 
 /// A case with the vehicle lines `vehicle`.
 fn case_with(vehicle: &str) -> String {

@@ -5,19 +5,11 @@
 use std::f64::consts::TAU;
 
 use ejreport::analysis::analyse;
-use ejreport::case::{Attachments, parse_with};
+use ejreport::case::parse_with;
 use ejreport::motion::{self, Motion};
 use ejreport::units::{DEGREE, FOOT, PAPER_GRAVITY};
 
-use crate::common::repo;
-
-/// In-memory files for a case.
-pub(super) struct Files(pub String);
-impl Attachments for Files {
-    fn read(&self, _: &str) -> Result<Vec<u8>, String> {
-        Ok(self.0.clone().into_bytes())
-    }
-}
+use crate::common::{Files, repo};
 
 /// The validation case with its vehicle section replaced by `vehicle`.
 pub(super) fn validation_case_with(vehicle: &str) -> String {
