@@ -28,6 +28,7 @@ fn bench(c: &mut Criterion) {
         out_dir: out.path().to_path_buf(),
         templates: Templates::Builtin,
         engine: Some(Engine::Embedded),
+        pdf_standards: ejreport::typeset::PdfStandards::archival(),
         source_date_epoch: None,
         command: vec!["bench".to_string()],
     };

@@ -37,7 +37,7 @@ use crate::folder::batch::BatchError;
 use crate::folder::build::BuildError;
 use crate::folder::manifest::ManifestError;
 use crate::folder::package::PackageError;
-use crate::folder::verify::VerifyError;
+use crate::folder::verify::{PdfVerifyError, VerifyError};
 use crate::folder::watch::WatchError;
 use crate::report::RenderError;
 use crate::typeset::TypesetError;
@@ -131,6 +131,17 @@ impl Classify for VerifyError {
             VerifyError::Manifest(e) => e.class(),
             VerifyError::Package(e) => e.class(),
             VerifyError::Io { .. } => ErrorClass::Failure,
+        }
+    }
+}
+
+impl Classify for PdfVerifyError {
+    /// A PDF that cannot be read or carries no usable case is the user's
+    /// input; writing the scratch folder is not.
+    fn class(&self) -> ErrorClass {
+        match self {
+            PdfVerifyError::Io { .. } => ErrorClass::Failure,
+            _ => ErrorClass::BadInput,
         }
     }
 }

@@ -51,6 +51,10 @@ pub mod files {
     pub fn vehicle_roll_figure() -> String {
         format!("{FIGURES}/vehicle-roll.svg")
     }
+    /// The scene in plan view.
+    pub fn scene_figure() -> String {
+        format!("{FIGURES}/scene.svg")
+    }
     /// The rest-position figure of the occupant whose file stem is `stem`.
     pub fn rest_figure(stem: &str) -> String {
         format!("{FIGURES}/{stem}-rest.svg")

@@ -66,6 +66,17 @@ pub enum MotionInput {
     History(HistoryInput),
 }
 
+impl MotionInput {
+    /// The files the case refers to for its motion (a measured history),
+    /// by the relative paths the case gives.
+    pub fn referenced_files(&self) -> Vec<String> {
+        match self {
+            MotionInput::History(h) => vec![h.file.clone()],
+            MotionInput::Reconstructed(_) => Vec::new(),
+        }
+    }
+}
+
 /// The inputs of a reconstructed motion, SI.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Reconstructed {

@@ -1,8 +1,11 @@
 //! Drawing a laid-out chart with plotters' SVG backend.
 
-use plotters::element::{Circle, DashedPathElement, EmptyElement, PathElement, Text};
+use plotters::element::{
+    Circle, DashedPathElement, EmptyElement, PathElement, Polygon, Rectangle, Text,
+};
 use plotters::prelude::{ChartBuilder, DashedLineSeries, DrawingArea, LineSeries, SVGBackend};
-use plotters::style::{BLACK, Color, ShapeStyle, WHITE};
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+use plotters::style::{BLACK, Color, RGBColor, ShapeStyle, WHITE};
 
 use super::layout::*;
 use super::style::*;
@@ -21,8 +24,8 @@ pub(super) fn draw(
 
     let mut cc = ChartBuilder::on(root)
         .margin_top(layout.margin_top)
-        .margin_right(layout.margin_right)
-        .margin_bottom(layout.margin_bottom)
+        .margin_right(layout.margin_right + layout.legend_band)
+        .margin_bottom(layout.margin_bottom + layout.legend_drop)
         .margin_left(layout.margin_left)
         .x_label_area_size(layout.x_area)
         .y_label_area_size(layout.y_area)
@@ -91,17 +94,17 @@ pub(super) fn draw(
     // Markers, then their labels on top.
     let radius = m.marker_radius();
     let marker_stroke = m.px(2.0);
+    let (plot_x, plot_y) = layout.plot_origin();
     for marker in shown_markers(chart, layout) {
-        let color = palette(marker.color);
-        let style = if marker.filled {
-            color.filled()
-        } else {
-            color.stroke_width(marker_stroke)
+        let (px, py) = layout.to_px((marker.x, marker.y));
+        let look = MarkerLook {
+            shape: marker.shape,
+            color: palette(marker.color),
+            filled: marker.filled,
+            radius: radius as i32,
+            stroke: marker_stroke,
         };
-        cc.draw_series(std::iter::once(
-            EmptyElement::at((marker.x, marker.y)) + Circle::new((0, 0), radius, style),
-        ))
-        .map_err(draw_err)?;
+        draw_marker(root, (plot_x + px, plot_y + py), look)?;
     }
     let marker_font = m.marker_font_px();
     for marker in shown_markers(chart, layout) {
@@ -118,55 +121,122 @@ pub(super) fn draw(
         .map_err(draw_err)?;
     }
 
-    // Legend: labelled empty series, in legend order (series, reference
-    // lines, markers), then the box.
     if let Some(legend) = &layout.legend {
-        let icon = m.legend_icon() as i32;
-        for (label, kind) in &legend.entries {
-            let anno = cc
-                .draw_series(std::iter::empty::<PathElement<(f64, f64)>>())
-                .map_err(draw_err)?;
-            anno.label(label.clone());
-            match *kind {
-                LegendIcon::Line { color, dashed } => {
-                    let style = color.stroke_width(line_width);
-                    if dashed {
-                        anno.legend(move |(x, y)| {
-                            DashedPathElement::new(vec![(x, y), (x + icon, y)], dash, gap, style)
-                        });
-                    } else {
-                        anno.legend(move |(x, y)| {
-                            PathElement::new(vec![(x, y), (x + icon, y)], style)
-                        });
-                    }
-                }
-                LegendIcon::HLine { dash: pattern } => {
-                    let (d, g) = m.dash(pattern);
-                    let style = HLINE_COLOR.stroke_width(hline_width);
-                    anno.legend(move |(x, y)| {
-                        DashedPathElement::new(vec![(x, y), (x + icon, y)], d, g, style)
-                    });
-                }
-                LegendIcon::Marker { filled } => {
-                    let style: ShapeStyle = if filled {
-                        BLACK.filled()
-                    } else {
-                        BLACK.stroke_width(marker_stroke)
-                    };
-                    anno.legend(move |(x, y)| Circle::new((x + icon / 2, y), radius, style));
-                }
-            }
-        }
-        cc.configure_series_labels()
-            .position(legend.corner.position())
-            .margin(m.legend_margin())
-            .legend_area_size(m.legend_area())
-            .label_font(text_style(m.legend_font_px()))
-            .background_style(WHITE.mix(0.85))
-            .border_style(LEGEND_BORDER)
-            .draw()
-            .map_err(draw_err)?;
+        draw_legend(root, layout, legend)?;
     }
 
     Ok(plot_dims)
+}
+
+/// How one marker looks.
+#[derive(Debug, Clone, Copy)]
+struct MarkerLook {
+    shape: Shape,
+    color: RGBColor,
+    filled: bool,
+    /// Half its width, pixels.
+    radius: i32,
+    /// Outline width of a hollow marker, pixels.
+    stroke: u32,
+}
+
+/// Draws a marker centred on the canvas pixel `at`.
+fn draw_marker(root: &Root<'_>, (x, y): (i32, i32), look: MarkerLook) -> Result<(), FigureError> {
+    let r = look.radius;
+    let style: ShapeStyle = if look.filled {
+        look.color.filled()
+    } else {
+        look.color.stroke_width(look.stroke)
+    };
+    let outline: Vec<(i32, i32)> = match look.shape {
+        Shape::Circle => {
+            return root
+                .draw(&Circle::new((x, y), r as u32, style))
+                .map_err(draw_err);
+        }
+        Shape::Square => {
+            let r = r * 7 / 8;
+            return root
+                .draw(&Rectangle::new([(x - r, y - r), (x + r, y + r)], style))
+                .map_err(draw_err);
+        }
+        Shape::Triangle => vec![
+            (x, y - r - r / 4),
+            (x + r, y + r * 3 / 4),
+            (x - r, y + r * 3 / 4),
+        ],
+        Shape::Diamond => vec![
+            (x, y - r - r / 4),
+            (x + r, y),
+            (x, y + r + r / 4),
+            (x - r, y),
+        ],
+    };
+    if look.filled {
+        root.draw(&Polygon::new(outline, style)).map_err(draw_err)
+    } else {
+        let mut closed = outline.clone();
+        closed.push(outline[0]);
+        root.draw(&PathElement::new(closed, style))
+            .map_err(draw_err)
+    }
+}
+
+/// Draws the legend box at its place on the canvas: one row per entry,
+/// its icon then its text.
+fn draw_legend(root: &Root<'_>, layout: &Layout, legend: &Legend) -> Result<(), FigureError> {
+    let m = layout.metrics;
+    let (x0, y0) = layout.legend_origin(legend);
+    let (w, h) = legend.size;
+    let frame = [(x0, y0), (x0 + w, y0 + h)];
+    root.draw(&Rectangle::new(frame, WHITE.mix(0.85).filled()))
+        .map_err(draw_err)?;
+    root.draw(&Rectangle::new(frame, LEGEND_BORDER.stroke_width(1)))
+        .map_err(draw_err)?;
+    let margin = m.legend_margin() as i32;
+    let icon = m.legend_icon() as i32;
+    let row = legend.row_h;
+    let line_width = m.line_width();
+    let (dash, gap) = m.dash(SERIES_DASH);
+    let text = text_style(m.legend_font_px()).pos(Pos::new(HPos::Left, VPos::Center));
+    for (i, (label, kind)) in legend.entries.iter().enumerate() {
+        let (column, line) = (i % legend.columns, i / legend.columns);
+        let y = y0 + margin + ((line as f64 + 0.5) * row).round() as i32;
+        let x = x0 + margin + column as i32 * legend.column_w;
+        let stroke = vec![(x, y), (x + icon, y)];
+        match *kind {
+            LegendIcon::Line { color, dashed } => {
+                let style = color.stroke_width(line_width);
+                if dashed {
+                    root.draw(&DashedPathElement::new(stroke, dash, gap, style))
+                } else {
+                    root.draw(&PathElement::new(stroke, style))
+                }
+                .map_err(draw_err)?;
+            }
+            LegendIcon::HLine { dash: pattern } => {
+                let (d, g) = m.dash(pattern);
+                let style = HLINE_COLOR.stroke_width(m.hline_width());
+                root.draw(&DashedPathElement::new(stroke, d, g, style))
+                    .map_err(draw_err)?;
+            }
+            LegendIcon::Marker { shape, filled } => {
+                let look = MarkerLook {
+                    shape,
+                    color: BLACK,
+                    filled,
+                    radius: m.marker_radius() as i32,
+                    stroke: m.px(2.0),
+                };
+                draw_marker(root, (x + icon / 2, y), look)?;
+            }
+        }
+        root.draw(&Text::new(
+            label.clone(),
+            (x + m.legend_area() as i32, y),
+            text.clone(),
+        ))
+        .map_err(draw_err)?;
+    }
+    Ok(())
 }

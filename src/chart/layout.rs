@@ -2,7 +2,6 @@
 //! area, clipping of lines to it, and where the legend goes.
 
 use plotters::element::MultiLineText;
-use plotters::prelude::SeriesLabelPosition;
 use plotters::style::RGBColor;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
@@ -15,6 +14,15 @@ use super::*;
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct Layout {
     pub(super) metrics: Metrics,
+    /// The SVG's height: the chart's, or taller for a legend outside the
+    /// plot that needs it.
+    pub(super) height: u32,
+    /// Width kept right of the plot (after its margin) for a legend
+    /// outside it; 0 otherwise.
+    pub(super) legend_band: u32,
+    /// Height kept under the x-axis labels for a legend below the plot;
+    /// 0 otherwise.
+    pub(super) legend_drop: u32,
     pub(super) margin_top: u32,
     pub(super) margin_right: u32,
     pub(super) margin_bottom: u32,
@@ -36,21 +44,41 @@ pub(super) struct Layout {
     pub(super) legend: Option<Legend>,
 }
 
-/// The legend's entries, box size (pixels) and corner.
+/// The legend's entries, box size (pixels) and place.
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct Legend {
     pub(super) entries: Vec<(String, LegendIcon)>,
     pub(super) size: (i32, i32),
-    pub(super) corner: Corner,
+    pub(super) place: Place,
+    /// Entries are laid out row by row in this many columns.
+    pub(super) columns: usize,
+    /// Width of one column (icon and text), pixels.
+    pub(super) column_w: i32,
+    /// Height of one row, pixels.
+    pub(super) row_h: f64,
+}
+
+/// Where the legend sits.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Place {
+    /// In a corner of the plot, over no data.
+    Corner(Corner),
+    /// Right of the plot.
+    Right,
+    /// Under the x-axis title, in columns across the chart.
+    Below,
 }
 
 impl Layout {
     pub(super) fn compute(chart: &Chart) -> Result<Self, FigureError> {
-        let (width, height) = (chart.width, chart.height);
+        let (width, mut height) = (chart.width, chart.height);
         if width == 0 || height == 0 || width > MAX_SIDE || height > MAX_SIDE {
             return Err(FigureError::InvalidSize { width, height });
         }
-        let too_small = || FigureError::TooSmall { width, height };
+        let too_small = || FigureError::TooSmall {
+            width,
+            height: chart.height,
+        };
         let metrics = Metrics::new(width);
         let (x_extent, y_extent) = data_extents(chart);
         let base_x = match chart.x_range {
@@ -84,14 +112,16 @@ impl Layout {
         let mut y_label_w = text_size(tick_px, "0.0")?.0;
         let mut margin_right = metrics.px(12.0);
         let mut round = 0;
+        let mut legend_band = 0;
+        let mut legend_drop = 0;
         loop {
             let y_area = y_desc_block + y_label_w + metrics.label_dist() + metrics.px(2.0);
             let plot_w = width
-                .checked_sub(margin_left + margin_right + y_area)
+                .checked_sub(margin_left + margin_right + legend_band + y_area)
                 .filter(|w| *w >= MIN_PLOT_PX)
                 .ok_or_else(too_small)?;
             let plot_h = height
-                .checked_sub(margin_top + margin_bottom + x_area)
+                .checked_sub(margin_top + margin_bottom + legend_drop + x_area)
                 .filter(|h| *h >= MIN_PLOT_PX)
                 .ok_or_else(too_small)?;
             // plotters maps a range onto (pixels - 1) steps.
@@ -104,6 +134,9 @@ impl Layout {
             };
             let mut layout = Layout {
                 metrics,
+                height,
+                legend_band,
+                legend_drop,
                 margin_top,
                 margin_right,
                 margin_bottom,
@@ -120,7 +153,33 @@ impl Layout {
                 y_format: TickFormat::Fixed(0),
                 legend: None,
             };
-            layout.place_legend(chart)?;
+            let outside = legend_band > 0 || legend_drop > 0;
+            layout.place_legend(chart, outside)?;
+            if let Some(legend) = &layout.legend
+                && !outside
+            {
+                match legend.place {
+                    Place::Corner(_) => {}
+                    Place::Right => {
+                        // Narrow the plot for the legend, and make the
+                        // chart taller if the legend is taller than the plot.
+                        legend_band = legend.size.0 as u32 + metrics.px(4.0);
+                        let needed = margin_top + legend.size.1 as u32 + margin_bottom + x_area;
+                        height = height.max(needed);
+                    }
+                    Place::Below => {
+                        // The chart grows by the legend; the plot keeps its size.
+                        legend_drop = legend.size.1 as u32 + metrics.px(6.0);
+                        height += legend_drop;
+                    }
+                }
+                if height > MAX_SIDE {
+                    return Err(too_small());
+                }
+                if legend_band > 0 || legend_drop > 0 {
+                    continue;
+                }
+            }
 
             let x_ticks = ticks(layout.x_range, layout.x_labels);
             let y_ticks = ticks(layout.y_range, layout.y_labels);
@@ -148,11 +207,12 @@ impl Layout {
         }
     }
 
-    /// Picks the legend corner covering the least data. When every corner
+    /// Picks the first legend corner covering no data. When every corner
     /// covers some and the y range is automatic (and free to change, i.e.
     /// not equal-aspect), raises the top of the y range so that the data
-    /// stays under an upper legend.
-    pub(super) fn place_legend(&mut self, chart: &Chart) -> Result<(), FigureError> {
+    /// stays under an upper legend; when that does not free a corner
+    /// either, or `outside` says so, the legend goes outside the plot.
+    pub(super) fn place_legend(&mut self, chart: &Chart, outside: bool) -> Result<(), FigureError> {
         let entries = legend_entries(chart, self.y_range);
         if entries.is_empty() {
             self.legend = None;
@@ -167,22 +227,61 @@ impl Layout {
         let (tw, th) = text.estimate_dimension().map_err(draw_err)?;
         let margin = m.legend_margin() as i32;
         let size = (tw + m.legend_area() as i32 + 2 * margin, th + 2 * margin);
-
-        let (mut corner, covered) = best_corner(self, size, &coverage_samples(chart, self)?);
+        let row_h = f64::from(th) / entries.len() as f64;
+        let column_w = tw + m.legend_area() as i32;
+        let legend = |place| Legend {
+            entries: entries.clone(),
+            size,
+            place,
+            columns: 1,
+            column_w,
+            row_h,
+        };
+        let outside_legend = || {
+            if !chart.legend_below {
+                return legend(Place::Right);
+            }
+            // As many columns as the chart's width holds.
+            let gap = m.px(16.0) as i32;
+            let room = self.plot_w as i32 + self.y_area as i32 - 2 * margin;
+            let columns = ((room + gap) / (column_w + gap)).clamp(1, entries.len() as i32) as usize;
+            let rows = entries.len().div_ceil(columns);
+            Legend {
+                entries: entries.clone(),
+                size: (
+                    columns as i32 * (column_w + gap) - gap + 2 * margin,
+                    (rows as f64 * row_h).ceil() as i32 + 2 * margin,
+                ),
+                place: Place::Below,
+                columns,
+                column_w: column_w + gap,
+                row_h,
+            }
+        };
+        if outside {
+            self.legend = Some(outside_legend());
+            return Ok(());
+        }
+        let (mut corner, mut covered) = best_corner(self, size, &coverage_samples(chart, self)?);
         let span = f64::from(self.plot_h - 1);
         let band = f64::from(size.1 + 5 + 2 * m.px(4.0) as i32);
         if covered > 0 && chart.y_range.is_none() && !chart.equal_aspect && band <= span / 2.0 {
             let (lo, hi) = self.y_range;
             let raised = (lo, lo + (hi - lo) * span / (span - band));
             if usable(raised.0, raised.1) {
+                let before = self.y_range;
                 self.y_range = raised;
-                corner = best_corner(self, size, &coverage_samples(chart, self)?).0;
+                (corner, covered) = best_corner(self, size, &coverage_samples(chart, self)?);
+                if covered > 0 {
+                    // Headroom did not help: keep the fitted range.
+                    self.y_range = before;
+                }
             }
         }
-        self.legend = Some(Legend {
-            entries,
-            size,
-            corner,
+        self.legend = Some(if covered == 0 {
+            legend(Place::Corner(corner))
+        } else {
+            outside_legend()
         });
         Ok(())
     }
@@ -198,6 +297,30 @@ impl Layout {
 
     pub(super) fn shows_hline(&self, h: &HLine) -> bool {
         h.y.is_finite() && (self.y_range.0..=self.y_range.1).contains(&h.y)
+    }
+
+    /// Top-left pixel of the plotting area on the canvas.
+    pub(super) fn plot_origin(&self) -> (i32, i32) {
+        (
+            (self.margin_left + self.y_area) as i32,
+            self.margin_top as i32,
+        )
+    }
+
+    /// Top-left pixel of the legend box on the canvas.
+    pub(super) fn legend_origin(&self, legend: &Legend) -> (i32, i32) {
+        let (x, y) = self.plot_origin();
+        match legend.place {
+            Place::Corner(corner) => {
+                let (dx, dy) = corner.origin(legend.size, (self.plot_w as i32, self.plot_h as i32));
+                (x + dx, y + dy)
+            }
+            Place::Right => (x + (self.plot_w + self.margin_right) as i32, y),
+            Place::Below => (
+                self.margin_left as i32,
+                y + (self.plot_h + self.x_area) as i32 + self.metrics.px(6.0) as i32,
+            ),
+        }
     }
 }
 
@@ -331,7 +454,7 @@ pub(super) fn thin(line: &mut Vec<Point>, layout: &Layout) {
 pub(super) enum LegendIcon {
     Line { color: RGBColor, dashed: bool },
     HLine { dash: (f64, f64) },
-    Marker { filled: bool },
+    Marker { shape: Shape, filled: bool },
 }
 
 /// Inside corners of the plot, in order of preference.
@@ -351,17 +474,7 @@ impl Corner {
         Corner::LowerLeft,
     ];
 
-    pub(super) fn position(self) -> SeriesLabelPosition {
-        match self {
-            Corner::UpperRight => SeriesLabelPosition::UpperRight,
-            Corner::UpperLeft => SeriesLabelPosition::UpperLeft,
-            Corner::LowerRight => SeriesLabelPosition::LowerRight,
-            Corner::LowerLeft => SeriesLabelPosition::LowerLeft,
-        }
-    }
-
-    /// Top-left pixel of a `size` box here, as plotters'
-    /// `layout_label_area` places it (5 px inset).
+    /// Top-left pixel of a `size` box here, inside the plot (5 px inset).
     pub(super) fn origin(self, size: (i32, i32), plot: (i32, i32)) -> (i32, i32) {
         let x = match self {
             Corner::UpperRight | Corner::LowerRight => plot.0 - size.0 - 5,
@@ -398,17 +511,21 @@ pub(super) fn legend_entries(chart: &Chart, y_range: (f64, f64)) -> Vec<(String,
         }
     }
     let finite = |m: &&Marker| m.x.is_finite() && m.y.is_finite();
-    if chart.markers.iter().filter(finite).any(|m| m.filled) {
-        entries.push((
-            clean_text(chart.marker_names.0.trim()),
-            LegendIcon::Marker { filled: true },
-        ));
-    }
-    if chart.markers.iter().filter(finite).any(|m| !m.filled) {
-        entries.push((
-            clean_text(chart.marker_names.1.trim()),
-            LegendIcon::Marker { filled: false },
-        ));
+    for name in &chart.marker_names {
+        let drawn = chart
+            .markers
+            .iter()
+            .filter(finite)
+            .any(|m| m.shape == name.shape && m.filled == name.filled);
+        if drawn && !name.name.trim().is_empty() {
+            entries.push((
+                clean_text(name.name.trim()),
+                LegendIcon::Marker {
+                    shape: name.shape,
+                    filled: name.filled,
+                },
+            ));
+        }
     }
     entries
 }
@@ -420,23 +537,33 @@ pub(super) fn best_corner(
     size: (i32, i32),
     samples: &[(i32, i32)],
 ) -> (Corner, usize) {
-    let plot = (layout.plot_w as i32, layout.plot_h as i32);
-    let pad = layout.metrics.px(4.0) as i32;
     let mut best = (Corner::UpperRight, usize::MAX);
     for corner in Corner::ALL {
-        let (x0, y0) = corner.origin(size, plot);
-        let covered = samples
-            .iter()
-            .filter(|(x, y)| {
-                (x0 - pad..=x0 + size.0 + pad).contains(x)
-                    && (y0 - pad..=y0 + size.1 + pad).contains(y)
-            })
-            .count();
+        let covered = corner_coverage(layout, corner, size, samples);
         if covered < best.1 {
             best = (corner, covered);
         }
     }
     best
+}
+
+/// How many `samples` a `size` legend box in `corner` covers, with a 4 px
+/// margin around it.
+pub(super) fn corner_coverage(
+    layout: &Layout,
+    corner: Corner,
+    size: (i32, i32),
+    samples: &[(i32, i32)],
+) -> usize {
+    let plot = (layout.plot_w as i32, layout.plot_h as i32);
+    let pad = layout.metrics.px(4.0) as i32;
+    let (x0, y0) = corner.origin(size, plot);
+    samples
+        .iter()
+        .filter(|(x, y)| {
+            (x0 - pad..=x0 + size.0 + pad).contains(x) && (y0 - pad..=y0 + size.1 + pad).contains(y)
+        })
+        .count()
 }
 
 /// Where a marker's label goes: above right of the point, flipped left or

@@ -18,14 +18,16 @@
 //!   margins; markers and reference lines outside them are left out (with
 //!   their legend entries). A chart without data still draws its axes (unit
 //!   ranges).
-//! * **Legend**: labelled series, then reference lines, then "kept
-//!   candidate" / "excluded candidate" for the marker kinds present, in a
-//!   white 85 %-opaque box inside the plot. It goes in the first corner
-//!   (upper right, upper left, lower right, lower left) that covers no data;
-//!   if none is free and the y range is automatic (and not equal-aspect),
-//!   the top of the y range is raised so the legend sits above the data,
-//!   as long as that costs at most half the plot height; otherwise the
-//!   least-covered corner is used.
+//! * **Legend**: labelled series, then reference lines, then the named
+//!   marker kinds present ([`Chart::marker_names`]), in a white box. It
+//!   never covers data: it goes in the first corner of the plot (upper
+//!   right, upper left, lower right, lower left) that covers no ink; if
+//!   none is free and the y range is automatic (and not equal-aspect), the
+//!   top of the y range is raised so the legend sits above the data, as
+//!   long as that costs at most half the plot height; otherwise it goes
+//!   outside the plot: on its right (the plot narrows, and the chart grows
+//!   taller if the legend needs it), or below it in columns for a chart
+//!   with [`Chart::legend_below`] (the chart grows taller). [`legend_placement`] says where.
 //! * **Text**: plotters is built without a font backend (no `ttf` feature),
 //!   so it uses its "naive" font module: text *sizes* are estimated from the
 //!   UTF-8 length (≈0.56 × font size per byte), and the SVG backend
@@ -98,9 +100,10 @@ pub struct Chart {
     pub series: Vec<Series>,
     /// Points (candidates), drawn on top of the lines.
     pub markers: Vec<Marker>,
-    /// What the legend calls filled and hollow markers, e.g. "kept
-    /// candidate" and "excluded candidate".
-    pub marker_names: (String, String),
+    /// What the legend calls the markers of each shape and fill, e.g.
+    /// "kept candidate" (filled circles) and "excluded candidate" (hollow
+    /// ones); an entry shows only when such a marker is drawn.
+    pub marker_names: Vec<MarkerName>,
     /// Horizontal reference lines (e.g. the documented rest position), drawn
     /// under the lines.
     pub hlines: Vec<HLine>,
@@ -117,6 +120,9 @@ pub struct Chart {
     /// The axis that would be squeezed gets a wider range instead, centred on
     /// the original one; this also applies to explicit ranges.
     pub equal_aspect: bool,
+    /// A legend that fits in no corner goes below the plot, in columns,
+    /// instead of right of it (for wide plots such as a plan view).
+    pub legend_below: bool,
 }
 
 /// One line of a [`Chart`].
@@ -143,9 +149,68 @@ pub struct Marker {
     pub y: f64,
     /// Index into [`PALETTE`] (modulo its length).
     pub color: usize,
-    /// Filled = kept candidate, hollow = excluded candidate (the legend says
-    /// so).
+    /// Filled or hollow (the legend's [`Chart::marker_names`] say what each means).
     pub filled: bool,
+    pub shape: Shape,
+}
+
+/// The outline of a marker.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Shape {
+    Circle,
+    Square,
+    Triangle,
+    Diamond,
+}
+
+/// The legend's name for markers of one shape and fill.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MarkerName {
+    pub shape: Shape,
+    pub filled: bool,
+    pub name: String,
+}
+
+impl MarkerName {
+    pub fn new(shape: Shape, filled: bool, name: impl Into<String>) -> MarkerName {
+        MarkerName {
+            shape,
+            filled,
+            name: name.into(),
+        }
+    }
+}
+
+/// Where the layout put a chart's legend.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LegendPlacement {
+    /// In a corner of the plot; `covered` counts the ink samples (points
+    /// along the lines every 3 px, marker outlines, marker labels) under
+    /// the box and its 4 px margin. The layout only chooses a corner
+    /// where this is zero.
+    Inside { covered: usize },
+    /// Right of the plot or below it, where no data can be.
+    Outside,
+}
+
+/// Where `chart`'s legend goes, as [`render_svg`] draws it; `None` when
+/// nothing has a legend entry.
+pub fn legend_placement(chart: &Chart) -> Result<Option<LegendPlacement>, FigureError> {
+    let layout = layout::Layout::compute(chart)?;
+    let Some(legend) = &layout.legend else {
+        return Ok(None);
+    };
+    Ok(Some(match legend.place {
+        layout::Place::Corner(corner) => LegendPlacement::Inside {
+            covered: layout::corner_coverage(
+                &layout,
+                corner,
+                legend.size,
+                &layout::coverage_samples(chart, &layout)?,
+            ),
+        },
+        layout::Place::Right | layout::Place::Below => LegendPlacement::Outside,
+    }))
 }
 
 /// A horizontal reference line across the whole plot.
@@ -235,7 +300,7 @@ pub fn render_svg(chart: &Chart) -> Result<String, FigureError> {
     let mut svg = String::new();
     let plot_dims = {
         let root =
-            SVGBackend::with_string(&mut svg, (chart.width, chart.height)).into_drawing_area();
+            SVGBackend::with_string(&mut svg, (chart.width, layout.height)).into_drawing_area();
         let dims = draw::draw(chart, &layout, &root)?;
         root.present().map_err(draw_err)?;
         dims

@@ -8,10 +8,10 @@ use super::*;
 
 fn sample() -> Chart {
     Chart {
-        marker_names: (
-            "kept candidate".to_string(),
-            "excluded candidate".to_string(),
-        ),
+        marker_names: vec![
+            MarkerName::new(Shape::Circle, true, "kept candidate"),
+            MarkerName::new(Shape::Circle, false, "excluded candidate"),
+        ],
         x_label: "Roll number".to_owned(),
         y_label: "Vehicle speed (mph)".to_owned(),
         series: vec![
@@ -35,6 +35,7 @@ fn sample() -> Chart {
                 y: 35.5,
                 color: 2,
                 filled: true,
+                shape: Shape::Circle,
             },
             Marker {
                 label: Some("L3".to_owned()),
@@ -42,6 +43,7 @@ fn sample() -> Chart {
                 y: 41.25,
                 color: 3,
                 filled: false,
+                shape: Shape::Circle,
             },
         ],
         hlines: vec![HLine {
@@ -53,15 +55,16 @@ fn sample() -> Chart {
         width: 640,
         height: 360,
         equal_aspect: false,
+        legend_below: false,
     }
 }
 
 fn empty(width: u32, height: u32) -> Chart {
     Chart {
-        marker_names: (
-            "kept candidate".to_string(),
-            "excluded candidate".to_string(),
-        ),
+        marker_names: vec![
+            MarkerName::new(Shape::Circle, true, "kept candidate"),
+            MarkerName::new(Shape::Circle, false, "excluded candidate"),
+        ],
         x_label: "Horizontal distance (m)".to_owned(),
         y_label: "Height (m)".to_owned(),
         series: vec![],
@@ -72,6 +75,7 @@ fn empty(width: u32, height: u32) -> Chart {
         width,
         height,
         equal_aspect: false,
+        legend_below: false,
     }
 }
 
@@ -207,6 +211,7 @@ fn non_finite_values_are_never_written() {
         y: 1.0,
         color: 0,
         filled: false,
+        shape: Shape::Circle,
     });
     chart.hlines.push(HLine {
         label: "bad line".to_owned(),
@@ -306,6 +311,7 @@ fn unusable_ranges_are_rejected() {
         y: 0.0,
         color: 0,
         filled: true,
+        shape: Shape::Circle,
     });
     chart.markers.push(Marker {
         label: None,
@@ -313,6 +319,7 @@ fn unusable_ranges_are_rejected() {
         y: 0.0,
         color: 0,
         filled: true,
+        shape: Shape::Circle,
     });
     assert!(matches!(
         render_svg(&chart),
@@ -474,8 +481,8 @@ fn legend_gets_headroom_when_every_corner_has_data() {
     let samples = coverage_samples(&chart, &layout).unwrap();
     assert_eq!(best_corner(&layout, legend.size, &samples).1, 0);
     assert!(matches!(
-        legend.corner,
-        Corner::UpperRight | Corner::UpperLeft
+        legend.place,
+        Place::Corner(Corner::UpperRight | Corner::UpperLeft)
     ));
     // The data is all still in range; only the top moved.
     let (x_extent, y_extent) = data_extents(&chart);
@@ -503,7 +510,10 @@ fn legend_prefers_a_free_corner_without_changing_ranges() {
         ..empty(640, 360)
     };
     let layout = Layout::compute(&chart).unwrap();
-    assert_eq!(layout.legend.as_ref().unwrap().corner, Corner::UpperLeft);
+    assert_eq!(
+        layout.legend.as_ref().unwrap().place,
+        Place::Corner(Corner::UpperLeft)
+    );
     assert_eq!(layout.y_range, fitted(data_extents(&chart).1));
 }
 
@@ -533,4 +543,83 @@ fn font_sizes_print_short() {
             assert!(decimals <= 1, "width {width}: font-size=\"{size}\"");
         }
     }
+}
+
+#[test]
+fn legend_goes_outside_when_no_corner_is_free() {
+    // An explicit range cannot be raised: the zigzag covers every corner.
+    let chart = Chart {
+        y_range: Some((0.0, 10.0)),
+        ..zigzag()
+    };
+    let layout = Layout::compute(&chart).unwrap();
+    let legend = layout.legend.as_ref().unwrap();
+    assert_eq!(legend.place, Place::Right);
+    assert_eq!(
+        legend_placement(&chart).unwrap(),
+        Some(LegendPlacement::Outside)
+    );
+    // The plot narrowed by the legend's width; the box starts right of it.
+    let inside = Layout::compute(&zigzag()).unwrap();
+    assert!(layout.plot_w + legend.size.0 as u32 <= inside.plot_w + layout.metrics.px(4.0));
+    let (x, _) = layout.legend_origin(legend);
+    let (plot_x, _) = layout.plot_origin();
+    assert!(x >= plot_x + layout.plot_w as i32);
+    assert!(x + legend.size.0 <= chart.width as i32);
+    // Below instead, in columns, for a wide chart: the plot keeps its size
+    // and the chart grows by the legend.
+    let below = Chart {
+        legend_below: true,
+        ..chart.clone()
+    };
+    let layout_below = Layout::compute(&below).unwrap();
+    let legend_below = layout_below.legend.as_ref().unwrap();
+    assert_eq!(legend_below.place, Place::Below);
+    assert_eq!(legend_below.columns, 2);
+    assert_eq!(layout_below.plot_h, inside.plot_h);
+    assert!(layout_below.height > below.height);
+    let (_, y) = layout_below.legend_origin(legend_below);
+    assert!(y >= (layout_below.margin_top + layout_below.plot_h + layout_below.x_area) as i32);
+    assert!(y + legend_below.size.1 <= layout_below.height as i32);
+    let svg = render_svg(&below).unwrap();
+    assert!(
+        svg.contains(&format!("height=\"{}\"", layout_below.height)),
+        "{}",
+        &svg[..200]
+    );
+}
+
+#[test]
+fn a_chosen_corner_covers_no_ink() {
+    for chart in [sample(), zigzag(), trajectory()] {
+        match legend_placement(&chart).unwrap() {
+            Some(LegendPlacement::Inside { covered }) => assert_eq!(covered, 0),
+            Some(LegendPlacement::Outside) | None => {}
+        }
+    }
+}
+
+#[test]
+fn marker_shapes_and_their_legend_entries() {
+    let mut chart = sample();
+    chart
+        .marker_names
+        .push(MarkerName::new(Shape::Triangle, true, "ejection"));
+    chart
+        .marker_names
+        .push(MarkerName::new(Shape::Diamond, false, "unused kind"));
+    chart.markers.push(Marker {
+        label: None,
+        x: 2.5,
+        y: 43.0,
+        color: 1,
+        filled: true,
+        shape: Shape::Triangle,
+    });
+    let svg = render_svg(&chart).unwrap();
+    let texts = texts(&svg);
+    assert!(texts.iter().any(|t| t == "ejection"), "{texts:?}");
+    // A kind no marker has stays out of the legend.
+    assert!(!texts.iter().any(|t| t == "unused kind"));
+    assert!(svg.contains("<polygon"), "a filled triangle is a polygon");
 }

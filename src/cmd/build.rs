@@ -9,7 +9,7 @@ use ejreport::error::{Classify, ErrorClass};
 use ejreport::folder::batch::{self, Outcome};
 use ejreport::folder::build::{BuildError, BuildOptions, Built, build};
 use ejreport::report::Templates;
-use ejreport::typeset::Engine;
+use ejreport::typeset::{Engine, PdfStandards};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -43,6 +43,15 @@ pub struct BuildFlags {
     /// Stop after writing report.typ (no PDF).
     #[arg(long)]
     pub no_pdf: bool,
+    /// The PDF standards the report meets: a-3b (archival, the default),
+    /// a-3u, a-3a, a-4f, ua-1 (accessible), a PDF/A with ua-1 such as
+    /// a-3b,ua-1, or none. Each allows the attached case and results.
+    #[arg(long, value_name = "LIST", default_value = "a-3b", value_parser = parse_standards)]
+    pub pdf_standard: PdfStandards,
+}
+
+fn parse_standards(text: &str) -> Result<PdfStandards, String> {
+    PdfStandards::parse(text)
 }
 
 impl BuildFlags {
@@ -63,6 +72,7 @@ impl BuildFlags {
                 .clone()
                 .map_or(Templates::Builtin, Templates::Dir),
             engine,
+            pdf_standards: self.pdf_standard.clone(),
             source_date_epoch: source_date_epoch()?,
             command: std::env::args().collect(),
         })

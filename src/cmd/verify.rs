@@ -1,4 +1,5 @@
-//! `ejreport verify OUTDIR|FILE.zip`: rebuild and compare with the manifest.
+//! `ejreport verify OUTDIR|FILE.zip|report.pdf`: rebuild and compare with
+//! the manifest, or with the data files a report PDF carries.
 
 use std::path::PathBuf;
 
@@ -8,15 +9,22 @@ use ejreport::typeset::Engine;
 
 /// Exit codes, shown in `verify --help`.
 pub const EXIT_HELP: &str = "\
+A report PDF is verified from the files it carries: its attached case file is
+rebuilt (without PDF) and the rebuild's candidates.csv and results.json (or a
+calibration's calibration.csv and calibration.json) must equal the attached
+ones byte for byte.
+
 Exit codes: 0 reproduced (every file identical); 1 not reproduced (a file
 missing, edited after the build, added, or rebuilt differently; the list says
-which); 2 the input is not a build folder or package; 3 every data file
-identical but report.pdf rebuilt differently on another platform or Typst
-engine, which Typst does not promise to reproduce byte for byte.";
+which); 2 the input is not a build folder, package or report PDF with an
+attached case; 3 every data file identical but report.pdf rebuilt differently
+on another platform or Typst engine, which Typst does not promise to
+reproduce byte for byte.";
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// A build folder (holding manifest.json) or a zip made by `ejreport package`.
+    /// A build folder (holding manifest.json), a zip made by `ejreport
+    /// package`, or a report PDF (which carries its case and data files).
     input: PathBuf,
     /// Typeset the rebuild with this external `typst` program instead of the embedded compiler.
     #[arg(long, value_name = "PATH", env = "TYPST")]
@@ -48,9 +56,14 @@ pub fn run(args: Args) -> Result<u8, Failure> {
         Err(_) => ejreport::folder::sandbox::DEFAULT_MEMORY,
     };
     let how = verify::Rebuild::Sandboxed { program, memory };
-    let verification = verify::verify_with(&args.input, &engine, &how).map_err(Failure::from)?;
-    let verdict = verification.verdict();
-    let summary = verification.summary();
+    let (verdict, summary) = if verify::is_pdf(&args.input) {
+        let v = verify::verify_pdf(&args.input, &how).map_err(Failure::from)?;
+        (v.verdict(), v.summary())
+    } else {
+        let v = verify::verify_with(&args.input, &engine, &how).map_err(Failure::from)?;
+        (v.verdict(), v.summary())
+    };
+    // A reproduction is the answer (stdout); anything else is a problem.
     if verdict == Verdict::Reproduced {
         super::emit(&summary)?;
     } else {

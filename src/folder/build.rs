@@ -27,7 +27,7 @@ use crate::export;
 use crate::folder::manifest::{self, Kind, Provenance};
 use crate::report::{self, Templates};
 use crate::tool::files;
-use crate::typeset::{self, Engine};
+use crate::typeset::{self, Engine, PdfSettings, PdfStandards};
 
 /// Options of one build.
 #[derive(Debug, Clone)]
@@ -37,6 +37,8 @@ pub struct BuildOptions {
     pub templates: Templates,
     /// How to make the PDF; `None` stops at `report.typ` (`--no-pdf`).
     pub engine: Option<Engine>,
+    /// The standards the PDF must meet ([`PdfStandards::archival`] by default).
+    pub pdf_standards: PdfStandards,
     /// `SOURCE_DATE_EPOCH`, used as the PDF date when the case has no `date`.
     pub source_date_epoch: Option<i64>,
     /// The command line that asked for the build, recorded in the manifest.
@@ -197,12 +199,10 @@ fn case_output(
 ) -> Result<Output, BuildError> {
     let case = super::input::parse_case(case_path, source)?;
     // A measured history travels with the build, at the path the case gives.
-    let (binary, attachments) = match &case.vehicle.motion {
-        crate::case::MotionInput::History(h) => (
-            vec![(h.file.clone(), h.bytes.as_ref().clone())],
-            vec![h.file.clone()],
-        ),
-        crate::case::MotionInput::Reconstructed(_) => (Vec::new(), Vec::new()),
+    let attachments = case.vehicle.motion.referenced_files();
+    let binary = match &case.vehicle.motion {
+        crate::case::MotionInput::History(h) => vec![(h.file.clone(), h.bytes.as_ref().clone())],
+        crate::case::MotionInput::Reconstructed(_) => Vec::new(),
     };
     let analysis = analyse(&case);
     let rendered = report::render(&analysis, file_name, source, templates)?;
@@ -321,15 +321,7 @@ fn stage_and_swap(
     for (file, text) in &output.files {
         write(root, file, text)?;
     }
-    let pdf = match &options.engine {
-        Some(engine) => {
-            let bytes = typeset::compile_pdf(engine, root, files::REPORT_TYP, output.timestamp)?;
-            fs::write(root.join(files::REPORT_PDF), bytes)
-                .map_err(io(&root.join(files::REPORT_PDF)))?;
-            true
-        }
-        None => false,
-    };
+    // Before typesetting: the PDF attaches the case's histories.
     for (name, bytes) in &output.binary {
         let path = root.join(name);
         if let Some(parent) = path.parent() {
@@ -337,6 +329,19 @@ fn stage_and_swap(
         }
         fs::write(&path, bytes).map_err(io(&path))?;
     }
+    let pdf = match &options.engine {
+        Some(engine) => {
+            let settings = PdfSettings {
+                timestamp: output.timestamp,
+                standards: options.pdf_standards.clone(),
+            };
+            let bytes = typeset::compile(engine, root, files::REPORT_TYP, &settings)?.pdf;
+            fs::write(root.join(files::REPORT_PDF), bytes)
+                .map_err(io(&root.join(files::REPORT_PDF)))?;
+            true
+        }
+        None => false,
+    };
     manifest::write(
         root,
         &Provenance {
@@ -346,6 +351,7 @@ fn stage_and_swap(
             input: &output.input,
             attachments: &output.attachments,
             engine: options.engine.as_ref(),
+            pdf_standards: &options.pdf_standards,
             command: &options.command,
             source_date_epoch: options.source_date_epoch,
         },

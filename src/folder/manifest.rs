@@ -39,6 +39,11 @@ pub struct Manifest {
     pub platform: String,
     /// The Typst engine, or `None` for a build without PDF (`--no-pdf`).
     pub engine: Option<EngineRecord>,
+    /// The PDF standards the PDF was made to (`a-3b`, `none`, ...), as
+    /// `--pdf-standard` takes them; absent for a build without PDF, and in
+    /// manifests older than the option (whose PDFs followed none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pdf_standard: Option<String>,
     /// The command line of the build, as the shell passed it but with the
     /// program as its name and every absolute path as its last component
     /// (see [`portable_command`]).
@@ -230,6 +235,8 @@ pub struct Provenance<'a> {
     /// The files the case refers to, inside the folder.
     pub attachments: &'a [String],
     pub engine: Option<&'a Engine>,
+    /// The standards of the PDF (when there is one).
+    pub pdf_standards: &'a crate::typeset::PdfStandards,
     pub command: &'a [String],
     pub source_date_epoch: Option<i64>,
 }
@@ -264,6 +271,9 @@ pub fn write(root: &Path, provenance: &Provenance) -> io::Result<Manifest> {
         },
         platform: platform(),
         engine: provenance.engine.map(EngineRecord::of),
+        pdf_standard: provenance
+            .engine
+            .map(|_| provenance.pdf_standards.to_string()),
         command: portable_command(provenance.command),
         source_date_epoch: provenance.source_date_epoch,
         kind: provenance.kind,

@@ -1,13 +1,14 @@
 //! The output folder: one case file becomes one folder, written atomically
 //! ([`build`]), recorded for reproduction ([`manifest`]), built in batches
 //! ([`batch`]), zipped for a reviewer ([`package`]), rebuilt and compared
-//! ([`verify`]) and rebuilt on every save ([`watch`]).
+//! ([`verify`], also from a report PDF's attached files, [`attached`]) and rebuilt on every save ([`watch`]).
 //!
 //! This is the one layer below the command line that touches the file
 //! system. It calls the pure pipeline ([`crate::analysis`],
 //! [`crate::report`], [`crate::export`]) and the typesetter
 //! ([`crate::typeset`]); nothing below it calls back up.
 
+pub mod attached;
 pub mod batch;
 pub mod build;
 pub mod input;

@@ -10,41 +10,52 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
 use super::build::output_name;
-use super::manifest::{self, Manifest};
-use crate::typeset::Engine;
+use crate::typeset::{Engine, PdfStandards};
 
 /// The default memory budget of a rebuild: the validation case's build with
 /// its PDF fits in 512 MiB of address space (measured with `ulimit -v`).
 pub const DEFAULT_MEMORY: u64 = 2 * 1024 * 1024 * 1024;
 
-/// Rebuilds the folder `dir` into `out_dir` with `program` (`ejreport`),
-/// at most `memory` bytes of address space; the rebuilt folder, or why not.
+/// What a rebuild builds, and how.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RebuildSpec {
+    /// The case (or calibration) file.
+    pub case: PathBuf,
+    /// The user templates the build used, if any.
+    pub templates: Option<PathBuf>,
+    /// The engine of the PDF; `None` rebuilds without PDF.
+    pub engine: Option<Engine>,
+    pub pdf_standards: PdfStandards,
+    pub source_date_epoch: Option<i64>,
+}
+
+/// Runs `ejreport build` as `spec` says into `out_dir` with `program`
+/// (`ejreport`), at most `memory` bytes of address space; the rebuilt
+/// folder, or why not.
 pub fn rebuild(
     program: &Path,
     memory: u64,
-    dir: &Path,
-    recorded: &Manifest,
-    engine: Option<&Engine>,
+    spec: &RebuildSpec,
     out_dir: &Path,
 ) -> Result<PathBuf, String> {
-    let case = dir.join(&recorded.input.path);
+    let case = &spec.case;
     let mut command = Command::new(program);
     command
         .arg("build")
-        .arg(&case)
+        .arg(case)
         .arg("--out")
         .arg(out_dir)
+        .arg("--pdf-standard")
+        .arg(spec.pdf_standards.to_string())
         .env_remove("TYPST")
         .env_remove("SOURCE_DATE_EPOCH")
         .stdin(Stdio::null())
         .stdout(Stdio::null())
         .stderr(Stdio::piped());
-    if !recorded.templates.is_empty() {
-        command
-            .arg("--templates")
-            .arg(dir.join(manifest::TEMPLATES_DIR));
+    if let Some(templates) = &spec.templates {
+        command.arg("--templates").arg(templates);
     }
-    match engine {
+    match &spec.engine {
         None => {
             command.arg("--no-pdf");
         }
@@ -53,7 +64,7 @@ pub fn rebuild(
             command.arg("--typst").arg(program);
         }
     }
-    if let Some(epoch) = recorded.source_date_epoch {
+    if let Some(epoch) = spec.source_date_epoch {
         command.env("SOURCE_DATE_EPOCH", epoch.to_string());
     }
     limit_memory(&mut command, memory);
@@ -68,7 +79,7 @@ pub fn rebuild(
         .wait()
         .map_err(|e| format!("the rebuild did not finish: {e}"))?;
     if status.success() {
-        return Ok(out_dir.join(output_name(&case)));
+        return Ok(out_dir.join(output_name(case)));
     }
     let mib = memory / (1024 * 1024);
     if out_of_memory(&status, &stderr) {

@@ -10,11 +10,12 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use crate::folder::build::{BuildError, BuildOptions, build};
+use crate::folder::build::{BuildOptions, build};
 use crate::folder::manifest::{self, Departure, EngineRecord, Manifest, ManifestError};
 use crate::folder::package::{self, PackageError};
+pub use crate::folder::sandbox::RebuildSpec;
 use crate::report::Templates;
-use crate::typeset::Engine;
+use crate::typeset::{Engine, PdfStandards};
 
 /// The file whose rebuild may differ across platforms without the data differing.
 pub const PDF: &str = crate::tool::files::REPORT_PDF;
@@ -278,20 +279,14 @@ pub fn verify_with(
         ));
         return Ok(verification);
     }
-    let rebuild_root = scratch.path().join("rebuild");
-    let rebuilt = match how {
-        Rebuild::InProcess => {
-            rebuild(&dir, &verification.manifest, engine, &rebuild_root).map_err(|e| e.to_string())
+    let spec = match folder_rebuild(&dir, &verification.manifest, engine) {
+        Ok(spec) => spec,
+        Err(e) => {
+            verification.rebuild_error = Some(e);
+            return Ok(verification);
         }
-        Rebuild::Sandboxed { program, memory } => super::sandbox::rebuild(
-            program,
-            *memory,
-            &dir,
-            &verification.manifest,
-            engine.as_ref(),
-            &rebuild_root,
-        ),
     };
+    let rebuilt = how.run(&spec, &scratch.path().join("rebuild"));
     match rebuilt {
         Ok(rebuilt) => {
             verification.differences =
@@ -338,26 +333,53 @@ pub enum Rebuild {
     Sandboxed { program: PathBuf, memory: u64 },
 }
 
-/// Builds the folder's case again into `out_dir`, as the manifest says it was built.
-fn rebuild(
+/// A build folder's case, rebuilt as its manifest says it was built;
+/// `engine` typesets the PDF (when the build had one).
+fn folder_rebuild(
     dir: &Path,
     recorded: &Manifest,
     engine: Option<Engine>,
-    out_dir: &Path,
-) -> Result<PathBuf, BuildError> {
-    let templates = if recorded.templates.is_empty() {
-        Templates::Builtin
-    } else {
-        Templates::Dir(dir.join(manifest::TEMPLATES_DIR))
+) -> Result<RebuildSpec, String> {
+    let pdf_standards = match &recorded.pdf_standard {
+        Some(text) => {
+            PdfStandards::parse(text).map_err(|e| format!("the manifest's pdf_standard: {e}"))?
+        }
+        None => PdfStandards::none(),
     };
-    let options = BuildOptions {
-        out_dir: out_dir.to_path_buf(),
-        templates,
+    Ok(RebuildSpec {
+        case: dir.join(&recorded.input.path),
+        templates: (!recorded.templates.is_empty()).then(|| dir.join(manifest::TEMPLATES_DIR)),
         engine,
+        pdf_standards,
         source_date_epoch: recorded.source_date_epoch,
-        command: vec!["verify".to_string()],
-    };
-    Ok(build(&dir.join(&recorded.input.path), &options)?.dir)
+    })
+}
+
+impl Rebuild {
+    /// Builds `spec` into `out_dir`: the rebuilt folder, or why not.
+    pub fn run(&self, spec: &RebuildSpec, out_dir: &Path) -> Result<PathBuf, String> {
+        match self {
+            Rebuild::InProcess => {
+                let options = BuildOptions {
+                    out_dir: out_dir.to_path_buf(),
+                    templates: spec
+                        .templates
+                        .clone()
+                        .map_or(Templates::Builtin, Templates::Dir),
+                    engine: spec.engine.clone(),
+                    pdf_standards: spec.pdf_standards.clone(),
+                    source_date_epoch: spec.source_date_epoch,
+                    command: vec!["verify".to_string()],
+                };
+                build(&spec.case, &options)
+                    .map(|built| built.dir)
+                    .map_err(|e| e.to_string())
+            }
+            Rebuild::Sandboxed { program, memory } => {
+                super::sandbox::rebuild(program, *memory, spec, out_dir)
+            }
+        }
+    }
 }
 
 /// The rebuild's outputs against the manifest's.
@@ -380,4 +402,261 @@ fn compare(recorded: &Manifest, rebuilt: &Path) -> std::io::Result<Vec<Differenc
         }
     }
     Ok(differences)
+}
+
+/// The data files a rebuild from a PDF's attached input compares: the
+/// results a case or calibration report presents.
+pub const DATA_FILES: [&str; 4] = [
+    crate::tool::files::CANDIDATES_CSV,
+    crate::tool::files::RESULTS_JSON,
+    crate::tool::files::CALIBRATION_CSV,
+    crate::tool::files::CALIBRATION_JSON,
+];
+
+/// What a verification of a report PDF found: its attached input rebuilt
+/// without PDF, and the rebuild's data files against the attached ones.
+#[derive(Debug, Clone)]
+pub struct PdfVerification {
+    /// The attached files' names, in the PDF's order.
+    pub attached: Vec<String>,
+    /// The attached case (or calibration) file.
+    pub input: String,
+    /// The PDF/A part and conformance its XMP metadata claims (`PDF/A-3B`).
+    pub claimed_standard: Option<String>,
+    /// The data files compared and found identical.
+    pub identical: Vec<String>,
+    /// `Differs` (attached and rebuilt differ), `NotProduced` (attached,
+    /// not rebuilt), `Extra` (rebuilt, not attached).
+    pub differences: Vec<Difference>,
+    pub rebuild_error: Option<String>,
+}
+
+impl PdfVerification {
+    pub fn verdict(&self) -> Verdict {
+        if self.rebuild_error.is_none() && self.differences.is_empty() && !self.identical.is_empty()
+        {
+            Verdict::Reproduced
+        } else {
+            Verdict::Failed
+        }
+    }
+
+    /// The report `verify` prints.
+    pub fn summary(&self) -> String {
+        let mut out = String::new();
+        let _ = writeln!(
+            out,
+            "attached: {} ({})",
+            self.attached.join(", "),
+            match &self.claimed_standard {
+                Some(standard) => format!("the PDF claims {standard}"),
+                None => "the PDF claims no PDF/A standard".to_string(),
+            }
+        );
+        if let Some(error) = &self.rebuild_error {
+            let _ = writeln!(
+                out,
+                "rebuild of the attached {} failed: {error}",
+                self.input
+            );
+        }
+        for difference in &self.differences {
+            let line = match difference {
+                Difference::Differs(p) => format!(
+                    "differs: {p} (the attached case rebuilds other bytes than the PDF carries)"
+                ),
+                Difference::NotProduced(p) => {
+                    format!("not rebuilt: {p} (attached, not produced by the rebuild)")
+                }
+                Difference::Extra(p) => {
+                    format!("not attached: {p} (produced by the rebuild, not in the PDF)")
+                }
+            };
+            let _ = writeln!(out, "{line}");
+        }
+        let _ = match self.verdict() {
+            Verdict::Reproduced => writeln!(
+                out,
+                "reproduced: the attached {} rebuilds {} byte for byte",
+                self.input,
+                self.identical.join(" and ")
+            ),
+            _ => writeln!(
+                out,
+                "NOT reproduced: the attached {} does not rebuild the data files the PDF carries",
+                self.input
+            ),
+        };
+        out
+    }
+}
+
+/// Why a PDF cannot be verified at all.
+#[derive(Debug, thiserror::Error)]
+pub enum PdfVerifyError {
+    #[error("{}: {source}", path.display())]
+    Read {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error("{}: {source}", path.display())]
+    Attached {
+        path: PathBuf,
+        source: super::attached::AttachedError,
+    },
+    #[error("{}: {why}", path.display())]
+    NoInput { path: PathBuf, why: String },
+    #[error("{}: {source}", path.display())]
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+}
+
+/// True when `path` is a file that starts like a PDF.
+pub fn is_pdf(path: &Path) -> bool {
+    use std::io::Read as _;
+    let mut head = [0u8; 5];
+    std::fs::File::open(path)
+        .and_then(|mut f| f.read_exact(&mut head))
+        .is_ok()
+        && &head == b"%PDF-"
+}
+
+/// Verifies a report PDF from the files it carries: extracts them, rebuilds
+/// the attached case (or calibration) file without PDF, as `how` says, and
+/// compares the rebuild's data files with the attached ones.
+pub fn verify_pdf(pdf: &Path, how: &Rebuild) -> Result<PdfVerification, PdfVerifyError> {
+    use std::io::Read as _;
+    let read = |source| PdfVerifyError::Read {
+        path: pdf.to_path_buf(),
+        source,
+    };
+    let mut bytes = Vec::new();
+    std::fs::File::open(pdf)
+        .map_err(read)?
+        .take(super::attached::MAX_PDF_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(read)?;
+    if bytes.len() as u64 > super::attached::MAX_PDF_BYTES {
+        return Err(read(std::io::Error::other(format!(
+            "it is larger than {} bytes",
+            super::attached::MAX_PDF_BYTES
+        ))));
+    }
+    let files = super::attached::read(&bytes).map_err(|source| PdfVerifyError::Attached {
+        path: pdf.to_path_buf(),
+        source,
+    })?;
+    let no_input = |why: String| PdfVerifyError::NoInput {
+        path: pdf.to_path_buf(),
+        why,
+    };
+    if files.is_empty() {
+        return Err(no_input(
+            "it carries no attached files (a report built before ejreport attached its inputs, or with templates that do not attach them); verify its build folder or package instead".to_string(),
+        ));
+    }
+    let inputs: Vec<&super::attached::Attached> = files
+        .iter()
+        .filter(|f| f.relationship.as_deref() == Some("Source"))
+        .filter(|f| f.name.ends_with(".yaml") || f.name.ends_with(".yml"))
+        .collect();
+    let input =
+        match inputs.as_slice() {
+            [one] => one.name.clone(),
+            [] => return Err(no_input(
+                "none of its attached files is a case file (a .yaml file attached as its source)"
+                    .to_string(),
+            )),
+            _ => {
+                return Err(no_input(format!(
+                    "it carries {} case files; a report carries one",
+                    inputs.len()
+                )));
+            }
+        };
+    let mut names: Vec<&str> = files.iter().map(|f| f.name.as_str()).collect();
+    names.sort_unstable();
+    if let Some(pair) = names.windows(2).find(|w| w[0] == w[1]) {
+        return Err(no_input(format!(
+            "it carries two files named {:?}",
+            pair[0]
+        )));
+    }
+    let io = |path: &Path| {
+        let path = path.to_path_buf();
+        move |source| PdfVerifyError::Io { path, source }
+    };
+    let scratch = tempfile::Builder::new()
+        .prefix("ejreport-verify-")
+        .tempdir()
+        .map_err(io(&std::env::temp_dir()))?;
+    let unpacked = scratch.path().join("attached");
+    for file in &files {
+        let path = unpacked.join(&file.name);
+        if let Some(parent) = path.parent() {
+            std::fs::create_dir_all(parent).map_err(io(parent))?;
+        }
+        std::fs::write(&path, &file.bytes).map_err(io(&path))?;
+    }
+    let mut verification = PdfVerification {
+        attached: files.iter().map(|f| f.name.clone()).collect(),
+        input: input.clone(),
+        claimed_standard: claimed_standard(&bytes),
+        identical: Vec::new(),
+        differences: Vec::new(),
+        rebuild_error: None,
+    };
+    let spec = RebuildSpec {
+        case: unpacked.join(&input),
+        templates: None,
+        engine: None,
+        pdf_standards: PdfStandards::none(),
+        source_date_epoch: None,
+    };
+    let rebuilt = match how.run(&spec, &scratch.path().join("rebuild")) {
+        Ok(dir) => dir,
+        Err(e) => {
+            verification.rebuild_error = Some(e);
+            return Ok(verification);
+        }
+    };
+    for name in DATA_FILES {
+        let attached = files.iter().find(|f| f.name == name);
+        let path = rebuilt.join(name);
+        let produced = if path.is_file() {
+            Some(std::fs::read(&path).map_err(io(&path))?)
+        } else {
+            None
+        };
+        match (attached, produced) {
+            (Some(a), Some(p)) if a.bytes == p => verification.identical.push(name.to_string()),
+            (Some(_), Some(_)) => verification
+                .differences
+                .push(Difference::Differs(name.to_string())),
+            (Some(_), None) => verification
+                .differences
+                .push(Difference::NotProduced(name.to_string())),
+            (None, Some(_)) => verification
+                .differences
+                .push(Difference::Extra(name.to_string())),
+            (None, None) => {}
+        }
+    }
+    Ok(verification)
+}
+
+/// The PDF/A identification in the PDF's XMP metadata, e.g. `PDF/A-3B`.
+/// Typst writes the metadata stream uncompressed, as PDF/A requires.
+fn claimed_standard(pdf: &[u8]) -> Option<String> {
+    let text = String::from_utf8_lossy(pdf);
+    let between = |open: &str, close: &str| {
+        let start = text.find(open)? + open.len();
+        let end = text[start..].find(close)? + start;
+        Some(text[start..end].trim().to_string())
+    };
+    let part = between("<pdfaid:part>", "</pdfaid:part>")?;
+    let conformance = between("<pdfaid:conformance>", "</pdfaid:conformance>").unwrap_or_default();
+    Some(format!("PDF/A-{part}{conformance}"))
 }

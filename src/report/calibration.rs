@@ -49,6 +49,8 @@ pub struct CalibrationContext {
     pub summary: SummaryInfo,
     /// True when some occupant has a diagnostic.
     pub has_diagnostics: bool,
+    /// The files the PDF carries: the calibration file and its results.
+    pub attachments: Vec<super::context::AttachmentInfo>,
 }
 
 #[derive(Debug, Serialize)]
@@ -386,6 +388,20 @@ pub fn build(c: &Calibrated, file: &str, source: &str) -> CalibrationContext {
         units: Units::of(units),
         gravity: c.calibration.gravity,
         has_diagnostics: occupants.iter().any(|o| !o.diagnostics.is_empty()),
+        attachments: super::context::attachments(
+            file,
+            &[],
+            &[
+                (
+                    crate::tool::files::CALIBRATION_CSV,
+                    "The recomputed values (ejreport calibrate --format csv)",
+                ),
+                (
+                    crate::tool::files::CALIBRATION_JSON,
+                    "The recomputed values and comparisons (ejreport calibrate --format json)",
+                ),
+            ],
+        ),
         occupants,
         fields,
         off_nominal,

@@ -39,8 +39,92 @@ pub struct ReportContext {
     pub has_published: bool,
     /// The quantities of the summary tables: key, label.
     pub summary_fields: Vec<FieldInfo>,
-    pub figures: VehicleFigures,
+    pub figures: VehicleFigures<FigureRef>,
     pub solver: SolverInfo,
+    /// The files the PDF carries inside it: the case file, its histories
+    /// and the data files.
+    pub attachments: Vec<AttachmentInfo>,
+}
+
+/// A file the PDF carries inside it (a PDF/A-3 associated file, attached
+/// by the preamble with `pdf.attach`), at its path in the build folder.
+#[derive(Debug, Serialize)]
+pub struct AttachmentInfo {
+    /// Path inside the build folder, `/`-separated: the name a PDF reader
+    /// shows and `pdfdetach -saveall` writes.
+    pub path: String,
+    /// MIME type.
+    pub mime: &'static str,
+    /// `source` (an input the report was made from) or `data` (a result
+    /// file the report presents), as PDF/A-3's `AFRelationship`.
+    pub relationship: &'static str,
+    pub description: String,
+    /// The folder part of `path`, for a file in a subfolder (which
+    /// `pdfdetach -saveall` needs to exist).
+    pub folder: Option<String>,
+}
+
+/// The MIME type of a YAML file (RFC 9512).
+const YAML_MIME: &str = "application/yaml";
+
+/// The attachments of a report: the input file (`input`), the files it
+/// refers to (`referenced`, measured histories), and the data files with
+/// their descriptions, in that order.
+pub fn attachments(
+    input: &str,
+    referenced: &[String],
+    data: &[(&str, &str)],
+) -> Vec<AttachmentInfo> {
+    let mime = |path: &str| {
+        if path.ends_with(".csv") {
+            "text/csv"
+        } else if path.ends_with(".json") {
+            "application/json"
+        } else {
+            YAML_MIME
+        }
+    };
+    let folder = |path: &str| path.rsplit_once('/').map(|(folder, _)| folder.to_string());
+    let mut out = vec![AttachmentInfo {
+        path: input.to_string(),
+        mime: YAML_MIME,
+        relationship: "source",
+        description: "The case file this report was built from".to_string(),
+        folder: folder(input),
+    }];
+    out.extend(referenced.iter().map(|path| AttachmentInfo {
+        path: path.clone(),
+        mime: mime(path),
+        relationship: "source",
+        description: "A measured vehicle history the case file refers to".to_string(),
+        folder: folder(path),
+    }));
+    out.extend(data.iter().map(|(path, description)| AttachmentInfo {
+        path: path.to_string(),
+        mime: mime(path),
+        relationship: "data",
+        description: description.to_string(),
+        folder: folder(path),
+    }));
+    out
+}
+
+/// A figure as the templates include it: its file and its alt text.
+#[derive(Debug, Clone, Serialize)]
+pub struct FigureRef {
+    pub file: String,
+    /// What the figure shows, written from its data ([`super::figures`]).
+    pub alt: String,
+}
+
+/// Alt texts of the report's figures, by file name.
+pub type AltTexts = std::collections::BTreeMap<String, String>;
+
+fn figure_ref(alt: &AltTexts) -> impl Fn(String) -> FigureRef + '_ {
+    move |file| FigureRef {
+        alt: alt.get(&file).cloned().unwrap_or_default(),
+        file,
+    }
 }
 
 /// Numerical settings of the solver, for the method section.
@@ -171,7 +255,7 @@ pub struct OccupantInfo {
     pub scenarios: Vec<ScenarioInfo>,
     pub surviving_count: usize,
     pub validation: Option<ValidationInfo>,
-    pub figures: OccupantFigures,
+    pub figures: OccupantFigures<FigureRef>,
 }
 
 #[derive(Debug, Serialize)]
@@ -297,9 +381,19 @@ fn published_info(
 }
 
 #[derive(Debug, Serialize)]
-pub struct OccupantFigures {
-    pub rest: String,
-    pub trajectory: String,
+pub struct OccupantFigures<T = String> {
+    pub rest: T,
+    pub trajectory: T,
+}
+
+impl<T> OccupantFigures<T> {
+    /// The same figures, each as `f` makes it.
+    pub fn map<U>(self, f: impl Fn(T) -> U) -> OccupantFigures<U> {
+        OccupantFigures {
+            rest: f(self.rest),
+            trajectory: f(self.trajectory),
+        }
+    }
 }
 
 /// A safe file-name stem for an occupant id (figures are named after it).
@@ -334,8 +428,9 @@ pub fn occupant_figure_names(index: usize, id: &str) -> OccupantFigures {
     }
 }
 
-/// Builds the context of an analysis. `file` and `source` are the case file's name and text.
-pub fn build(analysis: &Analysis, file: &str, source: &str) -> ReportContext {
+/// Builds the context of an analysis. `file` and `source` are the case
+/// file's name and text, `alt` the figures' alt texts.
+pub fn build(analysis: &Analysis, file: &str, source: &str, alt: &AltTexts) -> ReportContext {
     let case = &analysis.case;
     let units = case.units;
     let format = Formatter::new(units);
@@ -379,7 +474,7 @@ pub fn build(analysis: &Analysis, file: &str, source: &str) -> ReportContext {
         .occupants
         .iter()
         .enumerate()
-        .map(|(i, o)| occupant(i, o, &format))
+        .map(|(i, o)| occupant(i, o, &format, alt))
         .collect();
     ReportContext {
         tool: Tool::current(),
@@ -412,11 +507,25 @@ pub fn build(analysis: &Analysis, file: &str, source: &str) -> ReportContext {
                 decimals: f.decimals(),
             })
             .collect(),
-        figures: super::vehicle::figure_names(case),
+        figures: super::vehicle::figure_names(case).map(figure_ref(alt)),
         solver: SolverInfo {
             samples_per_roll: crate::solve::SAMPLES_PER_ROLL,
             rest_tolerance_um: crate::solve::search::REST_TOLERANCE * 1e6,
         },
+        attachments: attachments(
+            file,
+            &case.vehicle.motion.referenced_files(),
+            &[
+                (
+                    files::CANDIDATES_CSV,
+                    "Every candidate ejection with its verdict (ejreport solve --format csv)",
+                ),
+                (
+                    files::RESULTS_JSON,
+                    "Candidates, scenarios and ranges (ejreport solve --format json)",
+                ),
+            ],
+        ),
     }
 }
 
@@ -424,7 +533,12 @@ fn spans_by_key(spans: &Spans) -> std::collections::BTreeMap<&'static str, Span>
     spans.iter().map(|(f, s)| (f.key, s)).collect()
 }
 
-fn occupant(index: usize, o: &OccupantAnalysis, format: &Formatter) -> OccupantInfo {
+fn occupant(
+    index: usize,
+    o: &OccupantAnalysis,
+    format: &Formatter,
+    alt: &AltTexts,
+) -> OccupantInfo {
     let occ = &o.occupant;
     let code = |corner: usize| o.corners[corner].code();
     let text = |r: &crate::verdict::Reason| r.text(format);
@@ -555,6 +669,6 @@ fn occupant(index: usize, o: &OccupantAnalysis, format: &Formatter) -> OccupantI
             corners_without_pick: v.corners_without_pick.iter().map(|&c| code(c)).collect(),
             published: published_info(format, v),
         }),
-        figures: occupant_figure_names(index, &occ.id),
+        figures: occupant_figure_names(index, &occ.id).map(figure_ref(alt)),
     }
 }

@@ -115,14 +115,19 @@ pub fn render(
     source: &str,
     templates: Option<&UserTemplates>,
 ) -> Result<Rendered, RenderError> {
-    let ctx = context::build(analysis, file, source);
+    let drawn = figures::all(analysis);
+    let alt: context::AltTexts = drawn
+        .iter()
+        .map(|f| (f.file.clone(), f.alt.clone()))
+        .collect();
+    let ctx = context::build(analysis, file, source, &alt);
     let env = environment(analysis.case.units, templates)?;
     let typst = env.get_template(MAIN_TEMPLATE)?.render(&ctx)?;
     let mut figures = Vec::new();
-    for (name, chart) in figures::all(analysis) {
-        let svg =
-            crate::chart::render_svg(&chart).map_err(|e| RenderError::Figure(name.clone(), e))?;
-        figures.push((name, svg));
+    for figure in drawn {
+        let svg = crate::chart::render_svg(&figure.chart)
+            .map_err(|e| RenderError::Figure(figure.file.clone(), e))?;
+        figures.push((figure.file, svg));
     }
     Ok(Rendered { typst, figures })
 }

@@ -94,11 +94,25 @@ pub struct DynamicsInfo {
 }
 
 #[derive(Debug, Serialize)]
-pub struct VehicleFigures {
-    pub speed: String,
-    pub roll_rate: String,
+pub struct VehicleFigures<T = String> {
+    pub speed: T,
+    pub roll_rate: T,
     /// Roll number against time, for a motion from the evidence.
-    pub roll: Option<String>,
+    pub roll: Option<T>,
+    /// The scene in plan view.
+    pub scene: T,
+}
+
+impl<T> VehicleFigures<T> {
+    /// The same figures, each as `f` makes it.
+    pub fn map<U>(self, mut f: impl FnMut(T) -> U) -> VehicleFigures<U> {
+        VehicleFigures {
+            speed: f(self.speed),
+            roll_rate: f(self.roll_rate),
+            roll: self.roll.map(&mut f),
+            scene: f(self.scene),
+        }
+    }
 }
 
 impl MotionInfo {
@@ -217,5 +231,6 @@ pub fn figure_names(case: &Case) -> VehicleFigures {
         speed: files::vehicle_speed_figure(),
         roll_rate: files::vehicle_roll_rate_figure(),
         roll: (!paper).then(files::vehicle_roll_figure),
+        scene: files::scene_figure(),
     }
 }

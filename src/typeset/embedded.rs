@@ -18,7 +18,7 @@ use typst::{Library, LibraryExt, World, WorldExt};
 use typst_kit::files::{FileLoader, FileStore};
 use typst_kit::fonts::FontStore;
 
-use super::{Compiled, Diagnostic, Severity, SourceLocation, TypesetError};
+use super::{Compiled, Diagnostic, PdfSettings, Severity, SourceLocation, Standard, TypesetError};
 
 /// How many compilations a memoized result may go unused before it is
 /// evicted. Typst memoizes globally; without eviction a long-running
@@ -28,8 +28,14 @@ use super::{Compiled, Diagnostic, Severity, SourceLocation, TypesetError};
 const CACHE_MAX_AGE: usize = 10;
 
 /// Compiles `root/main` with the embedded compiler.
-pub(super) fn compile(root: &Path, main: &str, timestamp: i64) -> Result<Compiled, TypesetError> {
+pub(super) fn compile(
+    root: &Path,
+    main: &str,
+    settings: &PdfSettings,
+) -> Result<Compiled, TypesetError> {
+    let timestamp = settings.timestamp;
     let pdf_timestamp = pdf_timestamp(timestamp)?;
+    let standards = standards(settings)?;
     let world = SandboxWorld::new(root, main, timestamp)?;
 
     let Warned { output, warnings } = typst::compile(&world);
@@ -38,6 +44,7 @@ pub(super) fn compile(root: &Path, main: &str, timestamp: i64) -> Result<Compile
     let result = output.and_then(|document| {
         let options = typst_pdf::PdfOptions {
             timestamp: Some(pdf_timestamp),
+            standards,
             ..Default::default()
         };
         typst_pdf::pdf(&document, &options)
@@ -56,6 +63,26 @@ pub(super) fn compile(root: &Path, main: &str, timestamp: i64) -> Result<Compile
             warnings,
         }),
     }
+}
+
+/// typst-pdf's form of the standards, or why they cannot be combined.
+fn standards(settings: &PdfSettings) -> Result<typst_pdf::PdfStandards, TypesetError> {
+    let list: Vec<typst_pdf::PdfStandard> = settings
+        .standards
+        .list()
+        .iter()
+        .map(|s| match s {
+            Standard::A3b => typst_pdf::PdfStandard::A_3b,
+            Standard::A3u => typst_pdf::PdfStandard::A_3u,
+            Standard::A3a => typst_pdf::PdfStandard::A_3a,
+            Standard::A4f => typst_pdf::PdfStandard::A_4f,
+            Standard::Ua1 => typst_pdf::PdfStandard::Ua_1,
+        })
+        .collect();
+    typst_pdf::PdfStandards::new(&list).map_err(|e| TypesetError::Standards {
+        standards: settings.standards.to_string(),
+        message: e.message().to_string(),
+    })
 }
 
 /// The embedded fonts (typst-assets: Libertinus Serif, New Computer

@@ -7,16 +7,18 @@ use std::process::{Command, Stdio};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{SystemTime, UNIX_EPOCH};
 
-use super::{Compiled, TypesetError};
+use super::{Compiled, PdfSettings, TypesetError};
 
-/// Runs `PROGRAM compile --root ROOT --creation-timestamp TS ROOT/MAIN
-/// OUT.pdf` with `SOURCE_DATE_EPOCH=TS`, and reads `OUT.pdf` back.
+/// Runs `PROGRAM compile --root ROOT --creation-timestamp TS
+/// [--pdf-standard LIST] ROOT/MAIN OUT.pdf` with `SOURCE_DATE_EPOCH=TS`,
+/// and reads `OUT.pdf` back.
 pub(super) fn compile(
     program: &Path,
     root: &Path,
     main: &str,
-    timestamp: i64,
+    settings: &PdfSettings,
 ) -> Result<Compiled, TypesetError> {
+    let timestamp = settings.timestamp;
     let io_error = |what, path: &Path| {
         let program = program.to_path_buf();
         let path = path.to_path_buf();
@@ -34,8 +36,14 @@ pub(super) fn compile(
     let output_path = scratch.path().join("output.pdf");
     let stamp = timestamp.to_string();
 
-    let output = Command::new(program)
-        .arg("compile")
+    let mut command = Command::new(program);
+    command.arg("compile");
+    if !settings.standards.list().is_empty() {
+        command
+            .arg("--pdf-standard")
+            .arg(settings.standards.to_string());
+    }
+    let output = command
         .arg("--root")
         .arg(root)
         // The flag sets the PDF creation date and `datetime.today()`;

@@ -89,18 +89,139 @@ fn describe_external(program: &Path) -> String {
     }
 }
 
-/// Compile `root/main` (a path relative to `root`, e.g. "report.typ") to PDF bytes.
-/// `creation_timestamp` is seconds since the Unix epoch used as the PDF creation date (and as Typst's `datetime.today()`), so identical inputs give byte-identical PDFs.
+/// One PDF standard the typesetter enforces, by Typst's own name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Standard {
+    /// PDF/A-3b: archival, with associated files (ISO 19005-3, level B).
+    A3b,
+    /// PDF/A-3u: PDF/A-3b with Unicode text everywhere.
+    A3u,
+    /// PDF/A-3a: PDF/A-3u, tagged for accessibility.
+    A3a,
+    /// PDF/A-4f: PDF 2.0 archival with embedded files.
+    A4f,
+    /// PDF/UA-1: universally accessible (tagged, every figure described).
+    Ua1,
+}
+
+impl Standard {
+    /// Every standard offered: those that allow attached files (PDF/A-1
+    /// and PDF/A-2 do not, so a report that carries its inputs cannot be
+    /// one of them).
+    pub const ALL: [Standard; 5] = [
+        Standard::A3b,
+        Standard::A3u,
+        Standard::A3a,
+        Standard::A4f,
+        Standard::Ua1,
+    ];
+
+    /// Typst's name, as `typst compile --pdf-standard` takes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Standard::A3b => "a-3b",
+            Standard::A3u => "a-3u",
+            Standard::A3a => "a-3a",
+            Standard::A4f => "a-4f",
+            Standard::Ua1 => "ua-1",
+        }
+    }
+}
+
+/// The PDF standards a report conforms to: none, one, or one PDF/A and
+/// PDF/UA-1 together. Written as Typst writes them: `a-3b`, `a-3b,ua-1`,
+/// or `none`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct PdfStandards(Vec<Standard>);
+
+impl PdfStandards {
+    /// Plain PDF, no standard enforced.
+    pub fn none() -> PdfStandards {
+        PdfStandards(Vec::new())
+    }
+
+    /// The report's default: PDF/A-3b, the archival standard that allows
+    /// the case, its histories and the results to travel inside the PDF.
+    pub fn archival() -> PdfStandards {
+        PdfStandards(vec![Standard::A3b])
+    }
+
+    /// The standards, in a fixed order.
+    pub fn list(&self) -> &[Standard] {
+        &self.0
+    }
+
+    /// Parses `none` or a comma-separated list of standard names. At most
+    /// one PDF/A standard may be named; the engine checks the rest.
+    pub fn parse(text: &str) -> Result<PdfStandards, String> {
+        let text = text.trim();
+        if text == "none" {
+            return Ok(PdfStandards::none());
+        }
+        let names = || {
+            let mut all: Vec<&str> = Standard::ALL.iter().map(|s| s.name()).collect();
+            all.push("none");
+            all.join(", ")
+        };
+        let mut list = Vec::new();
+        for name in text.split(',').map(str::trim) {
+            let standard = Standard::ALL
+                .into_iter()
+                .find(|s| s.name() == name)
+                .ok_or_else(|| format!("unknown PDF standard {name:?}; expected one of {}, or a comma-separated list such as a-3b,ua-1", names()))?;
+            if list.contains(&standard) {
+                return Err(format!("PDF standard {name} is named twice"));
+            }
+            list.push(standard);
+        }
+        if list.iter().filter(|s| **s != Standard::Ua1).count() > 1 {
+            return Err(format!(
+                "{text:?} names more than one PDF/A standard; a PDF conforms to at most one"
+            ));
+        }
+        list.sort();
+        Ok(PdfStandards(list))
+    }
+}
+
+impl fmt::Display for PdfStandards {
+    /// `none`, or the names joined by commas (what [`PdfStandards::parse`] reads).
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.0.is_empty() {
+            return f.write_str("none");
+        }
+        let names: Vec<&str> = self.0.iter().map(|s| s.name()).collect();
+        f.write_str(&names.join(","))
+    }
+}
+
+/// How the PDF is written: its date and the standards it must meet.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct PdfSettings {
+    /// Seconds since the Unix epoch, used as the PDF creation date (and as
+    /// Typst's `datetime.today()`), so identical inputs give byte-identical PDFs.
+    pub timestamp: i64,
+    pub standards: PdfStandards,
+}
+
+/// Compile `root/main` (a path relative to `root`, e.g. "report.typ") to
+/// plain PDF bytes (no standard enforced). `creation_timestamp` is seconds
+/// since the Unix epoch used as the PDF creation date (and as Typst's
+/// `datetime.today()`), so identical inputs give byte-identical PDFs.
 ///
-/// Warnings are dropped on success; use [`compile_pdf_with_warnings`] to get
-/// them.
+/// Warnings are dropped on success; use [`compile`] to get them and to
+/// choose the PDF standards.
 pub fn compile_pdf(
     engine: &Engine,
     root: &Path,
     main: &str,
     creation_timestamp: i64,
 ) -> Result<Vec<u8>, TypesetError> {
-    compile_pdf_with_warnings(engine, root, main, creation_timestamp).map(|c| c.pdf)
+    let settings = PdfSettings {
+        timestamp: creation_timestamp,
+        standards: PdfStandards::none(),
+    };
+    compile(engine, root, main, &settings).map(|c| c.pdf)
 }
 
 /// The result of a successful compilation.
@@ -113,28 +234,32 @@ pub struct Compiled {
     pub warnings: Vec<String>,
 }
 
-/// Like [`compile_pdf`], but also returns the warnings of a successful
-/// compilation.
-pub fn compile_pdf_with_warnings(
+/// Compiles `root/main` to PDF as `settings` say, with the warnings of a
+/// successful compilation.
+pub fn compile(
     engine: &Engine,
     root: &Path,
     main: &str,
-    creation_timestamp: i64,
+    settings: &PdfSettings,
 ) -> Result<Compiled, TypesetError> {
     check_main(main)?;
     match engine {
-        Engine::Embedded => compile_embedded(root, main, creation_timestamp),
-        Engine::External { program } => external::compile(program, root, main, creation_timestamp),
+        Engine::Embedded => compile_embedded(root, main, settings),
+        Engine::External { program } => external::compile(program, root, main, settings),
     }
 }
 
 #[cfg(feature = "embedded-typst")]
-fn compile_embedded(root: &Path, main: &str, timestamp: i64) -> Result<Compiled, TypesetError> {
-    embedded::compile(root, main, timestamp)
+fn compile_embedded(
+    root: &Path,
+    main: &str,
+    settings: &PdfSettings,
+) -> Result<Compiled, TypesetError> {
+    embedded::compile(root, main, settings)
 }
 
 #[cfg(not(feature = "embedded-typst"))]
-fn compile_embedded(_: &Path, _: &str, _: i64) -> Result<Compiled, TypesetError> {
+fn compile_embedded(_: &Path, _: &str, _: &PdfSettings) -> Result<Compiled, TypesetError> {
     Err(TypesetError::NoEmbeddedCompiler)
 }
 
@@ -197,6 +322,15 @@ pub enum TypesetError {
         "creation timestamp {0} is out of range (it must be a Unix time in seconds between years 0 and 9999)"
     )]
     TimestampOutOfRange(i64),
+
+    /// The embedded engine cannot produce this combination of standards.
+    #[error("PDF standard {standards}: {message}")]
+    Standards {
+        /// The standards asked for.
+        standards: String,
+        /// Typst's reason.
+        message: String,
+    },
 
     /// Typst reported errors while compiling (embedded engine).
     #[error("{}", render_compile_failure(.main, .errors, .warnings))]

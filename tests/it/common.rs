@@ -22,6 +22,7 @@ pub fn options(out: &Path, engine: Option<Engine>) -> BuildOptions {
         out_dir: out.to_path_buf(),
         templates: Templates::Builtin,
         engine,
+        pdf_standards: ejreport::typeset::PdfStandards::archival(),
         source_date_epoch: None,
         command: vec!["ejreport-test".to_string()],
     }

@@ -7,6 +7,7 @@
 //! (`table3`, `calibrate`), and `tests/oracle/` for the evidence cases.
 
 mod architecture;
+mod archival;
 mod build;
 mod calibrate;
 mod calibration_report;
@@ -15,6 +16,7 @@ mod cli;
 mod common;
 mod evidence;
 mod exports;
+mod figures;
 mod init;
 mod motion;
 mod no_missed_roots;

@@ -333,7 +333,7 @@ fn a_pdf_only_difference_is_its_own_verdict_on_another_platform() {
         "{summary}"
     );
     assert!(
-        summary.contains("data reproduced, PDF not: 11 files identical; only report.pdf differs"),
+        summary.contains("data reproduced, PDF not: 12 files identical; only report.pdf differs"),
         "{summary}"
     );
     // On the same platform and engine the PDF must match: a plain failure, said so.

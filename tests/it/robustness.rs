@@ -750,18 +750,18 @@ fn verify_rebuilds_untrusted_templates_under_a_memory_budget() {
     };
     // The honest package rebuilds within the same budget: it is the
     // template, not the budget, that fails below.
-    let run = verify("256");
+    let run = verify("384");
     assert_eq!(run.status.code(), Some(0), "{}", text(&run.stderr));
     fs::write(
         work.path().join("out/smith/templates/report.typ.j2"),
         "{% macro double(s, n) %}{% if n > 0 %}{{ double(s ~ s, n - 1) }}{% else %}{{ s | length }}{% endif %}{% endmacro %}= {{ double(\"x\", 30) }}\n",
     )
     .unwrap();
-    let run = verify("256");
+    let run = verify("384");
     let stderr = text(&run.stderr);
     assert_eq!(run.status.code(), Some(1), "{stderr}");
     assert!(
-        stderr.contains("ran out of its memory budget of 256 MiB"),
+        stderr.contains("ran out of its memory budget of 384 MiB"),
         "{stderr}"
     );
 }
