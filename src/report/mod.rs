@@ -11,6 +11,8 @@ pub mod context;
 pub mod figures;
 pub mod filters;
 pub mod known_error;
+pub mod plot;
+pub mod scene;
 pub mod vehicle;
 
 use std::path::PathBuf;
