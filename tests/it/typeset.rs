@@ -413,6 +413,58 @@ fn external_engine_gets_root_timestamp_and_returns_the_pdf() {
 
 #[cfg(unix)]
 #[test]
+fn external_engine_is_asked_for_the_pdf_standards() {
+    let bin = tempfile::tempdir().expect("temp dir");
+    let log = bin.path().join("args.txt");
+    let program = script(
+        bin.path(),
+        "fake-typst",
+        &format!(
+            "printf '%s\\n' \"$@\" > '{log}'\n\
+             for last; do :; done\n\
+             printf '%%PDF-1.7 fake output' > \"$last\"\n",
+            log = log.display(),
+        ),
+    );
+    let root = project(&[("report.typ", "Hello")]);
+    let engine = Engine::External { program };
+    for (standards, expected) in [
+        (ejreport::typeset::PdfStandards::archival(), Some("a-3b")),
+        (
+            ejreport::typeset::PdfStandards::parse("a-3b,ua-1").unwrap(),
+            Some("a-3b,ua-1"),
+        ),
+        (ejreport::typeset::PdfStandards::none(), None),
+    ] {
+        let settings = ejreport::typeset::PdfSettings {
+            timestamp: TIMESTAMP,
+            standards,
+        };
+        let mut result = ejreport::typeset::compile(&engine, root.path(), "report.typ", &settings);
+        // Another test thread may still hold the script open for writing.
+        for _ in 0..20 {
+            match &result {
+                Err(e) if e.to_string().contains("Text file busy") => {
+                    std::thread::sleep(std::time::Duration::from_millis(50));
+                    result =
+                        ejreport::typeset::compile(&engine, root.path(), "report.typ", &settings);
+                }
+                _ => break,
+            }
+        }
+        result.unwrap_or_else(|e| panic!("{e}"));
+        let args = fs::read_to_string(&log).expect("script logged its arguments");
+        let args: Vec<&str> = args.lines().collect();
+        let given = args
+            .windows(2)
+            .find(|w| w[0] == "--pdf-standard")
+            .map(|w| w[1]);
+        assert_eq!(given, expected, "{args:?}");
+    }
+}
+
+#[cfg(unix)]
+#[test]
 fn external_failure_includes_stderr_verbatim() {
     let bin = tempfile::tempdir().expect("temp dir");
     let stderr = "error: unknown variable: foo\n  ┌─ report.typ:3:2\n  │\n3 │ #foo\n  │  ^^^";
