@@ -96,6 +96,7 @@ fn analyse_occupant(case: &Case, occupant: &Occupant) -> OccupantAnalysis {
         occupant,
         glazing,
         roll_distance: case.vehicle.roll_distance(),
+        terrain: &case.terrain,
     };
     let validation = occupant
         .observed

@@ -6,6 +6,7 @@
 //! | stage | module |
 //! |---|---|
 //! | vehicle motion x_cg(t), v_cg(t), θ(t), ω(t) (eqs. 1 to 8, drag segments, roll marks, histories) | [`motion`] |
+//! | the ground's elevation along the path, flights and slides on it | [`terrain`] |
 //! | case file → validated model inputs (SI), with the motion at each vehicle corner | [`case`] |
 //! | occupant ejection model (eqs. 9 to 21; inverse, eqs. 22 to 25) | [`occupant`] |
 //! | corners, every root, candidates and scenarios | [`solve`] |
@@ -37,6 +38,7 @@ pub mod motion;
 pub mod occupant;
 pub mod report;
 pub mod solve;
+pub mod terrain;
 pub mod tool;
 pub mod typeset;
 pub mod units;

@@ -108,6 +108,22 @@ vehicle:
   ## positions in plan ({x, y}) with it. Default: 0 deg (a straight path).
 #   heading_change: 20 deg
 
+## ------------------------------------------------------------- the terrain
+## terrain (optional): the ground's elevation along the path, for a rollover
+## into a ditch, down an embankment or across a median. A list of points
+## {x, z}: x the horizontal position on the same axis as roll_distance and
+## rest positions, z the ground's elevation (lengths, any sign); linear
+## between points, constant beyond the first and last; x strictly
+## increasing. The vehicle's CG follows the ground; the occupant flies until
+## it meets the ground, loses speed on landing in the ground's frame and
+## slides along it. Leave it out for the paper's flat ground.
+  ## z (required in a point): the ground's elevation there, a length of any
+  ## sign (x is the point's horizontal position, as in a roll mark).
+# terrain:
+#   - {x: 0 ft, z: 0 ft}
+#   - {x: 60 ft, z: -8 ft}
+#   - {x: 300 ft, z: -8 ft}
+
 ## ------------------------------------------------------------ the evidence
 ## evidence (optional): what rules candidate ejections out or flags them
 ## (the paper's Discussion). Leave it out and only the default quarter-turn

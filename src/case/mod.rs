@@ -109,6 +109,14 @@ pub mod plausible {
         what: "a position or distance on the scene",
         text: "within 100 km (328,084 ft)",
     };
+    /// A ground elevation: the deepest canyon and highest road a rollover
+    /// scene would span are within a few km; this bounds the arithmetic.
+    pub const ELEVATION: Plausible = Plausible {
+        low: -10_000.0,
+        high: 10_000.0,
+        what: "a ground elevation",
+        text: "within 10 km (32,808 ft)",
+    };
 }
 
 /// The most rolls a case may have: real rollovers have a few (the paper's
@@ -163,6 +171,8 @@ pub struct Case {
     /// Acceleration of gravity, m/s².
     pub gravity: f64,
     pub vehicle: Vehicle,
+    /// The ground along the path (flat at z = 0 when the case gives none).
+    pub terrain: crate::terrain::Terrain,
     pub evidence: Evidence,
     pub occupants: Vec<Occupant>,
 }

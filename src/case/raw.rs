@@ -188,9 +188,22 @@ pub struct CaseFile {
     #[schemars(schema_with = "super::schema::field::acceleration")]
     pub gravity: Option<Scalar>,
     pub vehicle: Vehicle,
+    /// Ground points along the path; absent is flat ground at z = 0.
+    #[serde(default)]
+    pub terrain: Option<Vec<GroundPoint>>,
     #[serde(default)]
     pub evidence: Option<Evidence>,
     pub occupants: Vec<Occupant>,
+}
+
+/// One terrain point: horizontal position and ground elevation.
+#[derive(Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct GroundPoint {
+    #[schemars(schema_with = "super::schema::field::length")]
+    pub x: Scalar,
+    #[schemars(schema_with = "super::schema::field::length")]
+    pub z: Scalar,
 }
 
 #[derive(Debug, Deserialize, JsonSchema)]

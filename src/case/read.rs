@@ -25,6 +25,10 @@ impl Checker<'_> {
             None => Some(PAPER_GRAVITY),
         };
         let vehicle = self.vehicle(&raw.vehicle, gravity);
+        let terrain = match &raw.terrain {
+            Some(points) => self.terrain(points),
+            None => Some(crate::terrain::Terrain::flat()),
+        };
         let evidence = match &raw.evidence {
             Some(e) => self.evidence(e),
             None => Some(Evidence::default()),
@@ -84,9 +88,55 @@ impl Checker<'_> {
             units: raw.units,
             gravity: gravity?,
             vehicle: vehicle?,
+            terrain: terrain?,
             evidence: evidence?,
             occupants,
         })
+    }
+
+    /// `terrain:`: at least one point, each x and z a length, x strictly
+    /// increasing.
+    fn terrain(&mut self, points: &[raw::GroundPoint]) -> Option<crate::terrain::Terrain> {
+        if points.is_empty() {
+            self.error(
+                "terrain",
+                "list at least one ground point like `{x: 0 ft, z: 0 ft}`, or leave `terrain` out for flat ground",
+            );
+            return None;
+        }
+        let mut read = Vec::new();
+        let mut previous: Option<(f64, &Scalar)> = None;
+        let mut ok = true;
+        for (i, p) in points.iter().enumerate() {
+            let path = format!("terrain[{i}]");
+            let x = self.value(&format!("{path}.x"), &p.x, Kind::Length, Sign::Any);
+            let x = self.plausible(&format!("{path}.x"), x, &plausible::POSITION);
+            let z = self.value(&format!("{path}.z"), &p.z, Kind::Length, Sign::Any);
+            let z = self.plausible(&format!("{path}.z"), z, &plausible::ELEVATION);
+            match (x, z) {
+                (Some(x), Some(z)) => {
+                    if let Some((before, text)) = previous
+                        && x <= before
+                    {
+                        self.error(
+                            &format!("{path}.x"),
+                            format!(
+                                "x = {} is not after the previous point's x = {text}: terrain points must go strictly forward in x",
+                                p.x
+                            ),
+                        );
+                        ok = false;
+                    }
+                    previous = Some((x, &p.x));
+                    read.push((x, z));
+                }
+                _ => ok = false,
+            }
+        }
+        if !ok {
+            return None;
+        }
+        crate::terrain::Terrain::new(&read)
     }
 
     fn date(&mut self, path: &str, text: &str) -> Option<CaseDate> {

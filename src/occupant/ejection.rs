@@ -6,6 +6,7 @@
 //! the ground.
 
 use crate::motion::{Motion, State};
+use crate::terrain::Terrain;
 
 /// The occupant-specific model parameters of one bracketing corner.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -56,6 +57,27 @@ pub struct Ejection {
     pub slide: f64,
     /// Rest position x_rest, m (eq. 21).
     pub rest_x: f64,
+    /// The flight's peak above the ground at the landing point, m (on flat
+    /// ground: h_max for an upward launch, z_launch for a downward one).
+    pub fall_height: f64,
+    /// What the ground did (all false on flat ground).
+    pub ground: GroundContact,
+}
+
+/// How an ejection met a terrain.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct GroundContact {
+    /// The launch point was at or below the ground at its own x: the
+    /// occupant landed at once (τ = 0) and slid from there.
+    pub launched_below: bool,
+    /// How far below the ground the launch point was, m (0 otherwise).
+    pub below_by: f64,
+    /// The slide gained speed on a slope steeper than friction.
+    pub sped_up: bool,
+    /// The occupant came to rest beyond the first or last terrain point.
+    pub rest_beyond: bool,
+    /// Pieces of ground the slide touched (1 on flat ground).
+    pub slide_pieces: usize,
 }
 
 /// The speed of a velocity (v_x, v_z), m/s.
@@ -136,6 +158,7 @@ pub fn eject_from(state: &State, occupant: &OccupantParams, gravity: f64) -> Eje
     let throw = throw_distance(launch_vx, time_in_air);
     let landing_x = launch_x + throw; // eq. 18
     let slide = slide_distance(landing_vx, landing_vz, occupant.slide_friction, g);
+    let fall_height = if launch_vz > 0.0 { max_height } else { launch_z };
     Ejection {
         gravity,
         time: t,
@@ -156,6 +179,117 @@ pub fn eject_from(state: &State, occupant: &OccupantParams, gravity: f64) -> Eje
         landing_vz,
         slide,
         rest_x: landing_x + slide, // eq. 21
+        fall_height,
+        ground: GroundContact {
+            slide_pieces: 1,
+            ..GroundContact::default()
+        },
+    }
+}
+
+/// Predicts the ejection at `state` over `terrain`. A flat terrain (any
+/// constant height) is the paper's model, [`eject_from`], exactly.
+/// Otherwise, with z_g the ground and z_g' its slope ahead:
+///
+/// - the CG is at z_g(x_cg) + r and moves up at v_cg z_g'(x_cg), so
+///   x_launch = x_cg − r cos(θ+φ), z_launch = z_g(x_cg) + r [1 + sin(θ+φ)],
+///   v_x = v_cg + ω r sin(θ+φ), v_z = ω r cos(θ+φ) + v_cg z_g'(x_cg);
+/// - the flight lasts to the first τ > 0 at which z(τ) = z_g(x(τ))
+///   ([`Terrain::landing_time`]); a launch point at or below the ground
+///   lands at once (τ = 0), flagged;
+/// - h_max = (z_launch − z_g(x_launch)) + v_z²/2g (eq. 13 above the ground
+///   under the launch point), the throw is x_land − x_launch;
+/// - the landing loss μ |v_n| comes off |v_t| in the ground's frame (slope
+///   angle α at the landing point) and cannot exceed it (eq. 19);
+/// - the slide follows the ground ([`Terrain::slide`]).
+pub fn eject_on(
+    state: &State,
+    occupant: &OccupantParams,
+    gravity: f64,
+    terrain: &Terrain,
+) -> Ejection {
+    if terrain.is_flat() {
+        return eject_from(state, occupant, gravity);
+    }
+    let g = gravity;
+    let r = occupant.launch_radius;
+    let mu = occupant.slide_friction;
+    let release_angle = state.roll_angle + occupant.portal_angle;
+    let vehicle_x = state.position;
+    let (launch_x, height_on_cg_ground) = launch_position(vehicle_x, r, release_angle);
+    let launch_z = terrain.height(vehicle_x) + height_on_cg_ground;
+    let (launch_vx, tangential_vz) =
+        launch_velocity(state.speed, state.roll_rate, r, release_angle);
+    let launch_vz = tangential_vz + state.speed * terrain.slope_ahead(vehicle_x);
+    let above = launch_z - terrain.height(launch_x);
+    let launched_below = above <= 0.0;
+    let (max_height, time_in_air) = if launched_below {
+        (0.0, 0.0)
+    } else {
+        (
+            max_height(above, launch_vz, g),
+            terrain.landing_time(launch_x, launch_z, launch_vx, launch_vz, g),
+        )
+    };
+    let throw = throw_distance(launch_vx, time_in_air);
+    let landing_x = launch_x + throw;
+    let landing_vx = launch_vx;
+    let landing_vz_up = launch_vz - g * time_in_air;
+    let peak = if launch_vz > 0.0 {
+        launch_z + launch_vz * launch_vz / (2.0 * g)
+    } else {
+        launch_z
+    };
+    let fall_height = if launched_below {
+        0.0
+    } else {
+        peak - terrain.height(landing_x)
+    };
+    // The landing in the ground's frame: tangent (cos α, sin α), normal
+    // (−sin α, cos α).
+    let alpha = terrain.slope_towards(landing_x, landing_vx).atan();
+    let (sin, cos) = alpha.sin_cos();
+    let along = landing_vx * cos + landing_vz_up * sin;
+    let into = -landing_vx * sin + landing_vz_up * cos;
+    let slide_speed = (along.abs() - mu * into.abs()).max(0.0);
+    let end = if slide_speed > 0.0 {
+        terrain.slide(landing_x, along.signum(), slide_speed, mu, g)
+    } else {
+        crate::terrain::SlideEnd {
+            rest_x: landing_x,
+            pieces: 1,
+            sped_up: false,
+            beyond: false,
+        }
+    };
+    Ejection {
+        gravity,
+        time: state.time,
+        roll_angle: state.roll_angle,
+        release_angle,
+        vehicle_x,
+        vehicle_speed: state.speed,
+        roll_rate: state.roll_rate,
+        launch_x,
+        launch_z,
+        launch_vx,
+        launch_vz,
+        max_height,
+        time_in_air,
+        throw,
+        landing_x,
+        landing_vx,
+        landing_vz: -landing_vz_up,
+        slide: end.rest_x - landing_x,
+        rest_x: end.rest_x,
+        fall_height,
+        ground: GroundContact {
+            launched_below,
+            below_by: if launched_below { -above } else { 0.0 },
+            sped_up: end.sped_up,
+            rest_beyond: end.beyond,
+            slide_pieces: end.pieces,
+        },
     }
 }
 

@@ -12,4 +12,4 @@
 pub mod ejection;
 pub mod inverse;
 
-pub use ejection::{Ejection, OccupantParams, eject, eject_from};
+pub use ejection::{Ejection, GroundContact, OccupantParams, eject, eject_from, eject_on};

@@ -8,7 +8,7 @@
 
 use crate::case::{Case, End, Occupant, VehicleCorner};
 use crate::motion::{PlanPath, SharedMotion};
-use crate::occupant::{Ejection, OccupantParams, eject};
+use crate::occupant::{Ejection, OccupantParams, eject_on};
 
 /// One combination of parameter ends.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -65,6 +65,8 @@ pub struct CornerModel {
     pub path: PlanPath,
     /// Gravity g, m/s².
     pub gravity: f64,
+    /// The ground along the path.
+    pub terrain: std::sync::Arc<crate::terrain::Terrain>,
 }
 
 impl CornerModel {
@@ -81,11 +83,18 @@ impl CornerModel {
                 slide_friction: corner.slide_friction,
             },
             gravity: case.gravity,
+            terrain: std::sync::Arc::new(case.terrain.clone()),
         }
     }
 
-    /// The ejection at time `t` (eqs. 9 to 21 on the corner's motion).
+    /// The ejection at time `t` (eqs. 9 to 21 on the corner's motion,
+    /// over the case's terrain).
     pub fn eject(&self, t: f64) -> Ejection {
-        eject(self.motion.as_ref(), &self.occupant, self.gravity, t)
+        self.eject_from(&self.motion.state(t))
+    }
+
+    /// The ejection from a vehicle state of the corner's motion.
+    pub fn eject_from(&self, state: &crate::motion::State) -> Ejection {
+        eject_on(state, &self.occupant, self.gravity, &self.terrain)
     }
 }

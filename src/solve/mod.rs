@@ -54,7 +54,15 @@ pub fn solve_occupant(case: &Case, occupant: &Occupant) -> (Vec<CornerSolution>,
         .par_iter()
         .map(|(_, motion)| {
             let revolutions = motion.total_roll() / std::f64::consts::TAU;
-            search::grid(motion.duration(), revolutions, &motion.knots())
+            let mut knots = motion.knots().into_owned();
+            if !case.terrain.is_flat() {
+                // Where the CG passes a terrain vertex its vertical velocity
+                // steps: sample there, as at any other knot.
+                knots.extend(vertex_times(motion.as_ref(), case.terrain.vertices()));
+                knots.sort_by(f64::total_cmp);
+                knots.dedup();
+            }
+            search::grid(motion.duration(), revolutions, &knots)
         })
         .collect();
     // Corners are independent: solve them in parallel, collected in order.
@@ -83,4 +91,30 @@ pub fn solve_occupant(case: &Case, occupant: &Occupant) -> (Vec<CornerSolution>,
         candidates.extend(found);
     }
     (solutions, candidates)
+}
+
+/// The times at which the CG reaches each of `vertices` inside the roll
+/// (bisection on the non-decreasing x_cg(t)).
+fn vertex_times(motion: &dyn crate::motion::Motion, vertices: &[f64]) -> Vec<f64> {
+    let end = motion.duration();
+    let (start, stop) = (motion.position(0.0), motion.position(end));
+    vertices
+        .iter()
+        .filter(|&&x| x > start && x < stop)
+        .map(|&x| {
+            let (mut lo, mut hi) = (0.0_f64, end);
+            for _ in 0..200 {
+                let mid = 0.5 * (lo + hi);
+                if mid <= lo || mid >= hi {
+                    break;
+                }
+                if motion.position(mid) < x {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            hi
+        })
+        .collect()
 }

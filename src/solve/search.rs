@@ -28,7 +28,7 @@
 use super::candidate::{Candidate, Flank};
 use super::corner::CornerModel;
 use crate::case::RestPosition;
-use crate::occupant::{Ejection, eject_from};
+use crate::occupant::Ejection;
 
 /// Samples of the residual per revolution of total roll angle.
 pub const SAMPLES_PER_ROLL: usize = 96;
@@ -86,7 +86,7 @@ impl Residual<'_> {
             .motion
             .states(&times)
             .iter()
-            .map(|state| self.of(&eject_from(state, &model.occupant, model.gravity)))
+            .map(|state| self.of(&model.eject_from(state)))
             .collect()
     }
 

@@ -33,6 +33,7 @@ pub enum Rule {
     LaunchDirection,
     Direction,
     RunOver,
+    Ground,
 }
 
 /// What a reason does to its candidate.
@@ -106,6 +107,15 @@ pub enum Finding {
     /// the ejection: from its rear at ejection, `from`, to its front at rest,
     /// `reach` (positions along the path, m).
     RunOver { rest: f64, from: f64, reach: f64 },
+    /// On a terrain: the launch point was at or below the ground at its x
+    /// (`depth` below it, m), so the occupant landed at once.
+    LaunchedBelowGround { depth: f64 },
+    /// On a terrain: the slide gained speed on a slope steeper than
+    /// friction, and came to rest at `rest`.
+    SpedUpOnSlope { rest: f64 },
+    /// On a terrain: the slide ended beyond the terrain's points, where the
+    /// ground is taken as level at the end point's height.
+    RestBeyondTerrain { rest: f64 },
 }
 
 /// One reason: the rule, what it does, and what it found.
@@ -159,6 +169,8 @@ pub struct Context<'a> {
     pub glazing: Option<&'a Glazing>,
     /// Roll distance d_roll (the vehicle's final CG position), m.
     pub roll_distance: f64,
+    /// The ground along the path.
+    pub terrain: &'a crate::terrain::Terrain,
 }
 
 /// Applies every rule to a candidate.
@@ -177,7 +189,33 @@ pub fn assess(candidate: &Candidate, ctx: &Context) -> Verdict {
     }
     reasons.extend(direction(candidate, ctx));
     reasons.extend(run_over(e, candidate.corner.launch_radius, ctx));
+    reasons.extend(ground(e));
     Verdict { reasons }
+}
+
+/// Terrain flags (kept, with a warning): a launch point below the ground,
+/// a slide that sped up down a slope steeper than friction, a rest beyond
+/// the terrain's points. The model's numbers for such a candidate are
+/// finite and stated; how far a real occupant would behave so is for the
+/// engineer to judge.
+pub fn ground(e: &Ejection) -> Vec<Reason> {
+    let flag = |finding| Reason {
+        rule: Rule::Ground,
+        effect: Effect::Flag,
+        finding,
+    };
+    let mut out = Vec::new();
+    let g = &e.ground;
+    if g.launched_below {
+        out.push(flag(Finding::LaunchedBelowGround { depth: g.below_by }));
+    }
+    if g.sped_up {
+        out.push(flag(Finding::SpedUpOnSlope { rest: e.rest_x }));
+    }
+    if g.rest_beyond {
+        out.push(flag(Finding::RestBeyondTerrain { rest: e.rest_x }));
+    }
+    out
 }
 
 fn exclude(rule: Rule, finding: Finding) -> Option<Reason> {
@@ -230,27 +268,46 @@ pub fn glazing(e: &Ejection, ctx: &Context) -> Option<Reason> {
     }
 }
 
-/// The lowest height of the airborne path over `[from, to]`, if the flight
-/// passes over that span. The path z(τ) = z₀ + v_z τ − g τ²/2 is concave, so
-/// its minimum over any τ interval is at an end of the interval.
-pub fn lowest_height_over(e: &Ejection, from: f64, to: f64) -> Option<f64> {
-    let height = |tau: f64| e.flight_at(tau).1;
+/// The lowest height of the airborne path above the local ground over
+/// `[from, to]`, if the flight passes over that span. The path z(τ) = z₀ +
+/// v_z τ − g τ²/2 is concave and the ground linear between terrain
+/// vertices, so the height above ground is concave between them: its
+/// minimum over the span is at an end of it or at a vertex inside it.
+pub fn lowest_height_over(
+    e: &Ejection,
+    from: f64,
+    to: f64,
+    terrain: &crate::terrain::Terrain,
+) -> Option<f64> {
+    let above = |tau: f64| {
+        let (x, z) = e.flight_at(tau);
+        z - terrain.flight_ground(x)
+    };
     if e.launch_vx == 0.0 {
         // Straight up and down: over the span for the whole flight, down to the ground.
-        return (from <= e.launch_x && e.launch_x <= to).then_some(height(e.time_in_air).max(0.0));
+        return (from <= e.launch_x && e.launch_x <= to).then_some(above(e.time_in_air).max(0.0));
     }
     let tau_at = |x: f64| (x - e.launch_x) / e.launch_vx;
     let (t1, t2) = {
         let (a, b) = (tau_at(from), tau_at(to));
         (a.min(b).max(0.0), a.max(b).min(e.time_in_air))
     };
-    (t1 <= t2).then(|| height(t1).min(height(t2)).max(0.0))
+    (t1 <= t2).then(|| {
+        let mut lowest = above(t1).min(above(t2));
+        for &x in terrain.vertices() {
+            let tau = tau_at(x);
+            if tau > t1 && tau < t2 {
+                lowest = lowest.min(above(tau));
+            }
+        }
+        lowest.max(0.0)
+    })
 }
 
 /// Obstacles: the airborne path may not pass through an obstacle, nor the
 /// slide cross one.
-pub fn obstacle_hit(e: &Ejection, o: &Obstacle, _ctx: &Context) -> Option<Reason> {
-    if let Some(lowest) = lowest_height_over(e, o.from, o.to)
+pub fn obstacle_hit(e: &Ejection, o: &Obstacle, ctx: &Context) -> Option<Reason> {
+    if let Some(lowest) = lowest_height_over(e, o.from, o.to, ctx.terrain)
         && lowest <= o.height
     {
         return exclude(
@@ -514,6 +571,18 @@ fn describe(finding: &Finding, f: &Formatter) -> String {
             f.plain(error / DEGREE, 1),
             if *backwards { "reverse " } else { "" },
             f.plain(tolerance / DEGREE, 1)
+        ),
+        Finding::LaunchedBelowGround { depth } => format!(
+            "launch point {} below the ground: lands at once and slides from there",
+            f.length(*depth)
+        ),
+        Finding::SpedUpOnSlope { rest } => format!(
+            "slide gains speed on a slope steeper than friction before stopping at {}",
+            f.length(*rest)
+        ),
+        Finding::RestBeyondTerrain { rest } => format!(
+            "comes to rest at {}, beyond the terrain's points (ground taken as level there)",
+            f.length(*rest)
         ),
         Finding::RunOver { rest, from, reach } => format!(
             "may have been run over: rest {} lies where the vehicle passed after the ejection ({} to {}, CG ± launch radius), slide unreliable",

@@ -163,6 +163,7 @@ fn random_setup(rng: &mut Rng, rough: bool) -> Setup {
             occupant: params,
             path,
             gravity: 9.81456,
+            terrain: std::sync::Arc::new(ejreport::terrain::Terrain::flat()),
         },
         revolutions,
     }

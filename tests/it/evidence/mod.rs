@@ -84,12 +84,17 @@ impl Fixture {
             occupant: &self.occupant,
             glazing: self.glazing.as_ref(),
             roll_distance: 106.0 * FOOT,
+            terrain: &FLAT,
         }
     }
 }
 
 /// A ballistic ejection built by hand from its launch state, consistent with
 /// eqs. 13 to 18 (gravity `G`), with the given slide.
+/// The paper's flat ground.
+pub(super) static FLAT: std::sync::LazyLock<ejreport::terrain::Terrain> =
+    std::sync::LazyLock::new(ejreport::terrain::Terrain::flat);
+
 pub(super) fn flight(launch_x: f64, launch_z: f64, vx: f64, vz: f64, slide: f64) -> Ejection {
     let max_height = launch_z + vz * vz / (2.0 * G);
     let time_in_air = vz / G + (2.0 * max_height / G).sqrt();
@@ -115,6 +120,11 @@ pub(super) fn flight(launch_x: f64, launch_z: f64, vx: f64, vz: f64, slide: f64)
         landing_vz: (2.0 * G * max_height).sqrt(),
         slide,
         rest_x: landing_x + slide,
+        fall_height: if vz > 0.0 { max_height } else { launch_z },
+        ground: ejreport::occupant::GroundContact {
+            slide_pieces: 1,
+            ..Default::default()
+        },
     }
 }
 

@@ -8,7 +8,7 @@ fn airborne_path_clearing_an_obstacle_by_a_hair_is_kept_and_touching_it_excluded
     // A pole at x = 4 m: τ = 0.5 s, z = 1 + 2 − 9.8125/8 = 1.7734375 m, exactly.
     let z = 1.7734375;
     assert_eq!(height_at(&e, 4.0), z);
-    assert_eq!(lowest_height_over(&e, 4.0, 4.0), Some(z));
+    assert_eq!(lowest_height_over(&e, 4.0, 4.0, &super::FLAT), Some(z));
     // Clears by a hair.
     assert_eq!(
         obstacle_hit(&e, &obstacle("pole", 4.0, 4.0, z - 1e-9), &f.ctx()),
@@ -32,7 +32,7 @@ fn lowest_height_over_a_span_is_at_one_of_its_ends() {
     // Over [3, 5] m the apex (x ≈ 3.26 m) lies inside; the lowest point is the
     // far end: τ = 0.625 s, z = 1 + 2.5 − 9.8125 · 0.390625 / 2.
     let z5 = 1.0 + 2.5 - 0.5 * G * 0.390625;
-    assert_eq!(lowest_height_over(&e, 3.0, 5.0), Some(z5));
+    assert_eq!(lowest_height_over(&e, 3.0, 5.0, &super::FLAT), Some(z5));
     let f = Fixture::new();
     assert_eq!(
         obstacle_hit(&e, &obstacle("sign", 3.0, 5.0, z5 - 1e-9), &f.ctx()),
@@ -41,13 +41,13 @@ fn lowest_height_over_a_span_is_at_one_of_its_ends() {
     assert!(obstacle_hit(&e, &obstacle("sign", 3.0, 5.0, z5), &f.ctx()).is_some());
     // A span around the launch point starts at the launch height.
     assert_eq!(
-        lowest_height_over(&e, -1.0, 0.5),
+        lowest_height_over(&e, -1.0, 0.5, &super::FLAT),
         Some(height_at(&e, 0.5).min(1.0))
     );
-    assert_eq!(lowest_height_over(&e, -1.0, 0.0), Some(1.0));
+    assert_eq!(lowest_height_over(&e, -1.0, 0.0, &super::FLAT), Some(1.0));
     // A span holding the landing point reaches the ground.
     let land = e.landing_x;
-    assert_eq!(lowest_height_over(&e, land - 0.1, land + 0.1), Some(0.0));
+    assert_eq!(lowest_height_over(&e, land - 0.1, land + 0.1, &super::FLAT), Some(0.0));
 }
 
 #[test]
@@ -55,14 +55,14 @@ fn obstacle_behind_the_launch_point_or_beyond_the_landing_is_not_over_the_flight
     let f = Fixture::new();
     let e = standard();
     // Behind the launch point (x < 0) of a forward throw.
-    assert_eq!(lowest_height_over(&e, -3.0, -1e-9), None);
+    assert_eq!(lowest_height_over(&e, -3.0, -1e-9, &super::FLAT), None);
     assert_eq!(
         obstacle_hit(&e, &obstacle("trailer", -3.0, -1e-9, 30.0), &f.ctx()),
         None
     );
     // Beyond the rest position: neither flight nor slide reaches it.
     let beyond = e.rest_x + 1e-9;
-    assert_eq!(lowest_height_over(&e, beyond, beyond + 1.0), None);
+    assert_eq!(lowest_height_over(&e, beyond, beyond + 1.0, &super::FLAT), None);
     assert_eq!(
         obstacle_hit(&e, &obstacle("wall", beyond, beyond + 1.0, 30.0), &f.ctx()),
         None
@@ -76,14 +76,14 @@ fn backwards_throw_meets_obstacles_behind_the_launch_point() {
     let e = flight(0.0, 1.0, -8.0, 4.0, -5.0);
     assert!(e.throw < 0.0 && e.rest_x < e.landing_x);
     let z = 1.7734375;
-    assert_eq!(lowest_height_over(&e, -4.0, -4.0), Some(z));
+    assert_eq!(lowest_height_over(&e, -4.0, -4.0, &super::FLAT), Some(z));
     assert_eq!(
         obstacle_hit(&e, &obstacle("pole", -4.0, -4.0, z - 1e-9), &f.ctx()),
         None
     );
     assert!(obstacle_hit(&e, &obstacle("pole", -4.0, -4.0, z), &f.ctx()).is_some());
     // An obstacle ahead of the launch point is behind a backwards throw.
-    assert_eq!(lowest_height_over(&e, 4.0, 4.0), None);
+    assert_eq!(lowest_height_over(&e, 4.0, 4.0, &super::FLAT), None);
     assert_eq!(
         obstacle_hit(&e, &obstacle("pole", 4.0, 4.0, 30.0), &f.ctx()),
         None
@@ -108,7 +108,7 @@ fn slide_crossing_an_obstacle_is_excluded() {
     // A kerb on the ground between landing and rest: the flight has landed
     // before it, so only the slide meets it.
     let kerb = obstacle("kerb", land + 1.0, land + 1.2, 0.15);
-    assert_eq!(lowest_height_over(&e, kerb.from, kerb.to), None);
+    assert_eq!(lowest_height_over(&e, kerb.from, kerb.to, &super::FLAT), None);
     let text = f.excluded(obstacle_hit(&e, &kerb, &f.ctx()), Rule::Obstacle);
     let fmt = Formatter::new(UnitSystem::Us);
     assert_eq!(
@@ -185,7 +185,7 @@ fn lowest_height_over_matches_a_dense_scan_of_model_flights() {
                     .map(|x| height_at(&e, x))
                     .fold(f64::INFINITY, f64::min)
             });
-            let got = lowest_height_over(&e, from, to);
+            let got = lowest_height_over(&e, from, to, &super::FLAT);
             match (scan, got) {
                 (None, None) => {}
                 (Some(z), Some(h)) => {
@@ -210,8 +210,8 @@ fn lowest_height_over_matches_a_dense_scan_of_model_flights() {
 #[test]
 fn vertical_launch_is_over_its_launch_point_down_to_the_ground() {
     let e = flight(2.0, 1.0, 0.0, 4.0, 0.0);
-    assert_eq!(lowest_height_over(&e, 1.0, 3.0), Some(0.0));
-    assert_eq!(lowest_height_over(&e, 2.5, 3.0), None);
+    assert_eq!(lowest_height_over(&e, 1.0, 3.0, &super::FLAT), Some(0.0));
+    assert_eq!(lowest_height_over(&e, 2.5, 3.0, &super::FLAT), None);
 }
 
 // ---------------------------------------------------------------------------
