@@ -93,7 +93,11 @@ impl Terrain {
         if n == 0 {
             return (f64::NEG_INFINITY, f64::INFINITY);
         }
-        let lo = if k == 0 { f64::NEG_INFINITY } else { self.xs[k - 1] };
+        let lo = if k == 0 {
+            f64::NEG_INFINITY
+        } else {
+            self.xs[k - 1]
+        };
         let hi = if k >= n { f64::INFINITY } else { self.xs[k] };
         (lo, hi)
     }
@@ -101,7 +105,11 @@ impl Terrain {
     /// Ground elevation z_g(x), m.
     pub fn height(&self, x: f64) -> f64 {
         let (x0, z0, slope) = self.line(self.piece_ahead(x));
-        if slope == 0.0 { z0 } else { z0 + slope * (x - x0) }
+        if slope == 0.0 {
+            z0
+        } else {
+            z0 + slope * (x - x0)
+        }
     }
 
     /// The ground under x in the frame of an ejection's heights: 0 for a
@@ -243,7 +251,11 @@ mod tests {
         assert_eq!(t.height(100.0), -5.0);
         assert_eq!(t.slope_ahead(0.0), -0.25);
         assert_eq!(t.slope_ahead(20.0), 0.0, "the piece ahead at a vertex");
-        assert_eq!(t.slope_towards(20.0, -1.0), -0.25, "the piece behind when moving back");
+        assert_eq!(
+            t.slope_towards(20.0, -1.0),
+            -0.25,
+            "the piece behind when moving back"
+        );
         assert_eq!(t.slope_ahead(-1.0), 0.0);
         assert!(Terrain::new(&[(0.0, 0.0), (0.0, 1.0)]).is_none());
         assert!(Terrain::new(&[]).is_none());
@@ -280,6 +292,10 @@ mod tests {
         assert!(end.sped_up && end.beyond && end.pieces == 2);
         let energy = 50.0 - G * (0.5 * 0.5f64.sqrt() - 0.5f64.sqrt()) * 5.0 * 2f64.sqrt();
         let expected = 5.0 + energy / (0.5 * G);
-        assert!((end.rest_x - expected).abs() < 1e-9, "{} vs {expected}", end.rest_x);
+        assert!(
+            (end.rest_x - expected).abs() < 1e-9,
+            "{} vs {expected}",
+            end.rest_x
+        );
     }
 }

@@ -102,6 +102,9 @@ mod raw {
         pub units: UnitSystem,
         #[serde(default)]
         pub gravity: Option<Scalar>,
+        /// Read only to be refused with a reason: the inversion is flat-ground.
+        #[serde(default)]
+        pub terrain: Option<serde_yaml_ng::Value>,
         pub calibration: Vec<Entry>,
     }
 
@@ -249,6 +252,12 @@ pub fn parse(text: &str, file: &str) -> Result<Calibration, CaseErrors> {
 }
 
 fn read_file(checker: &mut Checker, raw: raw::File) -> Option<Calibration> {
+    if raw.terrain.is_some() {
+        checker.error(
+            "terrain",
+            "calibrate does not accept a terrain: its inversion (eqs. 22 to 25) takes the launch height and the flight over flat ground, as in the paper's test; measure the launch height above the landing point's ground and leave `terrain` out",
+        );
+    }
     let title = raw.title.trim().to_string();
     if title.is_empty() {
         checker.error("title", "must not be empty");

@@ -29,8 +29,34 @@ pub fn csv_header(analysis: &Analysis) -> Vec<String> {
         "scenario".to_string(),
     ]);
     header.extend(CANDIDATE_FIELDS.iter().map(|f| f.unit.column(f.key, units)));
+    if has_terrain(&analysis.case) {
+        header.extend(terrain_columns(units));
+    }
     header.extend(["verdict".to_string(), "reasons".to_string()]);
     header
+}
+
+/// True when the case gives a terrain: its candidates then also carry the
+/// fall height and the number of ground pieces the slide crossed.
+fn has_terrain(case: &crate::case::Case) -> bool {
+    !case.terrain.vertices().is_empty()
+}
+
+/// The terrain columns, in display units.
+fn terrain_columns(units: crate::units::UnitSystem) -> [String; 2] {
+    [
+        Kind::Length.column("fall_height", units),
+        "slide_pieces".to_string(),
+    ]
+}
+
+/// A candidate's terrain values, as the columns of [`terrain_columns`] show them.
+fn terrain_values(a: &Assessed, units: crate::units::UnitSystem) -> (f64, usize) {
+    let e = &a.candidate.ejection;
+    (
+        Kind::Length.display(units, e.fall_height),
+        e.ground.slide_pieces,
+    )
 }
 
 /// The drag-factor columns: `drag_factor` for one segment (the paper's
@@ -69,6 +95,10 @@ pub fn csv_records(analysis: &Analysis) -> Vec<Vec<String>> {
                     .iter()
                     .map(|f| f.display(&a.candidate, units).to_string()),
             );
+            if has_terrain(&analysis.case) {
+                let (fall, pieces) = terrain_values(a, units);
+                row.extend([fall.to_string(), pieces.to_string()]);
+            }
             row.push(a.verdict.label().to_string());
             row.push(a.verdict.joined(&format));
             rows.push(row);
@@ -93,7 +123,7 @@ fn spans_json(spans: &Spans, units: crate::units::UnitSystem) -> Value {
     Value::Object(map)
 }
 
-fn candidate_json(a: &Assessed, units: crate::units::UnitSystem) -> Value {
+fn candidate_json(a: &Assessed, units: crate::units::UnitSystem, terrain: bool) -> Value {
     let mut map = Map::new();
     map.insert("scenario".into(), json!(a.scenario));
     map.insert("verdict".into(), json!(a.verdict.label()));
@@ -110,6 +140,12 @@ fn candidate_json(a: &Assessed, units: crate::units::UnitSystem) -> Value {
             f.unit.column(f.key, units),
             json!(f.display(&a.candidate, units)),
         );
+    }
+    if terrain {
+        let [fall_key, pieces_key] = terrain_columns(units);
+        let (fall, pieces) = terrain_values(a, units);
+        map.insert(fall_key, json!(fall));
+        map.insert(pieces_key, json!(pieces));
     }
     Value::Object(map)
 }
@@ -134,7 +170,7 @@ fn corner_json(corner: &Corner, units: crate::units::UnitSystem) -> Map<String, 
     map
 }
 
-fn occupant_json(o: &OccupantAnalysis, units: crate::units::UnitSystem) -> Value {
+fn occupant_json(o: &OccupantAnalysis, units: crate::units::UnitSystem, terrain: bool) -> Value {
     let corners: Vec<Value> = o
         .corners
         .iter()
@@ -144,7 +180,7 @@ fn occupant_json(o: &OccupantAnalysis, units: crate::units::UnitSystem) -> Value
                 .candidates
                 .iter()
                 .filter(|a| a.candidate.corner.index == corner.index)
-                .map(|a| candidate_json(a, units))
+                .map(|a| candidate_json(a, units, terrain))
                 .collect();
             map.insert("candidates".into(), Value::Array(candidates));
             Value::Object(map)
@@ -210,12 +246,26 @@ fn occupant_json(o: &OccupantAnalysis, units: crate::units::UnitSystem) -> Value
 /// The JSON document: tool, case summary, and occupants nested by corner and scenario.
 pub fn to_json(analysis: &Analysis) -> String {
     let units = analysis.case.units;
-    let doc = json!({
+    let terrain = has_terrain(&analysis.case);
+    let mut doc = json!({
         "tool": TOOL,
         "title": analysis.case.title,
         "units": units.name(),
-        "occupants": analysis.occupants.iter().map(|o| occupant_json(o, units)).collect::<Vec<_>>(),
+        "occupants": analysis.occupants.iter().map(|o| occupant_json(o, units, terrain)).collect::<Vec<_>>(),
     });
+    if terrain {
+        let (x_key, z_key) = (
+            Kind::Length.column("x", units),
+            Kind::Length.column("z", units),
+        );
+        let points: Vec<Value> = analysis
+            .case
+            .terrain
+            .points()
+            .map(|(x, z)| json!({x_key.clone(): Kind::Length.display(units, x), z_key.clone(): Kind::Length.display(units, z)}))
+            .collect();
+        doc["terrain"] = Value::Array(points);
+    }
     // Serialising a Value cannot fail.
     let mut text = serde_json::to_string_pretty(&doc).unwrap_or_default();
     text.push('\n');

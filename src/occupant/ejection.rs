@@ -158,7 +158,11 @@ pub fn eject_from(state: &State, occupant: &OccupantParams, gravity: f64) -> Eje
     let throw = throw_distance(launch_vx, time_in_air);
     let landing_x = launch_x + throw; // eq. 18
     let slide = slide_distance(landing_vx, landing_vz, occupant.slide_friction, g);
-    let fall_height = if launch_vz > 0.0 { max_height } else { launch_z };
+    let fall_height = if launch_vz > 0.0 {
+        max_height
+    } else {
+        launch_z
+    };
     Ejection {
         gravity,
         time: t,
@@ -185,6 +189,16 @@ pub fn eject_from(state: &State, occupant: &OccupantParams, gravity: f64) -> Eje
             ..GroundContact::default()
         },
     }
+}
+
+/// How far the launch point of an ejection at `state` is above the ground
+/// at its own x, m: z_g(x_cg) + r [1 + sin(θ+φ)] − z_g(x_launch). Where it
+/// changes sign the launch point emerges from (or sinks into) the ground
+/// and the flight begins (or ends) abruptly: the solver samples there.
+pub fn launch_clearance(state: &State, occupant: &OccupantParams, terrain: &Terrain) -> f64 {
+    let release_angle = state.roll_angle + occupant.portal_angle;
+    let (launch_x, height) = launch_position(state.position, occupant.launch_radius, release_angle);
+    terrain.height(state.position) + height - terrain.height(launch_x)
 }
 
 /// Predicts the ejection at `state` over `terrain`. A flat terrain (any
@@ -221,7 +235,7 @@ pub fn eject_on(
     let (launch_vx, tangential_vz) =
         launch_velocity(state.speed, state.roll_rate, r, release_angle);
     let launch_vz = tangential_vz + state.speed * terrain.slope_ahead(vehicle_x);
-    let above = launch_z - terrain.height(launch_x);
+    let above = launch_clearance(state, occupant, terrain);
     let launched_below = above <= 0.0;
     let (max_height, time_in_air) = if launched_below {
         (0.0, 0.0)

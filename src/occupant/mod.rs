@@ -12,4 +12,6 @@
 pub mod ejection;
 pub mod inverse;
 
-pub use ejection::{Ejection, GroundContact, OccupantParams, eject, eject_from, eject_on};
+pub use ejection::{
+    Ejection, GroundContact, OccupantParams, eject, eject_from, eject_on, launch_clearance,
+};

@@ -44,6 +44,15 @@ pub struct ReportContext {
     /// The files the PDF carries inside it: the case file, its histories
     /// and the data files.
     pub attachments: Vec<AttachmentInfo>,
+    /// The terrain's points (x, z in m); empty for the paper's flat ground.
+    pub terrain: Vec<GroundPointInfo>,
+}
+
+/// One terrain point, m.
+#[derive(Debug, Serialize)]
+pub struct GroundPointInfo {
+    pub x: f64,
+    pub z: f64,
 }
 
 /// A file the PDF carries inside it (a PDF/A-3 associated file, attached
@@ -512,6 +521,11 @@ pub fn build(analysis: &Analysis, file: &str, source: &str, alt: &AltTexts) -> R
             samples_per_roll: crate::solve::SAMPLES_PER_ROLL,
             rest_tolerance_um: crate::solve::search::REST_TOLERANCE * 1e6,
         },
+        terrain: case
+            .terrain
+            .points()
+            .map(|(x, z)| GroundPointInfo { x, z })
+            .collect(),
         attachments: attachments(
             file,
             &case.vehicle.motion.referenced_files(),

@@ -213,16 +213,52 @@ pub fn trajectories(units: UnitSystem, o: &OccupantAnalysis) -> Chart {
         &format!("Distance along path x ({unit})"),
         format!("Height z ({unit})"),
     );
+    let terrain = o.solutions.first().map(|s| s.model.terrain.clone());
+    // The ground in the ejections' frame (0 on flat ground), and the
+    // vertices a slide follows on a terrain.
+    let ground = |x: f64| terrain.as_ref().map_or(0.0, |t| t.flight_ground(x));
+    let vertices: Vec<f64> = match &terrain {
+        Some(t) if !t.is_flat() => t.vertices().to_vec(),
+        _ => Vec::new(),
+    };
+    let (mut x_lo, mut x_hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    // Black is the ground's on a terrain: scenarios skip it there.
+    let scenario_color = |i: usize| {
+        if !vertices.is_empty() && i >= GROUND_COLOR {
+            i + 1
+        } else {
+            i
+        }
+    };
     for (i, a) in representatives(o).into_iter().enumerate() {
         let e = &a.candidate.ejection;
         let mut points: Vec<(f64, f64)> = (0..=CURVE_POINTS / 2)
             .map(|k| {
                 let tau = e.time_in_air * k as f64 / (CURVE_POINTS / 2) as f64;
                 let (x, z) = e.flight_at(tau);
-                (unit.from_si(x), unit.from_si(z.max(0.0)))
+                (unit.from_si(x), unit.from_si(z.max(ground(x))))
             })
             .collect();
-        points.push((unit.from_si(e.rest_x), 0.0));
+        // The slide follows the ground over the vertices it passes.
+        let (from, to) = (e.landing_x, e.rest_x);
+        let mut passed: Vec<f64> = vertices
+            .iter()
+            .copied()
+            .filter(|&v| (v - from) * (v - to) < 0.0)
+            .collect();
+        if to < from {
+            passed.reverse();
+        }
+        points.extend(
+            passed
+                .into_iter()
+                .map(|v| (unit.from_si(v), unit.from_si(ground(v)))),
+        );
+        points.push((unit.from_si(e.rest_x), unit.from_si(ground(e.rest_x))));
+        for x in [e.launch_x, e.landing_x, e.rest_x] {
+            x_lo = x_lo.min(x);
+            x_hi = x_hi.max(x);
+        }
         c.series.push(Series {
             label: format!(
                 "{} ({}, roll {})",
@@ -231,20 +267,43 @@ pub fn trajectories(units: UnitSystem, o: &OccupantAnalysis) -> Chart {
                 fixed(e.roll_number(), 2)
             ),
             points,
-            color: i,
+            color: scenario_color(i),
             dashed: false,
         });
         c.markers.push(Marker {
             label: None,
             x: unit.from_si(e.rest_x),
-            y: 0.0,
-            color: i,
+            y: unit.from_si(ground(e.rest_x)),
+            color: scenario_color(i),
             filled: true,
             shape: Shape::Circle,
         });
     }
+    if !vertices.is_empty() && x_lo < x_hi {
+        // The ground profile under the trajectories.
+        let margin = 0.05 * (x_hi - x_lo);
+        let (lo, hi) = (x_lo - margin, x_hi + margin);
+        let mut xs = vec![lo];
+        xs.extend(vertices.iter().copied().filter(|&v| v > lo && v < hi));
+        xs.push(hi);
+        c.series.insert(
+            0,
+            Series {
+                label: "ground".to_string(),
+                points: xs
+                    .into_iter()
+                    .map(|x| (unit.from_si(x), unit.from_si(ground(x))))
+                    .collect(),
+                color: GROUND_COLOR,
+                dashed: true,
+            },
+        );
+    }
     c
 }
+
+/// Palette index of the ground profile in the side view (black).
+const GROUND_COLOR: usize = 6;
 
 /// The most corners whose curves the rest-position legend names.
 pub const MAX_LEGEND_CORNERS: usize = 16;

@@ -52,6 +52,10 @@ pub const BUILTIN_TEMPLATES: &[(&str, &str)] = &[
         "occupant.typ.j2",
         include_str!("../../templates/occupant.typ.j2"),
     ),
+    (
+        "terrain.typ.j2",
+        include_str!("../../templates/terrain.typ.j2"),
+    ),
 ];
 
 /// The main template's name.

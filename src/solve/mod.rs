@@ -52,25 +52,14 @@ pub fn solve_occupant(case: &Case, occupant: &Occupant) -> (Vec<CornerSolution>,
         .corners
         .0
         .par_iter()
-        .map(|(_, motion)| {
-            let revolutions = motion.total_roll() / std::f64::consts::TAU;
-            let mut knots = motion.knots().into_owned();
-            if !case.terrain.is_flat() {
-                // Where the CG passes a terrain vertex its vertical velocity
-                // steps: sample there, as at any other knot.
-                knots.extend(vertex_times(motion.as_ref(), case.terrain.vertices()));
-                knots.sort_by(f64::total_cmp);
-                knots.dedup();
-            }
-            search::grid(motion.duration(), revolutions, &knots)
-        })
+        .map(|(_, motion)| search_grid(motion.as_ref(), &case.terrain))
         .collect();
     // Corners are independent: solve them in parallel, collected in order.
     let solved: Vec<(CornerSolution, Vec<Candidate>)> = corners
         .par_iter()
         .map(|corner| {
             let model = CornerModel::new(case, occupant, corner);
-            let grid = grids[corner.vehicle.index].clone();
+            let grid = with_ground_events(grids[corner.vehicle.index].clone(), &model);
             let residual = Residual {
                 model: &model,
                 target: &occupant.rest_position,
@@ -91,6 +80,23 @@ pub fn solve_occupant(case: &Case, occupant: &Occupant) -> (Vec<CornerSolution>,
         candidates.extend(found);
     }
     (solutions, candidates)
+}
+
+/// The search grid of a vehicle motion over a terrain: the motion's own
+/// ([`search::grid`]), with the times the CG passes a terrain vertex as
+/// knots, since its vertical velocity steps there.
+pub fn search_grid(
+    motion: &dyn crate::motion::Motion,
+    terrain: &crate::terrain::Terrain,
+) -> search::Grid {
+    let revolutions = motion.total_roll() / std::f64::consts::TAU;
+    let mut knots = motion.knots().into_owned();
+    if !terrain.is_flat() {
+        knots.extend(vertex_times(motion, terrain.vertices()));
+        knots.sort_by(f64::total_cmp);
+        knots.dedup();
+    }
+    search::grid(motion.duration(), revolutions, &knots)
 }
 
 /// The times at which the CG reaches each of `vertices` inside the roll
@@ -117,4 +123,88 @@ fn vertex_times(motion: &dyn crate::motion::Motion, vertices: &[f64]) -> Vec<f64
             hi
         })
         .collect()
+}
+
+/// `grid` with, on a terrain, the instants at which the residual may step
+/// as knots: where the corner's launch point emerges from or sinks into the
+/// ground ([`launch_clearance`] changes sign; the flight starts or stops
+/// abruptly) and where the landing point crosses a vertex of the ground
+/// (the landing loss, taken in the ground's frame, steps with the slope).
+/// Each event gets the last sample before it and the first after it, and
+/// the solver probes beside knots for the roots a step hides.
+///
+/// [`launch_clearance`]: crate::occupant::launch_clearance
+pub fn with_ground_events(grid: search::Grid, model: &CornerModel) -> search::Grid {
+    if model.terrain.is_flat() {
+        return grid;
+    }
+    let duration = model.motion.duration();
+    let at = |s: f64| {
+        let state = model.motion.state(duration * s * s);
+        let clearance = crate::occupant::launch_clearance(&state, &model.occupant, &model.terrain);
+        (clearance, model.eject_from(&state).landing_x)
+    };
+    let times: Vec<f64> = grid.s.iter().map(|&s| duration * s * s).collect();
+    let samples: Vec<(f64, f64)> = model
+        .motion
+        .states(&times)
+        .iter()
+        .map(|state| {
+            let clearance =
+                crate::occupant::launch_clearance(state, &model.occupant, &model.terrain);
+            (clearance, model.eject_from(state).landing_x)
+        })
+        .collect();
+    // Bisects a sign change of `g` between samples i and i + 1.
+    let bisect = |i: usize, g: &dyn Fn((f64, f64)) -> f64| {
+        let (mut lo, mut hi) = (grid.s[i], grid.s[i + 1]);
+        let low_side = g(samples[i]) > 0.0;
+        for _ in 0..80 {
+            let mid = 0.5 * (lo + hi);
+            if mid <= lo || mid >= hi {
+                break;
+            }
+            if (g(at(mid)) > 0.0) == low_side {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        [lo, hi]
+    };
+    let mut events = Vec::new();
+    for i in 0..grid.s.len().saturating_sub(1) {
+        let (a, b) = (samples[i], samples[i + 1]);
+        if (a.0 > 0.0) != (b.0 > 0.0) {
+            events.extend(bisect(i, &|p: (f64, f64)| p.0));
+        }
+        for &vertex in model.terrain.vertices() {
+            if (a.1 > vertex) != (b.1 > vertex) {
+                events.extend(bisect(i, &|p: (f64, f64)| p.1 - vertex));
+            }
+        }
+    }
+    if events.is_empty() {
+        return grid;
+    }
+    let mut merged: Vec<(f64, bool)> = grid
+        .s
+        .iter()
+        .copied()
+        .zip(grid.at_knot.iter().copied().chain(std::iter::repeat(false)))
+        .chain(events.into_iter().map(|s| (s, true)))
+        .collect();
+    merged.sort_by(|a, b| a.0.total_cmp(&b.0));
+    merged.dedup_by(|later, earlier| {
+        if later.0 == earlier.0 {
+            earlier.1 |= later.1;
+            true
+        } else {
+            false
+        }
+    });
+    search::Grid {
+        s: merged.iter().map(|p| p.0).collect(),
+        at_knot: merged.iter().map(|p| p.1).collect(),
+    }
 }

@@ -521,3 +521,27 @@ fn motion_example_golden_files() {
         );
     }
 }
+
+#[test]
+fn terrain_example_golden_files() {
+    let out = tempfile::tempdir().unwrap();
+    let built = build(&repo("cases/embankment.yaml"), &options(out.path(), None))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let typ = read(&built.dir, "report.typ");
+    insta::assert_snapshot!(
+        "embankment.report.terrain",
+        section(
+            &typ,
+            "== Terrain",
+            "== Candidates, scenarios and bracketing"
+        )
+    );
+    insta::assert_snapshot!(
+        "embankment.candidates",
+        candidate_digest(&read(&built.dir, "candidates.csv"))
+    );
+    insta::assert_snapshot!(
+        "embankment.scenarios",
+        scenario_digest(&read(&built.dir, "results.json"))
+    );
+}

@@ -25,5 +25,6 @@ mod reproduce;
 mod robustness;
 mod schema;
 mod table3;
+mod terrain;
 mod typeset;
 mod watch;

@@ -169,6 +169,22 @@ fn random_setup(rng: &mut Rng, rough: bool) -> Setup {
     }
 }
 
+/// The span of the predicted rest position over the roll (400 samples),
+/// where a documented rest gives roots.
+fn rest_span(setup: &Setup) -> (f64, f64) {
+    let residual_zero = RestPosition::Along(0.0);
+    let probe = Residual {
+        model: &setup.model,
+        target: &residual_zero,
+    };
+    let samples: Vec<f64> = (0..=400)
+        .map(|i| probe.at_time(setup.model.motion.duration() * i as f64 / 400.0))
+        .collect();
+    let lo = samples.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = samples.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    (lo, hi)
+}
+
 /// Solver roots as times.
 fn solver_times(setup: &Setup, target: &RestPosition) -> Vec<f64> {
     let residual = Residual {
@@ -211,16 +227,7 @@ fn every_brute_force_sign_change_is_a_solver_root() {
     for case in 0..60 {
         let setup = random_setup(&mut rng, true);
         // A rest position in the range the residual actually spans.
-        let residual_zero = RestPosition::Along(0.0);
-        let probe = Residual {
-            model: &setup.model,
-            target: &residual_zero,
-        };
-        let samples: Vec<f64> = (0..=400)
-            .map(|i| probe.at_time(setup.model.motion.duration() * i as f64 / 400.0))
-            .collect();
-        let lo = samples.iter().copied().fold(f64::INFINITY, f64::min);
-        let hi = samples.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let (lo, hi) = rest_span(&setup);
         let target = if rng.next() < 0.3 {
             RestPosition::Plan {
                 x: rng.range(lo, hi),
@@ -337,4 +344,90 @@ fn near_tangent_root_pairs_are_both_found() {
         pairs >= 25,
         "enough near-tangent cases were exercised ({pairs})"
     );
+}
+
+/// A random terrain over the scene of a setup: 2 to 6 points from before
+/// the roll's start to beyond its end, slopes up to about 35 deg either way.
+fn random_terrain(rng: &mut Rng, roll_distance: f64) -> ejreport::terrain::Terrain {
+    let n = 2 + (rng.next() * 5.0) as usize;
+    let mut x = rng.range(-10.0, 0.3 * roll_distance);
+    let mut z = rng.range(-3.0, 3.0);
+    let mut points = Vec::new();
+    for _ in 0..n {
+        points.push((x, z));
+        let dx = rng.range(0.2, 1.2) * roll_distance;
+        x += dx;
+        z += dx * rng.range(-0.7, 0.7);
+    }
+    ejreport::terrain::Terrain::new(&points).unwrap()
+}
+
+#[test]
+fn on_random_terrains_every_continuous_sign_change_is_a_root() {
+    // A sign change across a step of the residual (the CG passing a
+    // vertex, a flight grazing an edge, a launch point leaving the ground)
+    // is not a root; every other one must be.
+    let mut rng = Rng(0x7E44_A1E5);
+    let (mut total_roots, mut steps) = (0, 0);
+    for case in 0..40 {
+        let mut setup = random_setup(&mut rng, false);
+        let roll_distance = setup.model.motion.roll_distance();
+        setup.model.terrain = Arc::new(random_terrain(&mut rng, roll_distance));
+        setup.model.path = PlanPath::new(0.0, roll_distance);
+        let (lo, hi) = rest_span(&setup);
+        let target = RestPosition::Along(rng.range(lo, hi));
+        let residual = Residual {
+            model: &setup.model,
+            target: &target,
+        };
+        let grid = ejreport::solve::with_ground_events(
+            ejreport::solve::search_grid(setup.model.motion.as_ref(), &setup.model.terrain),
+            &setup.model,
+        );
+        let roots: Vec<f64> = find_roots(&residual, grid)
+            .0
+            .into_iter()
+            .map(|root| residual.time(root.s))
+            .collect();
+        for &t in &roots {
+            assert!(
+                residual.at_time(t).abs() <= 1e-6,
+                "case {case}: root {t} is not a zero"
+            );
+        }
+        let step = setup.model.motion.duration() / SCAN as f64;
+        for (a, b) in scan_sign_changes(&setup, &target) {
+            // Bisect the scan interval: a crossing converges to |F| ~ 0, a
+            // step to the size of the step.
+            let (mut x0, mut x1, f0) = (a, b, residual.at_time(a));
+            for _ in 0..100 {
+                let mid = 0.5 * (x0 + x1);
+                if mid <= x0 || mid >= x1 {
+                    break;
+                }
+                if (residual.at_time(mid) > 0.0) == (f0 > 0.0) {
+                    x0 = mid;
+                } else {
+                    x1 = mid;
+                }
+            }
+            let continuous = residual.at_time(x0).abs().min(residual.at_time(x1).abs()) <= 1e-7;
+            if !continuous {
+                steps += 1;
+                continue;
+            }
+            assert!(
+                roots
+                    .iter()
+                    .any(|&t| t >= a - 1e-9 * step && t <= b + 1e-9 * step),
+                "case {case}: sign change in [{a}, {b}] has no solver root; roots {roots:?}"
+            );
+        }
+        total_roots += roots.len();
+    }
+    assert!(
+        total_roots > 100,
+        "the random terrains exercise many roots ({total_roots})"
+    );
+    assert!(steps > 0, "some sign changes are steps, not roots");
 }

@@ -61,7 +61,6 @@ import json
 import math
 import random
 import sys
-import tempfile
 import time
 from pathlib import Path
 from types import SimpleNamespace as Record
@@ -771,7 +770,8 @@ def generate():
 
 def self_test():
     """(a) constant terrain equals the paper (base.eject); (b) hand-computed slides over
-    several segments; (c) a landing exactly on a vertex; (d) a launch below ground."""
+    several segments; (c) a landing exactly on a vertex; (d) a launch below ground;
+    (e) random launches against brute force; (f) the ground's conventions."""
     problems = []
 
     def close(a, b, what, tol=1e-12):
@@ -907,6 +907,81 @@ def self_test():
     release = lift.theta + base.PORTAL_ANGLE["trailing"]
     close(float(np.max(np.abs(lift.z - 1.2 * (1 + np.sin(release)) - down.height(lift.x_cg)))),
           0.0, "(d) CG at z_g(x_cg) + r", 1e-12)
+
+    # (e) Random terrains and launch states against a brute-force solution: the first
+    #     sign change of z(tau) - z_g(x(tau)) over dense samples, bisected, and a slide
+    #     walked in short steps (np.interp is the ground; the segment conventions at a
+    #     vertex are rule 4's).
+    rng = random.Random(SEED + 1)
+    worst_land = worst_rest = 0.0
+    for trial in range(150):
+        x, z = rng.uniform(-20.0, 10.0), rng.uniform(-3.0, 3.0)
+        pts = [(x, z)]
+        for _ in range(rng.randint(0, 5)):
+            x += rng.uniform(2.0, 20.0)
+            z += rng.uniform(-0.6, 0.6) * (x - pts[-1][0])
+            pts.append((x, z))
+        terrain = Terrain(pts)
+        px, pz = np.array([p[0] for p in pts]), np.array([p[1] for p in pts])
+
+        def ground(xx):
+            return np.interp(xx, px, pz)
+
+        g, mu = base.PAPER_GRAVITY, rng.uniform(0.4, 0.8)
+        x0 = rng.uniform(-25.0, 40.0)
+        z0 = float(ground(x0)) + rng.uniform(-0.5, 6.0)
+        vx, vz = rng.uniform(-15.0, 25.0), rng.uniform(-10.0, 10.0)
+        r = trajectory(terrain, g, mu, x0, z0, vx, vz)
+        if z0 <= ground(x0):
+            same(bool(r.below[0]), True, f"(e) trial {trial} launched below")
+            land, land_vz = x0, vz
+        else:
+            tau = np.linspace(0.0, 10.0, 200_001)[1:]
+            i = int(np.argmax(z0 + vz * tau - g * tau * tau / 2.0 - ground(x0 + vx * tau) <= 0.0))
+            lo, hi = float(tau[i - 1]) if i else 0.0, float(tau[i])
+            for _ in range(80):
+                mid = 0.5 * (lo + hi)
+                if z0 + vz * mid - g * mid * mid / 2.0 - ground(x0 + vx * mid) <= 0.0:
+                    hi = mid
+                else:
+                    lo = mid
+            land, land_vz = x0 + vx * hi, vz - g * hi
+            worst_land = max(worst_land, abs(land - float(r.land_x[0])))
+
+        def slope_towards(xx, d):
+            return float(terrain.slope[terrain.ahead(xx) if d > 0 else terrain.behind(xx)])
+
+        s_land = slope_towards(land, 1 if vx >= 0.0 else -1)
+        cos_a, sin_a = 1.0 / math.hypot(1.0, s_land), s_land / math.hypot(1.0, s_land)
+        v_t, v_n = vx * cos_a + land_vz * sin_a, -vx * sin_a + land_vz * cos_a
+        energy = max(0.0, abs(v_t) - mu * abs(v_n)) ** 2 / 2.0
+        d, xx = (1.0 if v_t > 0.0 else -1.0), land
+        while v_t != 0.0:
+            sl = slope_towards(xx, d)
+            sec = math.hypot(1.0, sl)
+            a = g * (mu + d * sl) / sec
+            ahead = [v for v in pts if (v[0] - xx) * d > 0.0]
+            room = min(abs(v[0] - xx) for v in ahead) if ahead else math.inf
+            step = min(0.25, room)
+            if a > 0.0 and energy <= a * step * sec:
+                xx += d * energy / a / sec
+                break
+            energy -= a * step * sec
+            xx = xx + d * step if step < room else min(ahead, key=lambda v: abs(v[0] - xx))[0]
+        worst_rest = max(worst_rest, abs(xx - float(r.rest_x[0])))
+    if worst_land > 1e-9 or worst_rest > 1e-8:
+        problems.append(f"(e) brute force: landing x within {worst_land:.2e} m, "
+                        f"rest x within {worst_rest:.2e} m")
+
+    # (f) The ground itself: continuous, at the points' heights, the slope of the
+    #     segment ahead at a vertex and 0 on the extensions.
+    t3 = Terrain([(0.0, 1.0), (10.0, 3.0), (30.0, -1.0)])
+    same(list(t3.height(np.array([-5.0, 0.0, 5.0, 10.0, 20.0, 30.0, 99.0]))),
+         [1.0, 1.0, 2.0, 3.0, 1.0, -1.0, -1.0], "(f) heights")
+    same(list(t3.slope[t3.ahead(np.array([-1.0, 0.0, 10.0, 30.0]))]), [0.0, 0.2, -0.2, 0.0],
+         "(f) slopes ahead")
+    same(list(t3.slope[t3.behind(np.array([0.0, 10.0, 30.0, 31.0]))]), [0.0, 0.2, -0.2, 0.0],
+         "(f) slopes behind")
     return problems
 
 

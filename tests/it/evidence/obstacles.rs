@@ -47,7 +47,10 @@ fn lowest_height_over_a_span_is_at_one_of_its_ends() {
     assert_eq!(lowest_height_over(&e, -1.0, 0.0, &super::FLAT), Some(1.0));
     // A span holding the landing point reaches the ground.
     let land = e.landing_x;
-    assert_eq!(lowest_height_over(&e, land - 0.1, land + 0.1, &super::FLAT), Some(0.0));
+    assert_eq!(
+        lowest_height_over(&e, land - 0.1, land + 0.1, &super::FLAT),
+        Some(0.0)
+    );
 }
 
 #[test]
@@ -62,7 +65,10 @@ fn obstacle_behind_the_launch_point_or_beyond_the_landing_is_not_over_the_flight
     );
     // Beyond the rest position: neither flight nor slide reaches it.
     let beyond = e.rest_x + 1e-9;
-    assert_eq!(lowest_height_over(&e, beyond, beyond + 1.0, &super::FLAT), None);
+    assert_eq!(
+        lowest_height_over(&e, beyond, beyond + 1.0, &super::FLAT),
+        None
+    );
     assert_eq!(
         obstacle_hit(&e, &obstacle("wall", beyond, beyond + 1.0, 30.0), &f.ctx()),
         None
@@ -108,7 +114,10 @@ fn slide_crossing_an_obstacle_is_excluded() {
     // A kerb on the ground between landing and rest: the flight has landed
     // before it, so only the slide meets it.
     let kerb = obstacle("kerb", land + 1.0, land + 1.2, 0.15);
-    assert_eq!(lowest_height_over(&e, kerb.from, kerb.to, &super::FLAT), None);
+    assert_eq!(
+        lowest_height_over(&e, kerb.from, kerb.to, &super::FLAT),
+        None
+    );
     let text = f.excluded(obstacle_hit(&e, &kerb, &f.ctx()), Rule::Obstacle);
     let fmt = Formatter::new(UnitSystem::Us);
     assert_eq!(

@@ -2,22 +2,18 @@
 # expected.json holds the roots computed from this text.
 title: Terrain oracle case-06.yaml (slope-down)
 units: si
+gravity: 9.80665 m/s^2
 vehicle:
-  roll_distance: 39.789 m
-  rolls: 4.16
-  drag_factor: [0.304, 0.415]
+  roll_distance: 41.258 m
+  roll_angle: 889.2 deg
+  drag_factor: [0.354, 0.452]
 terrain:
-  - {x: -3.914 m, z: 2.838 m}
-  - {x: 21.031 m, z: 0 m}
-  - {x: 37.439 m, z: -0.573 m}
+  - {x: -5.182 m, z: 3.737 m}
+  - {x: 32.961 m, z: 0 m}
+  - {x: 48.911 m, z: -0.6 m}
 occupants:
   - id: 1L
     side: leading
-    launch_radius: 108.2 cm
-    slide_friction: 0.496
-    rest_position: 19.431 m
-  - id: 2R
-    side: trailing
-    launch_radius: [136.2 cm, 150 cm]
-    slide_friction: [0.626, 0.706]
-    rest_position: 41.575 m
+    launch_radius: [96.7 cm, 110.1 cm]
+    slide_friction: [0.42, 0.546]
+    rest_position: 32.452 m

@@ -3,16 +3,22 @@
 title: Terrain oracle case-07.yaml (up)
 units: us
 vehicle:
-  roll_distance: 151.11 ft
-  roll_angle: 943.2 deg
-  drag_factor: [0.488, 0.575]
+  roll_distance: 134.13 ft
+  rolls: 2.19
+  drag_factor: [0.484, 0.585]
 terrain:
-  - {x: 88.85 ft, z: 0 in}
-  - {x: 101.35 ft, z: 41.4 in}
-  - {x: 130.09 ft, z: 59.5 in}
+  - {x: 106.6 ft, z: 0 in}
+  - {x: 150.84 ft, z: 118.8 in}
+  - {x: 173.52 ft, z: 134.9 in}
 occupants:
   - id: 1L
     side: leading
-    launch_radius: 42.35 in
-    slide_friction: [0.401, 0.546]
-    rest_position: 166.15 ft
+    portal_angle: 140 deg
+    launch_radius: [43.28 in, 49.13 in]
+    slide_friction: [0.457, 0.584]
+    rest_position: 145.57 ft
+  - id: 2R
+    side: trailing
+    launch_radius: [45.92 in, 51.16 in]
+    slide_friction: [0.436, 0.545]
+    rest_position: 146.75 ft

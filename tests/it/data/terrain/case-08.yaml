@@ -3,22 +3,17 @@
 title: Terrain oracle case-08.yaml (slope-up)
 units: us
 vehicle:
-  roll_distance: 95.77 ft
-  rolls: 2.23
-  drag_factor: [0.421, 0.524]
+  roll_distance: 148.45 ft
+  rolls: 4.73
+  drag_factor: [0.323, 0.426]
 terrain:
-  - {x: -25.72 ft, z: -15.24 ft}
-  - {x: 42.13 ft, z: 0 ft}
-  - {x: 80.04 ft, z: -0.29 ft}
+  - {x: -26.48 ft, z: -27.33 ft}
+  - {x: 82.5 ft, z: 0 ft}
+  - {x: 141.2 ft, z: -0.2 ft}
 occupants:
   - id: 1L
     side: leading
-    launch_radius: [36.43 in, 39.76 in]
-    slide_friction: [0.493, 0.563]
-    rest_position: 101.03 ft
-  - id: 2R
-    side: trailing
-    portal_angle: 20.6 deg
-    launch_radius: [37.87 in, 42.88 in]
-    slide_friction: 0.533
-    rest_position: 56.71 ft
+    portal_angle: 136.7 deg
+    launch_radius: [46.73 in, 51.99 in]
+    slide_friction: 0.427
+    rest_position: 64.18 ft

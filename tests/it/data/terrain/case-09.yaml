@@ -3,18 +3,23 @@
 title: Terrain oracle case-09.yaml (berm)
 units: us
 vehicle:
-  roll_distance: 110.18 ft
-  rolls: 3.11
-  drag_factor: [0.452, 0.589]
+  roll_distance: 154.28 ft
+  rolls: 2.16
+  drag_factor: [0.457, 0.563]
 terrain:
-  - {x: -23.82 ft, z: 0 ft}
-  - {x: 62.3 ft, z: 0 ft}
-  - {x: 68.15 ft, z: 3.18 ft}
-  - {x: 78.92 ft, z: 3.18 ft}
-  - {x: 93.27 ft, z: 0 ft}
+  - {x: -19.9 ft, z: 0 ft}
+  - {x: 103.09 ft, z: 0 ft}
+  - {x: 111.26 ft, z: 3.66 ft}
+  - {x: 122.68 ft, z: 3.66 ft}
+  - {x: 129.54 ft, z: 0 ft}
 occupants:
   - id: 1L
     side: leading
-    launch_radius: 48.74 in
-    slide_friction: 0.451
-    rest_position: 123.39 ft
+    launch_radius: [40.09 in, 45.1 in]
+    slide_friction: [0.546, 0.658]
+    rest_position: 168 ft
+  - id: 2R
+    side: trailing
+    launch_radius: 45.09 in
+    slide_friction: [0.479, 0.543]
+    rest_position: 198.07 ft

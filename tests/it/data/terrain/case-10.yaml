@@ -3,18 +3,18 @@
 title: Terrain oracle case-10.yaml (multi)
 units: us
 vehicle:
-  roll_distance: 125.71 ft
-  rolls: 2.77
-  drag_factor: [0.415, 0.509]
+  roll_distance: 156.88 ft
+  rolls: 4.81
+  drag_factor: [0.38, 0.462]
 terrain:
-  - {x: 1.99 ft, z: 2.58 ft}
-  - {x: 40.42 ft, z: 9.25 ft}
-  - {x: 70.43 ft, z: 5.95 ft}
-  - {x: 110.69 ft, z: 15.97 ft}
-  - {x: 122.93 ft, z: 10.42 ft}
+  - {x: 27.33 ft, z: -1.22 ft}
+  - {x: 52.6 ft, z: 9.98 ft}
+  - {x: 95.28 ft, z: 28.17 ft}
+  - {x: 139.83 ft, z: 40.27 ft}
+  - {x: 179.56 ft, z: 59.51 ft}
 occupants:
   - id: 1L
     side: leading
-    launch_radius: 42.64 in
-    slide_friction: [0.666, 0.8]
-    rest_position: 141.16 ft
+    launch_radius: [44.84 in, 49.57 in]
+    slide_friction: [0.536, 0.631]
+    rest_position: 170.67 ft

@@ -4,23 +4,24 @@ title: Terrain oracle case-11.yaml (multi)
 units: si
 gravity: 9.80665 m/s^2
 vehicle:
-  roll_distance: 42.645 m
-  rolls: 2.63
-  drag_factor: [0.342, 0.463]
+  roll_distance: 30.011 m
+  roll_angle: 860.4 deg
+  drag_factor: [0.478, 0.555]
 terrain:
-  - {x: -6.383 m, z: -0.46 m}
-  - {x: 5.672 m, z: -4.02 m}
-  - {x: 10.409 m, z: -3.085 m}
-  - {x: 17.602 m, z: 0 m}
-  - {x: 30.803 m, z: -4.752 m}
+  - {x: 1.728 m, z: 0.604 m}
+  - {x: 7.129 m, z: -1.244 m}
+  - {x: 11.244 m, z: 0.244 m}
+  - {x: 18.568 m, z: 2.765 m}
+  - {x: 22.497 m, z: 4.578 m}
+  - {x: 34.948 m, z: 9.967 m}
 occupants:
   - id: 1L
     side: leading
-    launch_radius: [133.3 cm, 141.9 cm]
-    slide_friction: 0.621
-    rest_position: 48.305 m
+    launch_radius: [112.9 cm, 125.1 cm]
+    slide_friction: 0.671
+    rest_position: 34.067 m
   - id: 2R
     side: trailing
-    launch_radius: [110.8 cm, 123.4 cm]
-    slide_friction: [0.6, 0.71]
-    rest_position: 45.848 m
+    launch_radius: [111.1 cm, 120.2 cm]
+    slide_friction: [0.615, 0.741]
+    rest_position: 33.385 m

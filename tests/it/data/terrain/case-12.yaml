@@ -3,25 +3,24 @@
 title: Terrain oracle case-12.yaml (multi-long)
 units: us
 vehicle:
-  roll_distance: 157.04 ft
-  rolls: 3.39
-  drag_factor: 0.409
+  roll_distance: 157.37 ft
+  rolls: 2.65
+  drag_factor: [0.422, 0.51]
 terrain:
-  - {x: 42.82 ft, z: -2.21 ft}
-  - {x: 87.07 ft, z: -8.08 ft}
-  - {x: 127.07 ft, z: -10.51 ft}
-  - {x: 148.18 ft, z: -7.16 ft}
-  - {x: 167.43 ft, z: -16.67 ft}
-  - {x: 359.83 ft, z: -20.65 ft}
+  - {x: 22.16 ft, z: -2.04 ft}
+  - {x: 36.8 ft, z: -7.69 ft}
+  - {x: 60.75 ft, z: 0.9 ft}
+  - {x: 88.21 ft, z: 12.91 ft}
+  - {x: 113.68 ft, z: 0.88 ft}
+  - {x: 305.28 ft, z: 0.17 ft}
 occupants:
   - id: 1L
     side: leading
-    launch_radius: 49.18 in
-    slide_friction: [0.642, 0.775]
-    rest_position: 174.34 ft
+    launch_radius: [51.43 in, 56.83 in]
+    slide_friction: [0.525, 0.661]
+    rest_position: 179.56 ft
   - id: 2R
     side: trailing
-    portal_angle: 32.8 deg
-    launch_radius: [41.28 in, 45.36 in]
-    slide_friction: [0.445, 0.539]
-    rest_position: 175.16 ft
+    launch_radius: [37.04 in, 42.37 in]
+    slide_friction: 0.463
+    rest_position: 173.52 ft
