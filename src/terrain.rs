@@ -157,7 +157,10 @@ impl Terrain {
             for tau in [q / a, if q == 0.0 { f64::NAN } else { c / q }] {
                 if tau > 0.0 && tau < best {
                     let x = x0 + vx * tau;
-                    if x >= lo && x <= hi {
+                    // A landing on a vertex may round to just outside both
+                    // pieces that meet there: allow a nanometre per metre.
+                    let slack = 1e-9 * x.abs().max(1.0);
+                    if x >= lo - slack && x <= hi + slack {
                         best = tau;
                     }
                 }

@@ -58,12 +58,11 @@ fn a_slope_steeper_than_friction_speeds_the_slide_up_and_says_so() {
 
 #[test]
 fn a_launch_point_below_the_ground_lands_at_once() {
-    // Uphill 1:1 just ahead of the CG; a release angle near 270 deg puts
-    // the launch point on the downhill... here uphill side, under the slope.
+    // On a 1:1 uphill (z = x), CG at x = 5 (ground 5), r = 1.5 m, release
+    // angle θ + φ = 225 deg: the launch point is at x = 5 − 1.5 cos 225 =
+    // 6.061, z = 5 + 1.5 (1 + sin 225) = 5.439, while the ground there is
+    // at 6.061: 0.621 m below it (2 r √½ − r).
     let terrain = Terrain::new(&[(0.0, 0.0), (10.0, 10.0)]).unwrap();
-    // θ + φ = 180 deg: launch point ahead of the CG (x_cg − r cos 180 =
-    // x_cg + r), at the CG's height above its own ground; the ground ahead
-    // is higher by r, so the launch point is r − r = 0 ... lower it.
     let e = eject_on(
         &state(5.0, 3.0, std::f64::consts::PI * 1.25, 0.5),
         &occupant(1.5, 0.6),
@@ -73,7 +72,10 @@ fn a_launch_point_below_the_ground_lands_at_once() {
     assert!(e.ground.launched_below, "{e:?}");
     assert_eq!(e.time_in_air, 0.0);
     assert_eq!(e.landing_x, e.launch_x);
-    assert!(e.ground.below_by > 0.0);
+    assert!(
+        (e.ground.below_by - (1.5 * 0.5f64.sqrt() + 1.5 * 0.5f64.sqrt() - 1.5)).abs() < 1e-12,
+        "{e:?}"
+    );
     assert!(e.rest_x.is_finite());
 }
 
@@ -170,4 +172,19 @@ fn bad_terrains_are_named_with_their_line_and_column() {
             "{terrain}: {shown}"
         );
     }
+}
+
+#[test]
+fn calibrate_refuses_a_terrain_and_says_why() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(repo("cases/expedition-calibration.yaml")).unwrap();
+    let with = format!("{text}\nterrain:\n  - {{x: 0 ft, z: 0 ft}}\n  - {{x: 50 ft, z: -5 ft}}\n");
+    std::fs::write(dir.path().join("cal.yaml"), with).unwrap();
+    let run = crate::common::ejreport_in(dir.path(), &["calibrate", "cal.yaml"]);
+    assert_eq!(run.status.code(), Some(2));
+    let stderr = crate::common::text(&run.stderr);
+    assert!(
+        stderr.contains("terrain: calibrate does not accept a terrain"),
+        "{stderr}"
+    );
 }
