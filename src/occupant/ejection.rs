@@ -3,7 +3,9 @@
 //!
 //! All values are SI (m, s, rad). Coordinates follow the paper's Figure 1:
 //! x along the direction of travel from the roll initiation point, z up from
-//! the ground.
+//! the ground. Over a terrain ([`eject_on`]) z is the elevation, the ground
+//! at x being z_g(x) ([`crate::terrain`]); a flat terrain is the paper's
+//! model, heights from the ground.
 
 use crate::motion::{Motion, State};
 use crate::terrain::Terrain;
