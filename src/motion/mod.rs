@@ -202,6 +202,24 @@ pub enum MarkProblem {
     NotMoreRoll,
 }
 
+/// The first time in [0, t_end] at which `quantity`, a non-decreasing
+/// function of time (x_cg, θ), reaches `target`: bisection down to
+/// neighbouring floating-point times, the later one returned.
+pub fn time_reaching(motion: &dyn Motion, quantity: impl Fn(f64) -> f64, target: f64) -> f64 {
+    let (mut lo, mut hi) = (0.0_f64, motion.duration());
+    loop {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            return hi;
+        }
+        if quantity(mid) < target {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+}
+
 /// The paper's generalized model (eqs. 1 to 7): one drag factor over the
 /// whole roll distance (m), the prescribed roll from upright to `total_roll`
 /// (rad). `None` for inputs the model cannot take (non-positive values).

@@ -28,17 +28,8 @@ pub fn whole_roll_times(motion: &dyn Motion) -> Vec<(u32, f64)> {
     let last = (motion.roll_angle(end) / TAU).floor() as i64;
     (first.max(1)..=last)
         .filter_map(|n| {
-            let target = n as f64 * TAU;
-            let (mut lo, mut hi) = (0.0_f64, end);
-            for _ in 0..100 {
-                let mid = 0.5 * (lo + hi);
-                if motion.roll_angle(mid) < target {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
-            u32::try_from(n).ok().map(|n| (n, hi))
+            let t = crate::motion::time_reaching(motion, |t| motion.roll_angle(t), n as f64 * TAU);
+            u32::try_from(n).ok().map(|n| (n, t))
         })
         .collect()
 }

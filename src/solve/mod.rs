@@ -99,29 +99,14 @@ pub fn search_grid(
     search::grid(motion.duration(), revolutions, &knots)
 }
 
-/// The times at which the CG reaches each of `vertices` inside the roll
-/// (bisection on the non-decreasing x_cg(t)).
+/// The times at which the CG reaches each of `vertices` inside the roll.
 fn vertex_times(motion: &dyn crate::motion::Motion, vertices: &[f64]) -> Vec<f64> {
     let end = motion.duration();
     let (start, stop) = (motion.position(0.0), motion.position(end));
     vertices
         .iter()
         .filter(|&&x| x > start && x < stop)
-        .map(|&x| {
-            let (mut lo, mut hi) = (0.0_f64, end);
-            for _ in 0..200 {
-                let mid = 0.5 * (lo + hi);
-                if mid <= lo || mid >= hi {
-                    break;
-                }
-                if motion.position(mid) < x {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
-            hi
-        })
+        .map(|&x| crate::motion::time_reaching(motion, |t| motion.position(t), x))
         .collect()
 }
 

@@ -344,16 +344,31 @@ fn script(dir: &Path, name: &str, body: &str) -> PathBuf {
 /// exec of a freshly written script fail with ETXTBSY.
 #[cfg(unix)]
 fn compile_retrying(engine: &Engine, root: &Path, main: &str) -> Result<Vec<u8>, TypesetError> {
+    let settings = ejreport::typeset::PdfSettings {
+        timestamp: TIMESTAMP,
+        standards: ejreport::typeset::PdfStandards::none(),
+    };
+    compile_retrying_as(engine, root, main, &settings).map(|c| c.pdf)
+}
+
+/// [`compile_retrying`] with the given PDF settings.
+#[cfg(unix)]
+fn compile_retrying_as(
+    engine: &Engine,
+    root: &Path,
+    main: &str,
+    settings: &ejreport::typeset::PdfSettings,
+) -> Result<ejreport::typeset::Compiled, TypesetError> {
     const ETXTBSY: i32 = 26;
     for _ in 0..20 {
-        match compile_pdf(engine, root, main, TIMESTAMP) {
+        match ejreport::typeset::compile(engine, root, main, settings) {
             Err(TypesetError::Spawn { source, .. }) if source.raw_os_error() == Some(ETXTBSY) => {
                 std::thread::sleep(std::time::Duration::from_millis(50));
             }
             other => return other,
         }
     }
-    compile_pdf(engine, root, main, TIMESTAMP)
+    ejreport::typeset::compile(engine, root, main, settings)
 }
 
 #[cfg(unix)]
@@ -440,18 +455,7 @@ fn external_engine_is_asked_for_the_pdf_standards() {
             timestamp: TIMESTAMP,
             standards,
         };
-        let mut result = ejreport::typeset::compile(&engine, root.path(), "report.typ", &settings);
-        // Another test thread may still hold the script open for writing.
-        for _ in 0..20 {
-            match &result {
-                Err(e) if e.to_string().contains("Text file busy") => {
-                    std::thread::sleep(std::time::Duration::from_millis(50));
-                    result =
-                        ejreport::typeset::compile(&engine, root.path(), "report.typ", &settings);
-                }
-                _ => break,
-            }
-        }
+        let result = compile_retrying_as(&engine, root.path(), "report.typ", &settings);
         result.unwrap_or_else(|e| panic!("{e}"));
         let args = fs::read_to_string(&log).expect("script logged its arguments");
         let args: Vec<&str> = args.lines().collect();
