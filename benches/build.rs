@@ -1,6 +1,9 @@
 //! Building the validation report. Targets: the whole build with the PDF
-//! under 1.5 s; figures and templating under 100 ms of that. Also what the
-//! reproduction record costs: checking a folder, packaging and verifying it.
+//! under 1.5 s without the Monte Carlo (figures and templating under 100 ms
+//! of that), and with its `uncertainty:` block (5 occupants × 20,000 draws)
+//! at most twice that (the target; see the README for what is
+//! measured). Also what the reproduction record costs: checking a folder,
+//! packaging and verifying it.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -32,8 +35,19 @@ fn bench(c: &mut Criterion) {
         source_date_epoch: None,
         command: vec!["bench".to_string()],
     };
-    group.bench_function("whole build with PDF", |b| {
+    group.bench_function("whole build with PDF and the Monte Carlo", |b| {
         b.iter(|| build(black_box(&case_path), &options).expect("builds"))
+    });
+    // The same case without its `uncertainty:` block.
+    let plain_dir = tempfile::tempdir().expect("temp dir");
+    let plain_path = plain_dir.path().join("expedition-dolly.yaml");
+    let start = text
+        .find("# Which ejection is most likely")
+        .expect("the block's comment");
+    let end = text.find("\noccupants:\n").expect("occupants") + 1;
+    std::fs::write(&plain_path, format!("{}{}", &text[..start], &text[end..])).expect("writes");
+    group.bench_function("whole build with PDF, without the Monte Carlo", |b| {
+        b.iter(|| build(black_box(&plain_path), &options).expect("builds"))
     });
     // What a reviewer's `verify` and an engineer's `package` add to a build.
     let dir = build(&case_path, &options).expect("builds").dir;

@@ -13,6 +13,14 @@ vehicle:
   rolls: 4                    # 1440 deg
   drag_factor: [0.3, 0.5]
 
+# Which ejection is most likely: a Bayesian Monte Carlo over the ranges
+# (uniform) and the ejection time (ejreport's extension of the paper).
+uncertainty:
+  draws: 20000                # per occupant
+  seed: 1
+  prior: time                 # every ejection time equally likely a priori
+  rest_sd: 1 ft               # how well the rest positions are known
+
 occupants:
   - id: 1L
     side: leading             # portal angle 130 deg (roof rail)

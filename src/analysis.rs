@@ -51,6 +51,18 @@ pub struct OccupantAnalysis {
 pub struct Analysis {
     pub case: Case,
     pub occupants: Vec<OccupantAnalysis>,
+    /// The Bayesian Monte Carlo, when it was run ([`with_uncertainty`]).
+    pub uncertainty: Option<crate::uncertainty::CaseUncertainty>,
+}
+
+/// [`analyse`], and the Monte Carlo of [`crate::uncertainty`] when the case
+/// has `uncertainty:` (what `build` reports).
+pub fn with_uncertainty(case: &Case) -> Analysis {
+    let mut analysis = analyse(case);
+    analysis.uncertainty = case
+        .uncertainty
+        .map(|settings| crate::uncertainty::run(case, &settings, &|_, _| {}));
+    analysis
 }
 
 /// Runs the full pipeline on a validated case.
@@ -63,6 +75,7 @@ pub fn analyse(case: &Case) -> Analysis {
     Analysis {
         case: case.clone(),
         occupants,
+        uncertainty: None,
     }
 }
 
@@ -72,10 +85,8 @@ fn analyse_occupant(case: &Case, occupant: &Occupant) -> OccupantAnalysis {
     let ids = scenario::scenario_ids(&candidates, occupant.portal_angle);
     let scenarios = scenario::group(&candidates, &ids, corners.len());
     let format = Formatter::new(case.units);
-    let glazing = occupant
-        .portal
-        .as_ref()
-        .and_then(|p| case.evidence.glazing.iter().find(|g| &g.portal == p));
+    let context = verdict::Context::for_occupant(case, occupant);
+    let glazing = context.glazing;
     let mut notes = Vec::new();
     if let (Some(portal), None) = (&occupant.portal, glazing) {
         notes.push(format!(
@@ -91,13 +102,6 @@ fn analyse_occupant(case: &Case, occupant: &Occupant) -> OccupantAnalysis {
             format.length(case.vehicle.roll_distance())
         ));
     }
-    let context = verdict::Context {
-        evidence: &case.evidence,
-        occupant,
-        glazing,
-        roll_distance: case.vehicle.roll_distance(),
-        terrain: &case.terrain,
-    };
     let validation = occupant
         .observed
         .as_ref()

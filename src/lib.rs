@@ -41,5 +41,6 @@ pub mod solve;
 pub mod terrain;
 pub mod tool;
 pub mod typeset;
+pub mod uncertainty;
 pub mod units;
 pub mod verdict;

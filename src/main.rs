@@ -36,6 +36,9 @@ enum Command {
     /// Rebuild a build folder or package and compare every file with its manifest.
     #[command(after_long_help = cmd::verify::EXIT_HELP)]
     Verify(cmd::verify::Args),
+    /// Which ejection is most likely: a Bayesian Monte Carlo's probability of each scenario.
+    #[command(after_long_help = cmd::uncertainty::METHOD_HELP)]
+    Uncertainty(cmd::uncertainty::Args),
     /// Fit sliding friction and launch radius to measured trajectories (eqs. 22 to 25, Table 2).
     Calibrate(cmd::calibrate::Args),
 }
@@ -58,6 +61,7 @@ fn main() -> ExitCode {
             Err(failure) => Err(failure),
         },
         Command::Calibrate(args) => cmd::calibrate::run(args),
+        Command::Uncertainty(args) => cmd::uncertainty::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -26,6 +26,10 @@ pub mod files {
     pub const CANDIDATES_CSV: &str = "candidates.csv";
     /// Scenarios, ranges and verdicts of a case.
     pub const RESULTS_JSON: &str = "results.json";
+    /// The Monte Carlo's probabilities of a case with `uncertainty:`.
+    pub const UNCERTAINTY_CSV: &str = "uncertainty.csv";
+    /// The Monte Carlo's results of a case with `uncertainty:`, nested.
+    pub const UNCERTAINTY_JSON: &str = "uncertainty.json";
     /// The results of a calibration file.
     pub const CALIBRATION_CSV: &str = "calibration.csv";
     /// The results of a calibration file, nested.
@@ -54,6 +58,15 @@ pub mod files {
     /// The scene in plan view.
     pub fn scene_figure() -> String {
         format!("{FIGURES}/scene.svg")
+    }
+    /// The posterior density over the roll number of the occupant whose
+    /// file stem is `stem`.
+    pub fn posterior_figure(stem: &str) -> String {
+        format!("{FIGURES}/{stem}-posterior.svg")
+    }
+    /// The tornado chart of the occupant whose file stem is `stem`.
+    pub fn tornado_figure(stem: &str) -> String {
+        format!("{FIGURES}/{stem}-tornado.svg")
     }
     /// The rest-position figure of the occupant whose file stem is `stem`.
     pub fn rest_figure(stem: &str) -> String {

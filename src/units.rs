@@ -300,6 +300,12 @@ pub const SECOND: DisplayUnit = DisplayUnit {
 };
 
 impl UnitSystem {
+    /// A density per length (1/m) in per display length (1/ft, 1/m): a
+    /// posterior mass. Exact: 1/ft is 0.3048 per metre's worth.
+    pub fn per_length(self, per_metre: f64) -> f64 {
+        per_metre * self.length().si
+    }
+
     /// Unit of distances and positions (ft or m).
     pub fn length(self) -> DisplayUnit {
         match self {

@@ -36,6 +36,14 @@
 ## of the ends of drag_factor, launch_radius and slide_friction (up to 8
 ## corners per occupant). Unknown keys, misspelt keys and missing required
 ## fields are errors, reported with their line and column.
+##
+## DISTRIBUTIONS. For the Monte Carlo (`uncertainty:` below), [low, high] is
+## uniform over the range; drag_factor, launch_radius and slide_friction may
+## instead give {uniform: [low, high]}, {normal: [mean, sd]} or
+## {triangular: [low, mode, high]} (units as for the value). The corners
+## are then the ends of a uniform or triangular range and mean -/+ 1.96 sd
+## (the 2.5 % and 97.5 % quantiles) for a normal, which is truncated to the
+## value's plausible range and must have mean +/- 5 sd inside it.
 
 ## ---------------------------------------------------------------- the case
 ## title (required): the report's title, any non-empty text. Keep it quoted
@@ -81,7 +89,12 @@ vehicle:
   ## ranged segment doubles the corners (at most 1024).
   ## to (required in a segment): where the segment ends along the path (a length).
   drag_factor: [0.3, 0.5]
+#|  drag_factor: {normal: [0.4, 0.05]}
+#|  drag_factor: {triangular: [0.3, 0.35, 0.5]}
+#|  drag_factor: {uniform: [0.3, 0.5]}
 #|  drag_factor: [{to: 40 ft, drag_factor: [0.4, 0.6]}, {to: 106 ft, drag_factor: [0.3, 0.45]}]
+#|  drag_factor: [{to: 40 ft, drag_factor: {normal: [0.5, 0.03]}}, {to: 106 ft, drag_factor: {triangular: [0.3, 0.35, 0.45]}}]
+#|  drag_factor: [{to: 40 ft, drag_factor: {uniform: [0.4, 0.6]}}, {to: 106 ft, drag_factor: 0.4}]
   ## initial_roll (optional): theta_0, the roll angle already reached at the
   ## start of the roll distance (the paper's test: about 45 deg before the
   ## tire marks end); an angle from 0 up to the total roll (deg, rad). Roll
@@ -173,6 +186,34 @@ vehicle:
 #       to: 151 ft
 #       height: 5 ft
 
+## --------------------------------------------------------- the uncertainty
+## uncertainty (optional): which ejection is most likely. A Bayesian Monte
+## Carlo over the parameters (drawn from their distributions, see
+## DISTRIBUTIONS above) and the ejection time gives each scenario a
+## probability; `ejreport uncertainty` prints it, and `build` adds it to the
+## report when this section is given. Leave it out for the paper's analysis.
+# uncertainty:
+  ## draws (optional): draws per occupant, a whole number from 10 to
+  ## 10,000,000, or auto (batches of 10,000 until every probability's 95 %
+  ## half-width is below tolerance). Default: 20000.
+#   draws: auto
+#|  draws: 20000
+  ## tolerance (optional): the largest 95 % half-width (2 standard errors)
+  ## of any probability, above 0 and at most 0.5: with draws: auto, when to
+  ## stop (default 0.005); with a number of draws, a check the results state.
+#   tolerance: 0.005
+  ## seed (optional): the seed of the random streams, a whole number 0 or
+  ## more; the same seed gives the same results. Default: 1.
+#   seed: 1
+  ## prior (optional): the prior of the ejection time: time (every instant
+  ## of the roll equally likely) or roll (every degree of roll equally
+  ## likely). Default: time.
+#   prior: time
+  ## rest_sd (optional): the uncertainty (standard deviation) of the
+  ## documented rest positions, a length from 1 mm to 100 m.
+  ## Default: 1 ft in a us case, 0.3 m in an si case.
+#   rest_sd: 1 ft
+
 ## ----------------------------------------------------------- the occupants
 ## occupants (required): a list of the ejected occupants, at least one.
 ## Example: dummy 1L of the paper's test, with Table 1's parameters and
@@ -198,10 +239,27 @@ occupants:
     ## (ft, in, m, cm, mm), one value or [low, high]. Table 1: leading 48 to
     ## 54 in (roof rail), trailing 41 to 47 in (beltline).
     launch_radius: [48 in, 54 in]
+#|    launch_radius: {normal: [51 in, 1.5 in]}
+#|    launch_radius: {triangular: [48 in, 50 in, 54 in]}
+#|    launch_radius: {uniform: [48 in, 54 in]}
     ## slide_friction (required): mu_slide, the occupant's sliding
     ## coefficient of friction on the ground; a plain number greater than
     ## zero, one value or [low, high]. Table 1: 0.5 to 0.7.
     slide_friction: [0.5, 0.7]
+#|    slide_friction: {normal: [0.6, 0.03]}
+#|    slide_friction: {triangular: [0.5, 0.6, 0.7]}
+#|    slide_friction: {uniform: [0.5, 0.7]}
+    ## normal (optional, in place of [low, high] for drag_factor,
+    ## launch_radius or slide_friction): {normal: [mean, sd]}, a normal
+    ## distribution; sd greater than zero, mean +/- 5 sd plausible.
+    ## triangular (optional, in the same places): {triangular: [low, mode,
+    ## high]}, with low <= mode <= high and low < high.
+    ## uniform (optional, in the same places): {uniform: [low, high]}, the
+    ## same as [low, high], with low < high.
+    ## rest_sd (optional): the uncertainty (standard deviation) of this
+    ## occupant's documented rest position for the Monte Carlo, a length
+    ## from 1 mm to 100 m. Default: the case's uncertainty.rest_sd.
+#     rest_sd: 2 ft
     ## rest_position (required): where the occupant came to rest. Either a
     ## length of any sign (ft, in, m, cm, mm) along the vehicle's path from
     ## roll initiation, as here, or a plan position {x, y} (the next line):

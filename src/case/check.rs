@@ -2,10 +2,10 @@
 //! error, each with its field path, line, column and source line; and the
 //! parsing of a value of one [`Kind`] into SI.
 
-use super::Bracket;
 use super::error::{CaseError, CaseErrors};
 use super::locate::{Position, SourceMap};
 use super::raw::{Param, Scalar};
+use super::{Bracket, Shape, distribution};
 use crate::units::Kind;
 
 /// Runs serde over the text, turning its error into a [`CaseError`].
@@ -211,7 +211,9 @@ impl<'a> Checker<'a> {
         Some(value)
     }
 
-    /// A parameter: one value or a `[low, high]` range with `low <= high`.
+    /// A parameter: one value, a `[low, high]` range with `low <= high`
+    /// (uniform), or a distribution `{normal: [mean, sd]}`,
+    /// `{triangular: [low, mode, high]}`, `{uniform: [low, high]}`.
     pub fn bracket(
         &mut self,
         path: &str,
@@ -221,22 +223,7 @@ impl<'a> Checker<'a> {
     ) -> Option<Bracket> {
         match param {
             Param::One(scalar) => self.value(path, scalar, kind, sign).map(Bracket::single),
-            Param::List(items) if items.len() == 2 => {
-                let low = self.value(&format!("{path}[0]"), &items[0], kind, sign);
-                let high = self.value(&format!("{path}[1]"), &items[1], kind, sign);
-                let (low, high) = (low?, high?);
-                if low > high {
-                    self.error(
-                        path,
-                        format!(
-                            "range low end `{}` is greater than its high end `{}`: write `[low, high]`",
-                            items[0], items[1]
-                        ),
-                    );
-                    return None;
-                }
-                Some(Bracket { low, high })
-            }
+            Param::List(items) if items.len() == 2 => self.range(path, path, items, kind, sign),
             Param::List(items) => {
                 self.error(
                     path,
@@ -246,6 +233,122 @@ impl<'a> Checker<'a> {
                     ),
                 );
                 None
+            }
+            Param::Distribution { name, values } => {
+                self.distribution(path, name, values, kind, sign)
+            }
+        }
+    }
+
+    /// `[low, high]` at `path` (its values at `values_path[i]`), uniform.
+    fn range(
+        &mut self,
+        path: &str,
+        values_path: &str,
+        items: &[Scalar],
+        kind: Kind,
+        sign: Sign,
+    ) -> Option<Bracket> {
+        let low = self.value(&format!("{values_path}[0]"), &items[0], kind, sign);
+        let high = self.value(&format!("{values_path}[1]"), &items[1], kind, sign);
+        let (low, high) = (low?, high?);
+        if low > high {
+            self.error(
+                path,
+                format!(
+                    "range low end `{}` is greater than its high end `{}`: write `[low, high]`",
+                    items[0], items[1]
+                ),
+            );
+            return None;
+        }
+        Some(Bracket::range(low, high))
+    }
+
+    /// A distribution `{name: values}` at `path`.
+    fn distribution(
+        &mut self,
+        path: &str,
+        name: &str,
+        values: &[Scalar],
+        kind: Kind,
+        sign: Sign,
+    ) -> Option<Bracket> {
+        let at = format!("{path}.{name}");
+        let count = match name {
+            "normal" | "uniform" => 2,
+            "triangular" => 3,
+            _ => {
+                self.error(
+                    path,
+                    format!(
+                        "unknown distribution `{name}`: expected `normal: [mean, sd]`, `triangular: [low, mode, high]` or `uniform: [low, high]`"
+                    ),
+                );
+                return None;
+            }
+        };
+        if values.len() != count {
+            let form = match name {
+                "normal" => "[mean, sd]",
+                "uniform" => "[low, high]",
+                _ => "[low, mode, high]",
+            };
+            self.error(
+                &at,
+                format!(
+                    "`{name}` takes {count} values `{form}`, found {}",
+                    values.len()
+                ),
+            );
+            return None;
+        }
+        match name {
+            "uniform" => {
+                let bracket = self.range(&at, &at, values, kind, sign)?;
+                if !bracket.is_range() {
+                    self.error(&at, "a uniform distribution needs low < high; write one value for a fixed parameter");
+                    return None;
+                }
+                Some(bracket)
+            }
+            "normal" => {
+                let mean = self.value(&format!("{at}[0]"), &values[0], kind, sign);
+                let sd = self.value(&format!("{at}[1]"), &values[1], kind, Sign::Positive);
+                let (mean, sd) = (mean?, sd?);
+                let half = distribution::NORMAL_CORNER_Z * sd;
+                Some(Bracket {
+                    low: mean - half,
+                    high: mean + half,
+                    // The truncation is set with the plausible range.
+                    shape: Shape::Normal {
+                        mean,
+                        sd,
+                        lower: f64::NEG_INFINITY,
+                        upper: f64::INFINITY,
+                    },
+                })
+            }
+            _ => {
+                let v: Vec<Option<f64>> = (0..3)
+                    .map(|i| self.value(&format!("{at}[{i}]"), &values[i], kind, sign))
+                    .collect();
+                let (low, mode, high) = (v[0]?, v[1]?, v[2]?);
+                if !(low <= mode && mode <= high && low < high) {
+                    self.error(
+                        &at,
+                        format!(
+                            "expected `[low, mode, high]` with low <= mode <= high and low < high, found `[{}, {}, {}]`",
+                            values[0], values[1], values[2]
+                        ),
+                    );
+                    return None;
+                }
+                Some(Bracket {
+                    low,
+                    high,
+                    shape: Shape::Triangular { mode },
+                })
             }
         }
     }
@@ -268,7 +371,10 @@ impl<'a> Checker<'a> {
     }
 
     /// A bracket whose both ends are plausible; errors at `path[0]` and
-    /// `path[1]` for a range.
+    /// `path[1]` for a range. A normal parameter is truncated to the
+    /// plausible range, and must have its mean ± 5 sd inside it
+    /// ([`distribution::NORMAL_INSIDE_SD`]) so that the truncation cuts a
+    /// negligible mass.
     pub fn plausible_bracket(
         &mut self,
         path: &str,
@@ -276,16 +382,46 @@ impl<'a> Checker<'a> {
         range: &Plausible,
     ) -> Option<Bracket> {
         let bracket = bracket?;
+        if let Shape::Normal { mean, sd, .. } = bracket.shape {
+            let reach = distribution::NORMAL_INSIDE_SD * sd;
+            if mean - reach < range.low || mean + reach > range.high {
+                self.error(
+                    &format!("{path}.normal"),
+                    format!(
+                        "mean ± 5 sd must lie inside the plausible range of {} ({}); a normal reaching outside it is not a physical distribution: use a narrower sd, or a triangular or uniform range",
+                        range.what, range.text
+                    ),
+                );
+                return None;
+            }
+            return Some(Bracket {
+                shape: Shape::Normal {
+                    mean,
+                    sd,
+                    lower: range.low,
+                    upper: range.high,
+                },
+                ..bracket
+            });
+        }
         if !bracket.is_range() {
             return self
                 .plausible(path, Some(bracket.low), range)
                 .map(Bracket::single);
         }
-        let low = self.plausible(&format!("{path}[0]"), Some(bracket.low), range);
-        let high = self.plausible(&format!("{path}[1]"), Some(bracket.high), range);
+        let (low_path, high_path) = match bracket.shape {
+            Shape::Triangular { .. } => (
+                format!("{path}.triangular[0]"),
+                format!("{path}.triangular[2]"),
+            ),
+            _ => (format!("{path}[0]"), format!("{path}[1]")),
+        };
+        let low = self.plausible(&low_path, Some(bracket.low), range);
+        let high = self.plausible(&high_path, Some(bracket.high), range);
         Some(Bracket {
             low: low?,
             high: high?,
+            shape: bracket.shape,
         })
     }
 }

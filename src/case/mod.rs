@@ -9,6 +9,7 @@
 //! This module does no file I/O: callers pass the text and a display name.
 
 mod check;
+pub mod distribution;
 mod error;
 pub mod history;
 pub mod limits;
@@ -21,9 +22,10 @@ pub mod template;
 pub mod vehicle;
 
 pub use check::{Checker, Plausible, Sign, deserialize_document};
+pub use distribution::Shape;
 pub use error::{CaseError, CaseErrors};
 pub use locate::{Position, SourceMap};
-pub use raw::{Launch, Side};
+pub use raw::{Launch, Prior, Side};
 pub use read_vehicle::{Attachments, NoAttachments, check_relative};
 pub use vehicle::{
     DragSegment, End, HistoryInput, MarkAt, MotionInput, Reconstructed, RollMark, Vehicle,
@@ -109,6 +111,14 @@ pub mod plausible {
         what: "a position or distance on the scene",
         text: "within 100 km (328,084 ft)",
     };
+    /// The standard deviation of a documented rest position: a tape measure
+    /// is good to a centimetre, a body's extent is a metre or two.
+    pub const REST_SD: Plausible = Plausible {
+        low: 0.001,
+        high: 100.0,
+        what: "a rest-position standard deviation",
+        text: "1 mm to 100 m (0.04 in to 328 ft)",
+    };
     /// A ground elevation: the deepest canyon and highest road a rollover
     /// scene would span are within a few km; this bounds the arithmetic.
     pub const ELEVATION: Plausible = Plausible {
@@ -128,18 +138,29 @@ pub const DEFAULT_MIN_ROLL: f64 = 0.25;
 pub const DEFAULT_DIRECTION_TOLERANCE_DEG: f64 = 10.0;
 
 /// A parameter's bracket in SI units; a single value has `low == high`.
+/// `low` and `high` are the corners the paper's bracketing combines; the
+/// `shape` says how the parameter is distributed for the uncertainty
+/// analysis (see [`distribution`]).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Bracket {
     pub low: f64,
     pub high: f64,
+    #[serde(skip)]
+    pub shape: Shape,
 }
 
 impl Bracket {
     /// A bracket of one value.
     pub fn single(value: f64) -> Bracket {
+        Bracket::range(value, value)
+    }
+
+    /// A uniform `[low, high]` range.
+    pub fn range(low: f64, high: f64) -> Bracket {
         Bracket {
-            low: value,
-            high: value,
+            low,
+            high,
+            shape: Shape::Uniform,
         }
     }
 
@@ -175,6 +196,63 @@ pub struct Case {
     pub terrain: crate::terrain::Terrain,
     pub evidence: Evidence,
     pub occupants: Vec<Occupant>,
+    /// The Bayesian Monte Carlo's settings, when the case asks for it.
+    pub uncertainty: Option<Uncertainty>,
+}
+
+/// The fewest draws per occupant `uncertainty.draws` accepts (a standard
+/// error needs a spread).
+pub const MIN_DRAWS: u64 = 10;
+/// The most draws per occupant: bounds the work and the `--samples` file.
+pub const MAX_DRAWS: u64 = 10_000_000;
+/// The default number of draws per occupant.
+pub const DEFAULT_DRAWS: usize = 20_000;
+/// The default 95 % half-width of `draws: auto`.
+pub const DEFAULT_TOLERANCE: f64 = 0.005;
+
+/// The settings of the Bayesian Monte Carlo ([`crate::uncertainty`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Uncertainty {
+    pub draws: Draws,
+    /// The tolerance as given: with `draws: auto` the stopping rule; with a
+    /// number of draws, a check the results report (every probability's 95 %
+    /// half-width, 2 standard errors, below it).
+    pub tolerance: Option<f64>,
+    /// The seed every draw's random stream derives from.
+    pub seed: u64,
+    /// The prior of the ejection time given the parameters.
+    pub prior: Prior,
+    /// σ_R: the standard deviation of a documented rest position, m (an
+    /// occupant's own `rest_sd` overrides it).
+    pub rest_sd: f64,
+}
+
+/// How many draws the Monte Carlo makes per occupant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Draws {
+    Fixed(usize),
+    /// Batches of [`crate::uncertainty::BATCH_DRAWS`] until every
+    /// probability's 95 % half-width is below `tolerance` (JCGM 101, 7.9).
+    Auto {
+        tolerance: f64,
+    },
+}
+
+impl Uncertainty {
+    /// The settings of a case that gives none: 20,000 draws, seed 1, the
+    /// time prior, σ_R = 1 ft in a `us` case and 0.3 m in an `si` case.
+    pub fn defaults(units: UnitSystem) -> Uncertainty {
+        Uncertainty {
+            draws: Draws::Fixed(DEFAULT_DRAWS),
+            tolerance: None,
+            seed: 1,
+            prior: Prior::Time,
+            rest_sd: match units {
+                UnitSystem::Us => crate::units::FOOT,
+                UnitSystem::Si => 0.3,
+            },
+        }
+    }
 }
 
 /// A calendar date from the case file.
@@ -384,6 +462,15 @@ pub struct Occupant {
     /// Required launch direction, if the evidence fixes it.
     pub launch: Option<Launch>,
     pub constraints: Vec<Constraint>,
+    /// σ_R of this occupant's documented rest position, m, when it has its own.
+    pub rest_sd: Option<f64>,
+}
+
+impl Occupant {
+    /// σ_R of this occupant's rest position under `settings`, m.
+    pub fn rest_sd(&self, settings: &Uncertainty) -> f64 {
+        self.rest_sd.unwrap_or(settings.rest_sd)
+    }
 }
 
 /// Reads and validates a case file given as text alone (it may refer to no

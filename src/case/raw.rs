@@ -54,11 +54,14 @@ impl<'de> Deserialize<'de> for Scalar {
     }
 }
 
-/// A parameter: one value, or a `[low, high]` list (its length is checked later).
+/// A parameter: one value, a `[low, high]` list (its length is checked
+/// later), or a distribution written as a one-key map such as
+/// `{normal: [mean, sd]}` (its name and values are checked later).
 #[derive(Debug, Clone, PartialEq)]
 pub enum Param {
     One(Scalar),
     List(Vec<Scalar>),
+    Distribution { name: String, values: Vec<Scalar> },
 }
 
 struct ParamVisitor;
@@ -66,7 +69,7 @@ struct ParamVisitor;
 impl<'de> Visitor<'de> for ParamVisitor {
     type Value = Param;
     fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-        f.write_str("a value or a `[low, high]` range")
+        f.write_str("a value, a `[low, high]` range, or a distribution like `{normal: [mean, sd]}`")
     }
     fn visit_i64<E: de::Error>(self, v: i64) -> Result<Param, E> {
         ScalarVisitor.visit_i64(v).map(Param::One)
@@ -86,6 +89,19 @@ impl<'de> Visitor<'de> for ParamVisitor {
             items.push(item);
         }
         Ok(Param::List(items))
+    }
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Param, A::Error> {
+        let Some((name, values)) = map.next_entry::<String, Vec<Scalar>>()? else {
+            return Err(de::Error::custom(
+                "a distribution names one shape, like `{normal: [mean, sd]}`",
+            ));
+        };
+        if map.next_key::<String>()?.is_some() {
+            return Err(de::Error::custom(
+                "a distribution has exactly one key: `normal`, `triangular` or `uniform`",
+            ));
+        }
+        Ok(Param::Distribution { name, values })
     }
 }
 
@@ -194,6 +210,44 @@ pub struct CaseFile {
     #[serde(default)]
     pub evidence: Option<Evidence>,
     pub occupants: Vec<Occupant>,
+    /// The Bayesian Monte Carlo over the parameters and the ejection time.
+    #[serde(default)]
+    pub uncertainty: Option<Uncertainty>,
+}
+
+/// `uncertainty:`: how many draws, from which seed, under which prior.
+#[derive(Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Uncertainty {
+    /// A number of draws per occupant, or `auto` (with `tolerance`).
+    #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::draws")]
+    pub draws: Option<Scalar>,
+    /// With `draws: auto`: the largest 95 % half-width of any probability.
+    #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::plain")]
+    pub tolerance: Option<Scalar>,
+    /// The seed of the random streams (a whole number, 0 or more).
+    #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::plain")]
+    pub seed: Option<Scalar>,
+    /// The prior of the ejection time.
+    #[serde(default)]
+    pub prior: Option<Prior>,
+    /// The uncertainty (standard deviation) of the documented rest positions.
+    #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::length")]
+    pub rest_sd: Option<Scalar>,
+}
+
+/// The prior of the ejection time given the parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, JsonSchema, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Prior {
+    /// Uniform over [0, t_roll].
+    Time,
+    /// Uniform over the roll angle: density ω(t)/(θ_roll − θ_0).
+    Roll,
 }
 
 /// One terrain point: horizontal position and ground elevation.
@@ -310,6 +364,9 @@ impl<'de> Visitor<'de> for DragFactorVisitor {
     fn visit_str<E: de::Error>(self, v: &str) -> Result<DragFactor, E> {
         ParamVisitor.visit_str(v).map(DragFactor::Param)
     }
+    fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<DragFactor, A::Error> {
+        ParamVisitor.visit_map(map).map(DragFactor::Param)
+    }
     fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<DragFactor, A::Error> {
         let (mut scalars, mut segments) = (Vec::new(), Vec::new());
         while let Some(item) = seq.next_element::<DragItem>()? {
@@ -400,9 +457,9 @@ pub struct Occupant {
     pub portal_angle: Option<Scalar>,
     #[serde(default)]
     pub portal: Option<String>,
-    #[schemars(schema_with = "super::schema::field::length_or_range")]
+    #[schemars(schema_with = "super::schema::field::length_parameter")]
     pub launch_radius: Param,
-    #[schemars(schema_with = "super::schema::field::plain_or_range")]
+    #[schemars(schema_with = "super::schema::field::plain_parameter")]
     pub slide_friction: Param,
     #[schemars(schema_with = "super::schema::field::rest_position")]
     pub rest_position: RestPosition,
@@ -412,6 +469,11 @@ pub struct Occupant {
     pub launch: Option<Launch>,
     #[serde(default)]
     pub constraints: Vec<Constraint>,
+    /// The uncertainty (standard deviation) of this occupant's documented
+    /// rest position, for `uncertainty`; the case's `rest_sd` when absent.
+    #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::length")]
+    pub rest_sd: Option<Scalar>,
 }
 
 #[derive(Debug, Deserialize, JsonSchema)]

@@ -81,7 +81,12 @@ impl Checker<'_> {
             };
             self.cross_check_rolls(vehicle, evidence, min_roll_given, roll_path);
         }
+        let uncertainty = match &raw.uncertainty {
+            Some(u) => self.uncertainty(u, raw.units).map(Some),
+            None => Some(None),
+        };
         Some(Case {
+            uncertainty: uncertainty?,
             title,
             analyst: raw.analyst.map(|a| a.trim().to_string()),
             date,
@@ -436,6 +441,10 @@ impl Checker<'_> {
             slide_friction,
             &plausible::SLIDE_FRICTION,
         );
+        let rest_sd = match &raw.rest_sd {
+            Some(sd) => self.rest_sd(&format!("{path}.rest_sd"), sd).map(Some),
+            None => Some(None),
+        };
         let rest_path = format!("{path}.rest_position");
         let length = Kind::Length;
         let rest_position = match &raw.rest_position {
@@ -484,7 +493,99 @@ impl Checker<'_> {
             observed: observed?,
             launch: raw.launch,
             constraints,
+            rest_sd: rest_sd?,
         })
+    }
+
+    /// `uncertainty:`, with its defaults for what it leaves out.
+    fn uncertainty(
+        &mut self,
+        raw: &raw::Uncertainty,
+        units: crate::units::UnitSystem,
+    ) -> Option<Uncertainty> {
+        let defaults = Uncertainty::defaults(units);
+        let tolerance = match &raw.tolerance {
+            Some(t) => {
+                let t = self.value("uncertainty.tolerance", t, Kind::Plain, Sign::Positive)?;
+                if t > 0.5 {
+                    self.error(
+                        "uncertainty.tolerance",
+                        "a probability's 95 % half-width above 0.5 bounds nothing: give e.g. `0.005`",
+                    );
+                    return None;
+                }
+                Some(t)
+            }
+            None => None,
+        };
+        let draws = match &raw.draws {
+            Some(Scalar::Text(t)) if t.trim() == "auto" => Draws::Auto {
+                tolerance: tolerance.unwrap_or(DEFAULT_TOLERANCE),
+            },
+            Some(d) => {
+                let n = self.whole(
+                    "uncertainty.draws",
+                    d,
+                    MIN_DRAWS,
+                    MAX_DRAWS,
+                    "a number of draws, or `auto`",
+                )?;
+                Draws::Fixed(n as usize)
+            }
+            None => match tolerance {
+                Some(tolerance) => Draws::Auto { tolerance },
+                None => defaults.draws,
+            },
+        };
+        let seed = match &raw.seed {
+            Some(s) => self.whole(
+                "uncertainty.seed",
+                s,
+                0,
+                u64::MAX,
+                "a whole number, 0 or more",
+            )?,
+            None => defaults.seed,
+        };
+        let rest_sd = match &raw.rest_sd {
+            Some(sd) => self.rest_sd("uncertainty.rest_sd", sd)?,
+            None => defaults.rest_sd,
+        };
+        Some(Uncertainty {
+            draws,
+            tolerance,
+            seed,
+            prior: raw.prior.unwrap_or(defaults.prior),
+            rest_sd,
+        })
+    }
+
+    /// A rest-position standard deviation: a positive length on the scene.
+    fn rest_sd(&mut self, path: &str, raw: &Scalar) -> Option<f64> {
+        let sd = self.value(path, raw, Kind::Length, Sign::Positive);
+        self.plausible(path, sd, &plausible::REST_SD)
+    }
+
+    /// A whole number in `[min, max]` at `path`.
+    fn whole(&mut self, path: &str, raw: &Scalar, min: u64, max: u64, what: &str) -> Option<u64> {
+        let parsed = match raw {
+            Scalar::Number(n) if n.fract() == 0.0 && *n >= 0.0 && *n <= u64::MAX as f64 => {
+                Some(*n as u64)
+            }
+            Scalar::Text(t) => t.trim().parse::<u64>().ok(),
+            Scalar::Number(_) => None,
+        };
+        match parsed {
+            Some(n) if n >= min && n <= max => Some(n),
+            Some(_) => {
+                self.error(path, format!("must be from {min} to {max}, found `{raw}`"));
+                None
+            }
+            None => {
+                self.error(path, format!("expected {what}, found `{raw}`"));
+                None
+            }
+        }
     }
 
     fn observed(&mut self, path: &str, raw: &raw::Observed) -> Option<Option<Observed>> {

@@ -85,6 +85,30 @@ fn value_or_range(item: Schema) -> Schema {
     })
 }
 
+/// A model parameter: one value, a `[low, high]` range (uniform for
+/// `uncertainty`), or a distribution `{normal: [mean, sd]}`,
+/// `{triangular: [low, mode, high]}`, `{uniform: [low, high]}` of `item`.
+fn parameter(item: Schema) -> Schema {
+    let list = |n: u32| json_schema!({"type": "array", "items": item.clone(), "minItems": n, "maxItems": n});
+    let shape = |name: &str, n: u32| {
+        json_schema!({
+            "type": "object",
+            "properties": {name: list(n)},
+            "required": [name],
+            "additionalProperties": false,
+        })
+    };
+    json_schema!({
+        "anyOf": [
+            item.clone(),
+            list(2),
+            shape("normal", 2),
+            shape("triangular", 3),
+            shape("uniform", 2),
+        ],
+    })
+}
+
 /// Schema functions for `#[schemars(schema_with = ...)]` on the raw case types.
 pub mod field {
     use super::*;
@@ -110,6 +134,28 @@ pub mod field {
     pub fn plain_or_range(_: &mut SchemaGenerator) -> Schema {
         value_or_range(plain_number())
     }
+    /// A plain number.
+    pub fn plain(_: &mut SchemaGenerator) -> Schema {
+        plain_number()
+    }
+    /// A length parameter: a value, a range or a distribution.
+    pub fn length_parameter(_: &mut SchemaGenerator) -> Schema {
+        parameter(with_unit(Kind::Length))
+    }
+    /// A plain parameter: a value, a range or a distribution.
+    pub fn plain_parameter(_: &mut SchemaGenerator) -> Schema {
+        parameter(plain_number())
+    }
+    /// A number of draws, or `auto`.
+    pub fn draws(_: &mut SchemaGenerator) -> Schema {
+        json_schema!({
+            "anyOf": [
+                {"type": "integer", "minimum": 1},
+                {"const": "auto"},
+            ],
+            "description": "a number of draws per occupant, or `auto` (add batches of 10,000 until `tolerance` is met)",
+        })
+    }
     pub fn time(_: &mut SchemaGenerator) -> Schema {
         with_unit(Kind::Time)
     }
@@ -119,7 +165,7 @@ pub mod field {
             "type": "object",
             "properties": {
                 "to": with_unit(Kind::Length),
-                "drag_factor": value_or_range(plain_number()),
+                "drag_factor": parameter(plain_number()),
             },
             "required": ["to", "drag_factor"],
             "additionalProperties": false,
@@ -127,7 +173,7 @@ pub mod field {
         });
         json_schema!({
             "anyOf": [
-                value_or_range(plain_number()),
+                parameter(plain_number()),
                 {"type": "array", "items": segment, "minItems": 1},
             ],
             "description": "a drag factor, a `[low, high]` range, or drag segments `{to: 40 ft, drag_factor: [0.5, 0.7]}` along the path (the last `to` is the roll distance)",

@@ -218,6 +218,14 @@ impl Vehicle {
         }
     }
 
+    /// The drag-factor bracket of each drag segment (none for a history).
+    pub fn drag_brackets(&self) -> Vec<Bracket> {
+        match &self.motion {
+            MotionInput::Reconstructed(r) => r.segments.iter().map(|s| s.drag_factor).collect(),
+            MotionInput::History(_) => Vec::new(),
+        }
+    }
+
     /// The motion of vehicle corner `index`.
     pub fn motion(&self, index: usize) -> &SharedMotion {
         &self.corners.0[index].1

@@ -7,6 +7,7 @@ pub mod init;
 pub mod package;
 pub mod schema;
 pub mod solve;
+pub mod uncertainty;
 pub mod verify;
 pub mod watch;
 

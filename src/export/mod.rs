@@ -8,6 +8,7 @@
 
 pub mod calibration;
 pub mod solve;
+pub mod uncertainty;
 
 /// A CSV document of `header` and `rows`, `\n`-terminated.
 pub fn csv_document(header: &[String], rows: &[Vec<String>]) -> Result<String, csv::Error> {

@@ -61,7 +61,7 @@ fn terrain_values(a: &Assessed, units: crate::units::UnitSystem) -> (f64, usize)
 
 /// The drag-factor columns: `drag_factor` for one segment (the paper's
 /// model), `drag_factor_1` … for drag segments, none for a measured history.
-fn drag_columns(case: &crate::case::Case) -> Vec<String> {
+pub(crate) fn drag_columns(case: &crate::case::Case) -> Vec<String> {
     let segments = case
         .vehicle
         .vehicle_corners()

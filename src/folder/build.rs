@@ -20,7 +20,7 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use super::staging;
-use crate::analysis::analyse;
+use crate::analysis::with_uncertainty;
 use crate::calibrate;
 use crate::case::{CaseDate, CaseErrors};
 use crate::export;
@@ -204,8 +204,19 @@ fn case_output(
         crate::case::MotionInput::History(h) => vec![(h.file.clone(), h.bytes.as_ref().clone())],
         crate::case::MotionInput::Reconstructed(_) => Vec::new(),
     };
-    let analysis = analyse(&case);
+    let analysis = with_uncertainty(&case);
     let rendered = report::render(&analysis, file_name, source, templates)?;
+    let mut uncertainty = Vec::new();
+    if let Some(result) = &analysis.uncertainty {
+        uncertainty.push((
+            files::UNCERTAINTY_CSV.to_string(),
+            export::uncertainty::to_csv(&case, result)?,
+        ));
+        uncertainty.push((
+            files::UNCERTAINTY_JSON.to_string(),
+            export::uncertainty::to_json(&case, result),
+        ));
+    }
     let mut files = vec![
         (files::REPORT_TYP.to_string(), rendered.typst),
         (
@@ -218,6 +229,7 @@ fn case_output(
         ),
         (file_name.to_string(), source.to_string()),
     ];
+    files.extend(uncertainty);
     files.extend(rendered.figures);
     Ok(Output {
         binary,

@@ -333,6 +333,10 @@ fn describe_file(name: &str, provenance: &Provenance) -> String {
         files::REPORT_TYP => "Engineering report (Typst source)".to_string(),
         files::CANDIDATES_CSV => "Every candidate ejection with its verdict (CSV)".to_string(),
         files::RESULTS_JSON => "Scenarios, ranges and verdicts (JSON)".to_string(),
+        files::UNCERTAINTY_CSV => {
+            "Each scenario's probability from the Monte Carlo (CSV)".to_string()
+        }
+        files::UNCERTAINTY_JSON => "The Monte Carlo's results (JSON)".to_string(),
         files::CALIBRATION_CSV => "Calibrated friction and launch radius (CSV)".to_string(),
         files::CALIBRATION_JSON => "Calibrated friction and launch radius (JSON)".to_string(),
         MANIFEST => "Build manifest: size and SHA-256 of every file".to_string(),

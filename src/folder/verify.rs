@@ -406,9 +406,11 @@ fn compare(recorded: &Manifest, rebuilt: &Path) -> std::io::Result<Vec<Differenc
 
 /// The data files a rebuild from a PDF's attached input compares: the
 /// results a case or calibration report presents.
-pub const DATA_FILES: [&str; 4] = [
+pub const DATA_FILES: [&str; 6] = [
     crate::tool::files::CANDIDATES_CSV,
     crate::tool::files::RESULTS_JSON,
+    crate::tool::files::UNCERTAINTY_CSV,
+    crate::tool::files::UNCERTAINTY_JSON,
     crate::tool::files::CALIBRATION_CSV,
     crate::tool::files::CALIBRATION_JSON,
 ];

@@ -237,6 +237,18 @@ impl Motion for Reconstruction {
     fn duration(&self) -> f64 {
         self.translation.duration()
     }
+    /// The same values as the default, with the pieces called directly
+    /// rather than through the trait object (the Monte Carlo asks this
+    /// millions of times).
+    fn state(&self, t: f64) -> State {
+        State {
+            time: t,
+            position: self.translation.position(t),
+            speed: self.translation.speed(t),
+            roll_angle: self.roll.angle(t),
+            roll_rate: self.roll.rate(t),
+        }
+    }
     fn position(&self, t: f64) -> f64 {
         self.translation.position(t)
     }

@@ -6,6 +6,7 @@
 //! shape of this context is the documented template interface (README,
 //! "Templates").
 
+pub use super::refs::{AltTexts, FigureRef, file_stem};
 use super::vehicle::{VehicleFigures, VehicleInfo};
 use serde::Serialize;
 
@@ -46,6 +47,8 @@ pub struct ReportContext {
     pub attachments: Vec<AttachmentInfo>,
     /// The terrain's points (x, z in m); empty for the paper's flat ground.
     pub terrain: Vec<GroundPointInfo>,
+    /// The Bayesian Monte Carlo, when the case has `uncertainty:`.
+    pub uncertainty: Option<super::uncertainty::UncertaintyInfo>,
 }
 
 /// One terrain point, m.
@@ -117,17 +120,6 @@ pub fn attachments(
     }));
     out
 }
-
-/// A figure as the templates include it: its file and its alt text.
-#[derive(Debug, Clone, Serialize)]
-pub struct FigureRef {
-    pub file: String,
-    /// What the figure shows, written from its data ([`super::figures`]).
-    pub alt: String,
-}
-
-/// Alt texts of the report's figures, by file name.
-pub type AltTexts = std::collections::BTreeMap<String, String>;
 
 fn figure_ref(alt: &AltTexts) -> impl Fn(String) -> FigureRef + '_ {
     move |file| FigureRef {
@@ -405,29 +397,6 @@ impl<T> OccupantFigures<T> {
     }
 }
 
-/// A safe file-name stem for an occupant id (figures are named after it).
-pub fn file_stem(id: &str) -> String {
-    // Figure names must fit a file name (255 bytes on most systems) with
-    // their index prefix and suffix; the index keeps shortened stems unique.
-    const MAX_STEM: usize = 64;
-    let stem: String = id
-        .chars()
-        .take(MAX_STEM)
-        .map(|c| {
-            if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
-                c
-            } else {
-                '_'
-            }
-        })
-        .collect();
-    if stem.is_empty() {
-        "occupant".to_string()
-    } else {
-        stem
-    }
-}
-
 /// Figure file names of occupant `index` (unique even when ids map to the same stem).
 pub fn occupant_figure_names(index: usize, id: &str) -> OccupantFigures {
     let stem = format!("{:02}-{}", index + 1, file_stem(id));
@@ -526,10 +495,8 @@ pub fn build(analysis: &Analysis, file: &str, source: &str, alt: &AltTexts) -> R
             .points()
             .map(|(x, z)| GroundPointInfo { x, z })
             .collect(),
-        attachments: attachments(
-            file,
-            &case.vehicle.motion.referenced_files(),
-            &[
+        attachments: attachments(file, &case.vehicle.motion.referenced_files(), &{
+            let mut data = vec![
                 (
                     files::CANDIDATES_CSV,
                     "Every candidate ejection with its verdict (ejreport solve --format csv)",
@@ -538,8 +505,22 @@ pub fn build(analysis: &Analysis, file: &str, source: &str, alt: &AltTexts) -> R
                     files::RESULTS_JSON,
                     "Candidates, scenarios and ranges (ejreport solve --format json)",
                 ),
-            ],
-        ),
+            ];
+            if analysis.uncertainty.is_some() {
+                data.extend([
+                    (
+                        files::UNCERTAINTY_CSV,
+                        "Each scenario's probability (ejreport uncertainty --format csv)",
+                    ),
+                    (
+                        files::UNCERTAINTY_JSON,
+                        "The Monte Carlo's results (ejreport uncertainty --format json)",
+                    ),
+                ]);
+            }
+            data
+        }),
+        uncertainty: super::uncertainty::context(analysis, alt),
     }
 }
 

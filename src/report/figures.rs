@@ -308,15 +308,7 @@ const GROUND_COLOR: usize = 6;
 /// The most corners whose curves the rest-position legend names.
 pub const MAX_LEGEND_CORNERS: usize = 16;
 
-/// One figure of the report: where it goes, what it draws, and its alt text.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Figure {
-    /// Path relative to the report, e.g. `figures/scene.svg`.
-    pub file: String,
-    pub chart: Chart,
-    /// A description of what the figure shows, from its data.
-    pub alt: String,
-}
+pub use super::refs::Figure;
 
 /// Every figure of the report, in a fixed order.
 pub fn all(analysis: &Analysis) -> Vec<Figure> {

@@ -12,7 +12,9 @@ pub mod figures;
 pub mod filters;
 pub mod known_error;
 pub mod plot;
+pub mod refs;
 pub mod scene;
+pub mod uncertainty;
 pub mod vehicle;
 
 use std::path::PathBuf;
@@ -55,6 +57,10 @@ pub const BUILTIN_TEMPLATES: &[(&str, &str)] = &[
     (
         "terrain.typ.j2",
         include_str!("../../templates/terrain.typ.j2"),
+    ),
+    (
+        "uncertainty.typ.j2",
+        include_str!("../../templates/uncertainty.typ.j2"),
     ),
 ];
 
@@ -121,7 +127,7 @@ pub fn render(
     source: &str,
     templates: Option<&UserTemplates>,
 ) -> Result<Rendered, RenderError> {
-    let drawn = figures::all(analysis);
+    let drawn = all_figures(analysis);
     let alt: context::AltTexts = drawn
         .iter()
         .map(|f| (f.file.clone(), f.alt.clone()))
@@ -136,6 +142,14 @@ pub fn render(
         figures.push((figure.file, svg));
     }
     Ok(Rendered { typst, figures })
+}
+
+/// Every figure of the report of `analysis`, in a fixed order: the model's
+/// ([`figures::all`]), then the Monte Carlo's ([`uncertainty::figures`]).
+pub fn all_figures(analysis: &Analysis) -> Vec<figures::Figure> {
+    let mut drawn = figures::all(analysis);
+    drawn.extend(uncertainty::figures(analysis));
+    drawn
 }
 
 /// The template environment for reports in `units`, with the user's

@@ -34,6 +34,24 @@ impl Corner {
     }
 }
 
+impl Corner {
+    /// A parameter point that is not one of the bracketing corners (a Monte
+    /// Carlo draw, an end of the tornado chart): index 0, every end `Only`.
+    pub fn point(drag_factors: Vec<f64>, launch_radius: f64, slide_friction: f64) -> Corner {
+        Corner {
+            index: 0,
+            vehicle: VehicleCorner {
+                index: 0,
+                ends: vec![End::Only; drag_factors.len()],
+                drag_factors,
+            },
+            launch_radius,
+            slide_friction,
+            occupant_ends: [End::Only; 2],
+        }
+    }
+}
+
 /// Every corner of an occupant: the vehicle corners (see
 /// [`crate::case::vehicle::vehicle_corners`]), then launch radius, then slide
 /// friction, low before high.
@@ -73,6 +91,18 @@ impl CornerModel {
     /// The model of `occupant` at `corner`.
     pub fn new(case: &Case, occupant: &Occupant, corner: &Corner) -> CornerModel {
         let motion = case.vehicle.motion(corner.vehicle.index).clone();
+        CornerModel::with_motion(case, occupant, corner, motion)
+    }
+
+    /// The model of `occupant` at `corner` with the vehicle's `motion` at
+    /// that corner's drag factors (a parameter point that is not one of the
+    /// case's corners builds its own).
+    pub fn with_motion(
+        case: &Case,
+        occupant: &Occupant,
+        corner: &Corner,
+        motion: SharedMotion,
+    ) -> CornerModel {
         CornerModel {
             corner: corner.clone(),
             path: PlanPath::new(case.vehicle.heading_change, motion.roll_distance()),

@@ -89,6 +89,16 @@ pub fn search_grid(
     motion: &dyn crate::motion::Motion,
     terrain: &crate::terrain::Terrain,
 ) -> search::Grid {
+    search_grid_with(motion, terrain, SAMPLES_PER_ROLL)
+}
+
+/// [`search_grid`] with `samples_per_roll` uniform samples per revolution
+/// of total roll.
+pub fn search_grid_with(
+    motion: &dyn crate::motion::Motion,
+    terrain: &crate::terrain::Terrain,
+    samples_per_roll: usize,
+) -> search::Grid {
     let revolutions = motion.total_roll() / std::f64::consts::TAU;
     let mut knots = motion.knots().into_owned();
     if !terrain.is_flat() {
@@ -96,7 +106,7 @@ pub fn search_grid(
         knots.sort_by(f64::total_cmp);
         knots.dedup();
     }
-    search::grid(motion.duration(), revolutions, &knots)
+    search::grid(motion.duration(), revolutions, &knots, samples_per_roll)
 }
 
 /// The times at which the CG reaches each of `vertices` inside the roll.

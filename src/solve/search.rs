@@ -42,6 +42,7 @@ const S_TOLERANCE: f64 = 1e-14;
 pub const REST_TOLERANCE: f64 = 1e-6;
 
 /// The residual of one occupant at one corner, as a function of s.
+#[derive(Clone, Copy)]
 pub struct Residual<'a> {
     pub model: &'a CornerModel,
     pub target: &'a RestPosition,
@@ -96,14 +97,36 @@ impl Residual<'_> {
         let ejection = model.eject(self.time(root.s));
         let peak_release_angle =
             model.motion.roll_angle(self.time(root.peak_s)) + model.occupant.portal_angle;
-        let travelled = ejection.rest_x - ejection.vehicle_x;
-        let (px, py) = model.path.position(ejection.vehicle_x);
-        let (ux, uy) = model.path.direction(ejection.vehicle_x);
         let heading = model.path.heading(ejection.vehicle_x);
+        let (rest_plan, direction_error) = self.plan_rest_and_direction(&ejection);
+        Candidate {
+            corner: model.corner.clone(),
+            ejection,
+            flank: root.flank,
+            peak_release_angle,
+            heading,
+            rest_plan,
+            direction_error,
+        }
+    }
+
+    /// The angle between the occupant's direction of travel at an
+    /// ejection and the direction from the CG to the documented rest
+    /// position, rad ([`Candidate::direction_error`]).
+    pub fn direction_error(&self, ejection: &Ejection) -> f64 {
+        self.plan_rest_and_direction(ejection).1
+    }
+
+    /// The predicted rest position in plan, m, and the direction error.
+    fn plan_rest_and_direction(&self, ejection: &Ejection) -> ((f64, f64), f64) {
+        let path = &self.model.path;
+        let travelled = ejection.rest_x - ejection.vehicle_x;
+        let (px, py) = path.position(ejection.vehicle_x);
+        let (ux, uy) = path.direction(ejection.vehicle_x);
         // The documented rest in plan: a distance along the path is the
         // path's point at that arc length ((x, 0) on a straight path).
         let (rx, ry) = match *self.target {
-            RestPosition::Along(x) => model.path.position(x),
+            RestPosition::Along(x) => path.position(x),
             RestPosition::Plan { x, y } => (x, y),
         };
         let (dx, dy) = (rx - px, ry - py);
@@ -121,15 +144,7 @@ impl Residual<'_> {
             // the cross and dot products.
             (tx * dy - ty * dx).atan2(tx * dx + ty * dy).abs()
         };
-        Candidate {
-            corner: model.corner.clone(),
-            ejection,
-            flank: root.flank,
-            peak_release_angle,
-            heading,
-            rest_plan: (px + travelled * ux, py + travelled * uy),
-            direction_error,
-        }
+        ((px + travelled * ux, py + travelled * uy), direction_error)
     }
 }
 
@@ -215,12 +230,18 @@ pub struct Grid {
 }
 
 /// The search grid for a motion that lasts `duration` and rolls
-/// `total_roll_revolutions`: [`SAMPLES_PER_ROLL`] per revolution, uniform in
-/// s, and the motion's `knots` (times, s) with the middle of each interval
-/// between them.
-pub fn grid(duration: f64, total_roll_revolutions: f64, knots: &[f64]) -> Grid {
+/// `total_roll_revolutions`: `samples_per_roll` per revolution (the solver
+/// uses [`SAMPLES_PER_ROLL`]), uniform in s, at least one revolution's
+/// worth, and the motion's `knots` (times, s) with the middle of each
+/// interval between them.
+pub fn grid(
+    duration: f64,
+    total_roll_revolutions: f64,
+    knots: &[f64],
+    samples_per_roll: usize,
+) -> Grid {
     let n =
-        ((total_roll_revolutions * SAMPLES_PER_ROLL as f64).ceil() as usize).max(SAMPLES_PER_ROLL);
+        ((total_roll_revolutions * samples_per_roll as f64).ceil() as usize).max(samples_per_roll);
     let uniform: Vec<f64> = (0..=n).map(|i| i as f64 / n as f64).collect();
     if knots.is_empty() {
         return Grid {

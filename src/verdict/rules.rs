@@ -173,24 +173,107 @@ pub struct Context<'a> {
     pub terrain: &'a crate::terrain::Terrain,
 }
 
+impl<'a> Context<'a> {
+    /// The context of `occupant` in `case`: its portal's glazing, if the
+    /// evidence has it.
+    pub fn for_occupant(case: &'a crate::case::Case, occupant: &'a Occupant) -> Context<'a> {
+        let glazing = occupant
+            .portal
+            .as_ref()
+            .and_then(|p| case.evidence.glazing.iter().find(|g| &g.portal == p));
+        Context {
+            evidence: &case.evidence,
+            occupant,
+            glazing,
+            roll_distance: case.vehicle.roll_distance(),
+            terrain: &case.terrain,
+        }
+    }
+}
+
+/// What the rules read of an ejection they judge: a [`Candidate`] (a root),
+/// or any ejection time the uncertainty analysis weighs ([`Judged`]).
+pub trait Subject {
+    /// The model's prediction (eqs. 1 to 21).
+    fn ejection(&self) -> &Ejection;
+    /// The launch radius it was predicted with, m.
+    fn launch_radius(&self) -> f64;
+    /// The angle between the direction of travel at ejection and the
+    /// direction from the CG to the documented rest position, rad (see
+    /// [`Candidate::direction_error`]).
+    fn direction_error(&self) -> f64;
+}
+
+impl Subject for Candidate {
+    fn ejection(&self) -> &Ejection {
+        &self.ejection
+    }
+    fn launch_radius(&self) -> f64 {
+        self.corner.launch_radius
+    }
+    fn direction_error(&self) -> f64 {
+        self.direction_error
+    }
+}
+
+/// An ejection at any time, not only a root: what the uncertainty analysis
+/// asks the evidence about.
+#[derive(Debug, Clone, Copy)]
+pub struct Judged<'a> {
+    pub ejection: &'a Ejection,
+    pub launch_radius: f64,
+    pub direction_error: f64,
+}
+
+impl Subject for Judged<'_> {
+    fn ejection(&self) -> &Ejection {
+        self.ejection
+    }
+    fn launch_radius(&self) -> f64 {
+        self.launch_radius
+    }
+    fn direction_error(&self) -> f64 {
+        self.direction_error
+    }
+}
+
+/// True when some rule excludes `subject`: [`assess`]'s `!kept()`, without
+/// collecting the reasons (the excluding rules run lazily, in the same
+/// order, and stop at the first exclusion; the flags cannot exclude).
+pub fn excludes(subject: &impl Subject, ctx: &Context) -> bool {
+    exclusions(subject, ctx).next().is_some()
+}
+
 /// Applies every rule to a candidate.
-pub fn assess(candidate: &Candidate, ctx: &Context) -> Verdict {
-    let e = &candidate.ejection;
-    let mut reasons = Vec::new();
-    reasons.extend(quarter_turn(e, ctx));
-    reasons.extend(glazing(e, ctx));
-    for obstacle in &ctx.evidence.obstacles {
-        reasons.extend(obstacle_hit(e, obstacle, ctx));
+pub fn assess(candidate: &impl Subject, ctx: &Context) -> Verdict {
+    let e = candidate.ejection();
+    let flags = run_over(e, candidate.launch_radius(), ctx)
+        .into_iter()
+        .chain(ground(e));
+    Verdict {
+        reasons: exclusions(candidate, ctx).chain(flags).collect(),
     }
-    reasons.extend(forward_release(e, ctx));
-    reasons.extend(launch_direction(candidate, ctx));
-    for constraint in &ctx.occupant.constraints {
-        reasons.extend(constraint_check(candidate, constraint, ctx));
-    }
-    reasons.extend(direction(candidate, ctx));
-    reasons.extend(run_over(e, candidate.corner.launch_radius, ctx));
-    reasons.extend(ground(e));
-    Verdict { reasons }
+}
+
+/// The reasons of the rules that exclude, in rule order, computed as the
+/// iterator is read: the one list [`assess`] and [`excludes`] share.
+fn exclusions<'a>(
+    candidate: &'a impl Subject,
+    ctx: &'a Context,
+) -> impl Iterator<Item = Reason> + 'a {
+    let e = candidate.ejection();
+    let obstacles = ctx.evidence.obstacles.iter();
+    let constraints = ctx.occupant.constraints.iter();
+    std::iter::once_with(move || quarter_turn(e, ctx))
+        .chain(std::iter::once_with(move || glazing(e, ctx)))
+        .chain(obstacles.map(move |o| obstacle_hit(e, o, ctx)))
+        .chain(std::iter::once_with(move || forward_release(e, ctx)))
+        .chain(std::iter::once_with(move || {
+            launch_direction(candidate, ctx)
+        }))
+        .chain(constraints.map(move |c| constraint_check(candidate, c, ctx)))
+        .chain(std::iter::once_with(move || direction(candidate, ctx)))
+        .flatten()
 }
 
 /// Terrain flags (kept, with a warning): a launch point below the ground,
@@ -361,9 +444,9 @@ pub fn forward_release(e: &Ejection, ctx: &Context) -> Option<Reason> {
 }
 
 /// Launch direction required by the evidence (`launch: up|down`).
-pub fn launch_direction(candidate: &Candidate, ctx: &Context) -> Option<Reason> {
+pub fn launch_direction(candidate: &impl Subject, ctx: &Context) -> Option<Reason> {
     let required = ctx.occupant.launch?;
-    let actual = crate::solve::scenario::launch_direction(candidate);
+    let actual = crate::solve::scenario::direction_of(candidate.ejection().release_angle);
     if actual != required {
         return exclude(
             Rule::LaunchDirection,
@@ -374,8 +457,8 @@ pub fn launch_direction(candidate: &Candidate, ctx: &Context) -> Option<Reason> 
 }
 
 /// The value a constraint bounds, SI.
-fn constrained_value(candidate: &Candidate, quantity: ConstrainedQuantity) -> f64 {
-    let e = &candidate.ejection;
+fn constrained_value(candidate: &impl Subject, quantity: ConstrainedQuantity) -> f64 {
+    let e = candidate.ejection();
     match quantity {
         ConstrainedQuantity::MaxHeight => e.max_height,
         ConstrainedQuantity::LandingSpeed => e.landing_speed(),
@@ -388,7 +471,7 @@ fn constrained_value(candidate: &Candidate, quantity: ConstrainedQuantity) -> f6
 
 /// Injury and scene constraints: the quantity must lie within its bounds.
 pub fn constraint_check(
-    candidate: &Candidate,
+    candidate: &impl Subject,
     c: &crate::case::Constraint,
     _ctx: &Context,
 ) -> Option<Reason> {
@@ -427,16 +510,16 @@ pub fn constraint_check(
 /// travel. An occupant predicted to come to rest behind the CG at ejection
 /// (D = x_rest − x_cg < 0, predicted rest P + D u) travels along −u; the
 /// solver's `direction_error` is measured from that direction of travel.
-pub fn direction(candidate: &Candidate, ctx: &Context) -> Option<Reason> {
+pub fn direction(candidate: &impl Subject, ctx: &Context) -> Option<Reason> {
     if !matches!(ctx.occupant.rest_position, RestPosition::Plan { .. }) {
         return None;
     }
     let tolerance = ctx.evidence.direction_tolerance;
-    let e = &candidate.ejection;
+    let e = candidate.ejection();
     // The solver measures the error from the direction of travel, which is
     // the reverse heading for an occupant coming to rest behind the CG.
     let backwards = e.rest_x < e.vehicle_x;
-    let error = candidate.direction_error;
+    let error = candidate.direction_error();
     if error > tolerance {
         return exclude(
             Rule::Direction,

@@ -271,7 +271,8 @@ fn pdf_is_reproducible_and_carries_table_3() {
     );
     assert!(pdf.starts_with(b"%PDF"));
     let pages = page_count(&pdf);
-    assert!((25..=45).contains(&pages), "{pages} pages");
+    // About 37 pages of the paper's analysis and 8 of the Monte Carlo's.
+    assert!((35..=55).contains(&pages), "{pages} pages");
     // The case date is the creation date: 2007-04-16.
     assert!(
         String::from_utf8_lossy(&pdf).contains("D:20070416"),

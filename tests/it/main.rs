@@ -27,4 +27,5 @@ mod schema;
 mod table3;
 mod terrain;
 mod typeset;
+mod uncertainty;
 mod watch;

@@ -192,7 +192,12 @@ fn solver_times(setup: &Setup, target: &RestPosition) -> Vec<f64> {
         target,
     };
     let motion = setup.model.motion.as_ref();
-    let grid = search::grid(motion.duration(), setup.revolutions, &motion.knots());
+    let grid = search::grid(
+        motion.duration(),
+        setup.revolutions,
+        &motion.knots(),
+        search::SAMPLES_PER_ROLL,
+    );
     find_roots(&residual, grid)
         .0
         .into_iter()

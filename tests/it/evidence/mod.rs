@@ -54,6 +54,7 @@ pub(super) fn occupant() -> Occupant {
         observed: None,
         launch: None,
         constraints: Vec::new(),
+        rest_sd: None,
     }
 }
 

@@ -1,0 +1,92 @@
+//! `ejreport uncertainty CASE`: the Bayesian Monte Carlo's probability of
+//! each scenario, as a table, CSV or JSON, and optionally every draw.
+
+use std::io::{IsTerminal, Write};
+use std::path::PathBuf;
+
+use super::{Failure, read_case};
+use ejreport::case::Uncertainty;
+use ejreport::{export, uncertainty};
+
+/// What the command computes, shown in `uncertainty --help`.
+pub const METHOD_HELP: &str = "\
+For every draw of the parameters from their distributions (a `[low, high]`
+range is uniform), the posterior density over the ejection time t is
+  prior(t) · Normal(predicted − documented rest position; 0, sigma_R) · 1[evidence keeps t]
+with prior 1/t_roll (`prior: time`) or omega(t)/theta_roll (`prior: roll`).
+Its integral over the times of a scenario is the scenario's mass in that draw;
+the probability of a scenario is its mass summed over draws, over the total.
+Coverage is the share of draws in which the scenario has a kept root. Settings
+come from the case's `uncertainty:` block (defaults: 20000 draws, seed 1,
+prior time, sigma_R 1 ft or 0.3 m).";
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// The case file (YAML).
+    case: PathBuf,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "table")]
+    format: super::solve::Format,
+    /// Also write every draw (one row per draw and scenario) to this CSV file.
+    #[arg(long, value_name = "FILE.csv")]
+    samples: Option<PathBuf>,
+}
+
+pub fn run(args: Args) -> Result<(), Failure> {
+    let case = read_case(&args.case)?;
+    let settings = case
+        .uncertainty
+        .unwrap_or_else(|| Uncertainty::defaults(case.units));
+    if case.uncertainty.is_none() {
+        eprintln!(
+            "note: the case has no `uncertainty:` block; using the defaults (20000 draws, seed 1, prior time)"
+        );
+    }
+    let bar = std::io::stderr().is_terminal().then(|| {
+        let bar = indicatif::ProgressBar::new(0);
+        if let Ok(style) =
+            indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} draws {elapsed}")
+        {
+            bar.set_style(style);
+        }
+        bar
+    });
+    let progress = |done: u64, total: u64| {
+        if let Some(bar) = &bar {
+            bar.set_length(total);
+            bar.set_position(done);
+        }
+    };
+    let result = uncertainty::run(&case, &settings, &progress);
+    if let Some(bar) = bar {
+        bar.finish_and_clear();
+    }
+    if let Some(path) = &args.samples {
+        let text = export::uncertainty::samples_csv(&case, &result)
+            .map_err(|e| Failure::other(format!("writing CSV: {e}")))?;
+        write_atomically(path, &text)
+            .map_err(|e| Failure::other(format!("writing {}: {e}", path.display())))?;
+    }
+    let text = match args.format {
+        super::solve::Format::Table => export::uncertainty::to_table(&case, &result),
+        super::solve::Format::Csv => export::uncertainty::to_csv(&case, &result)
+            .map_err(|e| Failure::other(format!("writing CSV: {e}")))?,
+        super::solve::Format::Json => export::uncertainty::to_json(&case, &result),
+    };
+    super::emit(&text)
+}
+
+/// Writes `text` to `path` through a staging file in its folder, so a
+/// failed run never leaves a half-written file behind.
+fn write_atomically(path: &std::path::Path, text: &str) -> std::io::Result<()> {
+    let dir = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let mut staging =
+        ejreport::folder::staging::ordinary_file(".ejreport-samples-").tempfile_in(&dir)?;
+    staging.write_all(text.as_bytes())?;
+    staging.as_file().sync_all()?;
+    staging.persist(path).map_err(|e| e.error)?;
+    Ok(())
+}

@@ -1,0 +1,296 @@
+//! The outputs of `uncertainty`: a terminal table, CSV (one row per
+//! occupant and scenario), JSON (everything, nested by occupant), and the
+//! `--samples` CSV (one row per draw and scenario).
+//!
+//! Probabilities and coverages are plain fractions; posterior intervals are
+//! in display units (`throw_median_ft`), masses in 1/ft or 1/m.
+
+use serde_json::{Value, json};
+
+use crate::case::{Case, Prior};
+use crate::format::{Formatter, aligned_columns};
+use crate::solve::quantity::Field;
+use crate::uncertainty::summary::{Interval, ScenarioSummary};
+use crate::uncertainty::{CaseUncertainty, OccupantUncertainty, POSTERIOR_QUANTITIES};
+use crate::units::{Kind, UnitSystem};
+
+fn fields() -> [&'static Field; 6] {
+    POSTERIOR_QUANTITIES.map(|q| q.field())
+}
+
+/// `time` or `roll`.
+pub fn prior_name(prior: Prior) -> &'static str {
+    match prior {
+        Prior::Time => "time",
+        Prior::Roll => "roll",
+    }
+}
+
+/// The results CSV's header.
+pub fn csv_header(units: UnitSystem) -> Vec<String> {
+    let mut header: Vec<String> = [
+        "occupant",
+        "scenario",
+        "probability",
+        "std_error",
+        "coverage",
+    ]
+    .map(String::from)
+    .to_vec();
+    for f in fields() {
+        for end in ["low", "median", "high"] {
+            header.push(f.unit.column(&format!("{}_{end}", f.key), units));
+        }
+    }
+    header
+}
+
+/// One row per occupant and scenario, full precision.
+pub fn to_csv(case: &Case, result: &CaseUncertainty) -> Result<String, csv::Error> {
+    let units = case.units;
+    let mut rows = Vec::new();
+    for o in &result.occupants {
+        for s in &o.summary.scenarios {
+            let mut row = vec![
+                o.occupant.id.clone(),
+                s.id.to_string(),
+                s.probability.to_string(),
+                s.std_error.to_string(),
+                s.coverage.to_string(),
+            ];
+            for (q, f) in fields().iter().enumerate() {
+                match &s.intervals {
+                    Some(intervals) => {
+                        let i = intervals[q];
+                        row.extend(
+                            [i.low, i.median, i.high].map(|v| f.unit.display(units, v).to_string()),
+                        );
+                    }
+                    None => row.extend([String::new(), String::new(), String::new()]),
+                }
+            }
+            rows.push(row);
+        }
+    }
+    super::csv_document(&csv_header(units), &rows)
+}
+
+/// The `--samples` header: `occupant, draw`, the drawn parameters
+/// (`drag_factor` or `drag_factor_1`…, `launch_radius_in`/`_cm`,
+/// `slide_friction`), `scenario, mass` (1/ft or 1/m) and `kept_root`.
+pub fn samples_header(case: &Case) -> Vec<String> {
+    let mut header = vec!["occupant".to_string(), "draw".to_string()];
+    header.extend(super::solve::drag_columns(case));
+    header.extend([
+        Kind::Radius.column("launch_radius", case.units),
+        "slide_friction".to_string(),
+        "scenario".to_string(),
+        "mass".to_string(),
+        "kept_root".to_string(),
+    ]);
+    header
+}
+
+/// One row per draw and scenario with mass or a kept root; a draw with
+/// neither gets one row with an empty scenario and mass 0.
+pub fn samples_csv(case: &Case, result: &CaseUncertainty) -> Result<String, csv::Error> {
+    let units = case.units;
+    let mut rows = Vec::new();
+    for o in &result.occupants {
+        for (k, d) in o.draws.iter().enumerate() {
+            let mut lead = vec![o.occupant.id.clone(), k.to_string()];
+            lead.extend(d.parameters.drag_factors.iter().map(f64::to_string));
+            lead.push(
+                Kind::Radius
+                    .display(units, d.parameters.launch_radius)
+                    .to_string(),
+            );
+            lead.push(d.parameters.slide_friction.to_string());
+            if d.scenarios.is_empty() {
+                let mut row = lead.clone();
+                row.extend(["".to_string(), "0".to_string(), "false".to_string()]);
+                rows.push(row);
+            }
+            for s in &d.scenarios {
+                let mut row = lead.clone();
+                row.extend([
+                    s.id.to_string(),
+                    units.per_length(s.mass).to_string(),
+                    s.kept_root.to_string(),
+                ]);
+                rows.push(row);
+            }
+        }
+    }
+    super::csv_document(&samples_header(case), &rows)
+}
+
+fn interval_json(i: &Interval, f: &Field, units: UnitSystem) -> Value {
+    json!({
+        "low": f.unit.display(units, i.low),
+        "median": f.unit.display(units, i.median),
+        "high": f.unit.display(units, i.high),
+    })
+}
+
+fn scenario_json(s: &ScenarioSummary, units: UnitSystem) -> Value {
+    let mut intervals = serde_json::Map::new();
+    if let Some(all) = &s.intervals {
+        for (f, i) in fields().iter().zip(all) {
+            intervals.insert(f.unit.column(f.key, units), interval_json(i, f, units));
+        }
+    }
+    json!({
+        "scenario": s.id.to_string(),
+        "probability": s.probability,
+        "std_error": s.std_error,
+        "coverage": s.coverage,
+        "posterior": intervals,
+    })
+}
+
+fn occupant_json(o: &OccupantUncertainty, units: UnitSystem) -> Value {
+    let s = &o.summary;
+    let parameters: Vec<Value> = o
+        .parameters
+        .iter()
+        .map(|(name, b)| {
+            json!({"parameter": name, "distribution": b.shape_name(), "low": b.low, "high": b.high})
+        })
+        .collect();
+    let tornado = o.tornado.as_ref().map(|t| {
+        json!({
+            "scenario": t.scenario.to_string(),
+            "baseline_roll": t.baseline,
+            "bars": t.bars.iter().map(|b| json!({
+                "parameter": b.parameter,
+                "low": b.low,
+                "high": b.high,
+                "roll_at_low": b.roll_at_low,
+                "roll_at_high": b.roll_at_high,
+            })).collect::<Vec<_>>(),
+        })
+    });
+    json!({
+        "occupant": o.occupant.id,
+        "rest_sd": Kind::Length.display(units, o.rest_sd),
+        "draws": s.draws,
+        "batches": o.batches,
+        "stabilised": o.stabilised,
+        "parameters_si": parameters,
+        "most_probable": s.most_probable().map(|m| m.id.to_string()),
+        "scenarios": s.scenarios.iter().map(|x| scenario_json(x, units)).collect::<Vec<_>>(),
+        "nowhere": s.nowhere,
+        "massless": s.massless,
+        "impossible_motion": s.impossible,
+        "mean_mass": units.per_length(s.mean_mass),
+        "observed_roll": s.observed.map(|h| json!({"roll": h.roll, "hdr": h.hdr, "outside": h.outside})),
+        "tornado": tornado,
+    })
+}
+
+/// Everything, nested by occupant.
+pub fn to_json(case: &Case, result: &CaseUncertainty) -> String {
+    let units = case.units;
+    let settings = &result.settings;
+    let value = json!({
+        "tool": super::solve::TOOL,
+        "case": case.title,
+        "units": units.name(),
+        "settings": {
+            "draws": match settings.draws {
+                crate::case::Draws::Fixed(n) => json!(n),
+                crate::case::Draws::Auto { tolerance } => json!({"auto": {"tolerance": tolerance}}),
+            },
+            "seed": settings.seed,
+            "prior": prior_name(settings.prior),
+            "mass_unit": format!("1/{}", units.length().symbol),
+        },
+        "occupants": result.occupants.iter().map(|o| occupant_json(o, units)).collect::<Vec<_>>(),
+    });
+    let mut text = serde_json::to_string_pretty(&value).unwrap_or_default();
+    text.push('\n');
+    text
+}
+
+/// A table for the terminal: per occupant, each scenario's probability,
+/// standard error, coverage and posterior roll, time and throw.
+pub fn to_table(case: &Case, result: &CaseUncertainty) -> String {
+    let f = Formatter::new(case.units);
+    let settings = &result.settings;
+    let mut out = format!(
+        "{}\nPosterior over the ejection: prior `{}`, seed {}\n",
+        case.title,
+        prior_name(settings.prior),
+        settings.seed
+    );
+    for o in &result.occupants {
+        let s = &o.summary;
+        out.push_str(&format!(
+            "\n{}: {} draws, sigma_R = {}; no kept ejection reaches the rest position in {} of the draws\n",
+            o.occupant.id,
+            s.draws,
+            f.length(o.rest_sd),
+            percent(s.nowhere),
+        ));
+        if !o.stabilised {
+            out.push_str("  warning: the tolerance was not met: some probability's 95% half-width is above it\n");
+        }
+        let [roll, time, throw, ..] = fields();
+        let mut rows = vec![vec![
+            "scenario".to_string(),
+            "probability".to_string(),
+            "std error".to_string(),
+            "coverage".to_string(),
+            "roll (95%)".to_string(),
+            "time (s, 95%)".to_string(),
+            format!("throw ({}, 95%)", f.units.length()),
+        ]];
+        for x in &s.scenarios {
+            let mut row = vec![
+                x.id.to_string(),
+                f.plain(x.probability, 3),
+                f.plain(x.std_error, 3),
+                percent(x.coverage),
+            ];
+            for (q, field) in [(0, roll), (1, time), (2, throw)] {
+                row.push(match &x.intervals {
+                    Some(i) => {
+                        let d = f.decimals(field.unit, field.decimals());
+                        format!(
+                            "{} ({}–{})",
+                            f.number(field.unit, i[q].median, d),
+                            f.number(field.unit, i[q].low, d),
+                            f.number(field.unit, i[q].high, d)
+                        )
+                    }
+                    None => "–".to_string(),
+                });
+            }
+            rows.push(row);
+        }
+        out.push_str(&aligned_columns(&rows));
+        if let Some(h) = &s.observed {
+            out.push_str(&format!(
+                "  observed ejection at roll {}: {}\n",
+                f.plain(h.roll, 2),
+                hdr_text(h)
+            ));
+        }
+    }
+    out
+}
+
+/// `inside the 62% HDR`, or that the posterior gives it no mass.
+pub fn hdr_text(h: &crate::uncertainty::summary::ObservedRoll) -> String {
+    if h.outside {
+        "outside the posterior (no mass in its bin)".to_string()
+    } else {
+        format!("inside the {} highest-density region", percent(h.hdr))
+    }
+}
+
+/// A share as a percentage with one decimal, e.g. `62.0%`.
+pub fn percent(share: f64) -> String {
+    format!("{}%", crate::format::fixed(100.0 * share, 1))
+}

@@ -1,0 +1,507 @@
+//! The report's part of the Bayesian Monte Carlo ([`crate::uncertainty`]):
+//! its context (settings, and per occupant the scenario probabilities
+//! beside the corner ranges) and its figures (the posterior density over
+//! the roll number, the tornado chart).
+
+use serde::Serialize;
+
+use super::refs::{AltTexts, Figure, FigureRef, file_stem};
+use crate::analysis::{Analysis, OccupantAnalysis};
+use crate::case::{Draws, OpenedAt};
+use crate::chart::{Chart, Marker, MarkerName, Series, Shape};
+use crate::export::uncertainty::{hdr_text, percent, prior_name};
+use crate::format::fixed;
+use crate::solve::scenario::Span;
+use crate::tool::files;
+use crate::uncertainty::summary::Interval;
+use crate::uncertainty::{OccupantUncertainty, ROLL_BINS, density};
+
+/// The Monte Carlo's settings and results, for the templates (SI values).
+#[derive(Debug, Serialize)]
+pub struct UncertaintyInfo {
+    /// `20,000 per occupant`, or how `auto` ended.
+    pub draws: String,
+    pub seed: u64,
+    /// `time` or `roll`.
+    pub prior: &'static str,
+    /// How many σ_R the density is integrated over either side.
+    pub window_sd: f64,
+    pub samples_per_roll: usize,
+    pub bins: usize,
+    pub occupants: Vec<OccupantPosterior>,
+}
+
+/// One occupant's posterior.
+#[derive(Debug, Serialize)]
+pub struct OccupantPosterior {
+    pub id: String,
+    /// σ_R, m.
+    pub rest_sd: f64,
+    /// The number of draws, e.g. `20,000`.
+    pub draws: String,
+    /// The parameters, their distributions and corners.
+    pub parameters: Vec<ParameterInfo>,
+    pub scenarios: Vec<PosteriorRow>,
+    pub most_probable: Option<PosteriorRow>,
+    /// The scenarios whose probability is within two combined standard
+    /// errors of the most probable one's: not distinguishable from it by
+    /// these draws.
+    pub rivals: Vec<PosteriorRow>,
+    /// The share of draws no kept ejection explains, e.g. `7.1%`.
+    pub nowhere: String,
+    pub stabilised: bool,
+    /// Where the observed ejection roll falls (validation), as a sentence.
+    pub observed: Option<String>,
+    pub density: FigureRef,
+    pub tornado: Option<FigureRef>,
+    /// The most probable scenario has no root with every parameter at the
+    /// middle of its corners (a near-tangent peak).
+    pub tornado_without_baseline: bool,
+}
+
+/// A parameter's distribution as the report states it.
+#[derive(Debug, Serialize)]
+pub struct ParameterInfo {
+    pub name: String,
+    pub distribution: &'static str,
+    /// Its corners, SI.
+    pub low: f64,
+    pub high: f64,
+    /// `mean 0.40, sd 0.05` or `mode 0.35`, SI for lengths; empty otherwise.
+    pub shape: Option<(f64, f64)>,
+    /// The kind of value (`radius` or `num`), for the template's filter.
+    pub filter: &'static str,
+}
+
+/// One scenario's row: probability, coverage, posterior intervals and the
+/// corner analysis's range of the same scenario.
+#[derive(Debug, Clone, Serialize)]
+pub struct PosteriorRow {
+    pub scenario: String,
+    pub probability: f64,
+    pub std_error: f64,
+    /// Probability and standard error as percentages, e.g. `17.0 ± 0.1%`.
+    pub probability_text: String,
+    pub coverage: String,
+    /// Posterior median and 95 % interval, SI: roll, time, throw, max height, slide, landing speed.
+    pub roll: Option<Interval>,
+    pub time: Option<Interval>,
+    pub throw: Option<Interval>,
+    pub max_height: Option<Interval>,
+    pub slide: Option<Interval>,
+    pub landing_speed: Option<Interval>,
+    /// The corner analysis's range over the scenario's kept candidates.
+    pub corner_roll: Option<Span>,
+    pub corner_throw: Option<Span>,
+}
+
+/// The figure names of occupant `index`.
+fn figure_names(index: usize, id: &str) -> (String, String) {
+    let stem = format!("{:02}-{}", index + 1, file_stem(id));
+    (files::posterior_figure(&stem), files::tornado_figure(&stem))
+}
+
+/// The context of an analysis's Monte Carlo, `None` when it has none.
+pub fn context(analysis: &Analysis, alt: &AltTexts) -> Option<UncertaintyInfo> {
+    let result = analysis.uncertainty.as_ref()?;
+    let settings = &result.settings;
+    let draws = match settings.draws {
+        Draws::Fixed(n) => format!("{} per occupant", thousands(n)),
+        Draws::Auto { tolerance } => format!(
+            "added in batches of {} until every probability's 95 % half-width was below {} (JCGM 101, 7.9)",
+            thousands(crate::uncertainty::BATCH_DRAWS),
+            fixed(tolerance, 4)
+        ),
+    };
+    let figure = |file: String| FigureRef {
+        alt: alt.get(&file).cloned().unwrap_or_default(),
+        file,
+    };
+    let occupants = result
+        .occupants
+        .iter()
+        .zip(&analysis.occupants)
+        .enumerate()
+        .map(|(i, (u, o))| {
+            let (density, tornado) = figure_names(i, &u.occupant.id);
+            occupant(
+                u,
+                o,
+                figure(density),
+                u.tornado.as_ref().map(|_| figure(tornado)),
+            )
+        })
+        .collect();
+    Some(UncertaintyInfo {
+        draws,
+        seed: settings.seed,
+        prior: prior_name(settings.prior),
+        window_sd: density::WINDOW_SD,
+        samples_per_roll: density::SAMPLES_PER_ROLL,
+        bins: ROLL_BINS,
+        occupants,
+    })
+}
+
+/// `17.0 ± 0.1%`: a probability and its standard error in percent, with
+/// enough decimals for the error to show two significant digits (one at
+/// least, three at most).
+pub fn probability_text(probability: f64, std_error: f64) -> String {
+    let error = 100.0 * std_error;
+    let decimals = if error > 0.0 {
+        (1.0 - error.log10().floor()).clamp(1.0, 3.0) as usize
+    } else {
+        1
+    };
+    format!(
+        "{} ± {}%",
+        fixed(100.0 * probability, decimals),
+        fixed(error, decimals)
+    )
+}
+
+/// `20,000`.
+fn thousands(n: usize) -> String {
+    let digits = n.to_string();
+    let mut out = String::new();
+    for (i, c) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i).is_multiple_of(3) {
+            out.push(',');
+        }
+        out.push(c);
+    }
+    out
+}
+
+fn occupant(
+    u: &OccupantUncertainty,
+    o: &OccupantAnalysis,
+    density: FigureRef,
+    tornado: Option<FigureRef>,
+) -> OccupantPosterior {
+    let corner = |name: &str, key: crate::solve::quantity::Quantity| {
+        o.scenarios
+            .iter()
+            .find(|s| s.scenario.id.to_string() == name)
+            .and_then(|s| s.kept_spans.as_ref())
+            .map(|spans| spans.get(key))
+    };
+    let rows: Vec<PosteriorRow> = u
+        .summary
+        .scenarios
+        .iter()
+        .map(|s| {
+            let name = s.id.to_string();
+            let interval = |q: usize| s.intervals.map(|i| i[q]);
+            PosteriorRow {
+                probability_text: probability_text(s.probability, s.std_error),
+                coverage: percent(s.coverage),
+                probability: s.probability,
+                std_error: s.std_error,
+                roll: interval(0),
+                time: interval(1),
+                throw: interval(2),
+                max_height: interval(3),
+                slide: interval(4),
+                landing_speed: interval(5),
+                corner_roll: corner(&name, crate::solve::quantity::Quantity::Roll),
+                corner_throw: corner(&name, crate::solve::quantity::Quantity::Throw),
+                scenario: name,
+            }
+        })
+        .collect();
+    let best = u.summary.most_probable();
+    let rivals: Vec<PosteriorRow> = best
+        .map(|b| {
+            u.summary
+                .scenarios
+                .iter()
+                .zip(&rows)
+                .filter(|(s, _)| {
+                    s.id != b.id
+                        && b.probability - s.probability
+                            <= 2.0 * (b.std_error.powi(2) + s.std_error.powi(2)).sqrt()
+                })
+                .map(|(_, r)| r.clone())
+                .collect()
+        })
+        .unwrap_or_default();
+    let best = best.map(|b| b.id.to_string());
+    OccupantPosterior {
+        id: u.occupant.id.clone(),
+        rest_sd: u.rest_sd,
+        draws: thousands(u.summary.draws),
+        parameters: u
+            .parameters
+            .iter()
+            .map(|(name, b)| ParameterInfo {
+                name: name.clone(),
+                distribution: b.shape_name(),
+                low: b.low,
+                high: b.high,
+                shape: match b.shape {
+                    crate::case::Shape::Normal { mean, sd, .. } => Some((mean, sd)),
+                    crate::case::Shape::Triangular { mode } => Some((mode, 0.0)),
+                    crate::case::Shape::Uniform => None,
+                },
+                filter: if name == "launch radius" {
+                    "radius"
+                } else {
+                    "num"
+                },
+            })
+            .collect(),
+        most_probable: best.and_then(|b| rows.iter().find(|r| r.scenario == b).cloned()),
+        rivals,
+        scenarios: rows,
+        nowhere: percent(u.summary.nowhere),
+        stabilised: u.stabilised,
+        observed: u.summary.observed.map(|h| {
+            format!(
+                "the observed ejection at roll {} lies {}",
+                fixed(h.roll, 2),
+                hdr_text(&h)
+            )
+        }),
+        density,
+        tornado,
+        tornado_without_baseline: u.tornado.as_ref().is_some_and(|t| t.baseline.is_none()),
+    }
+}
+
+/// The Monte Carlo's figures: per occupant, the posterior density over the
+/// roll number and the tornado chart.
+pub fn figures(analysis: &Analysis) -> Vec<Figure> {
+    let Some(result) = &analysis.uncertainty else {
+        return Vec::new();
+    };
+    let mut out = Vec::new();
+    for (i, u) in result.occupants.iter().enumerate() {
+        let (density, tornado) = figure_names(i, &u.occupant.id);
+        out.push(Figure {
+            file: density,
+            chart: density_chart(analysis, u),
+            alt: density_alt(u),
+        });
+        if let Some(t) = &u.tornado {
+            out.push(Figure {
+                file: tornado,
+                chart: tornado_chart(t),
+                alt: tornado_alt(t),
+            });
+        }
+    }
+    out
+}
+
+/// The posterior density over the roll number at ejection (1/roll), one
+/// step line per scenario, with the evidence's roll cut-offs and the
+/// observed roll as vertical lines.
+fn density_chart(analysis: &Analysis, u: &OccupantUncertainty) -> Chart {
+    let mut chart = super::plot::chart(
+        "Roll number at ejection",
+        "Posterior density (1/roll)".to_string(),
+    );
+    chart.marker_names.clear();
+    let d = &u.density;
+    let total: f64 = d.total().iter().sum();
+    let width = d.max_roll / ROLL_BINS as f64;
+    let mut peak: f64 = 0.0;
+    for (k, (id, bins)) in d.by_scenario.iter().enumerate() {
+        let mut points = Vec::with_capacity(2 * ROLL_BINS);
+        for (i, m) in bins.iter().enumerate() {
+            let y = if total > 0.0 { m / total / width } else { 0.0 };
+            peak = peak.max(y);
+            points.push((i as f64 * width, y));
+            points.push(((i + 1) as f64 * width, y));
+        }
+        let probability = u
+            .summary
+            .scenarios
+            .iter()
+            .find(|s| s.id == *id)
+            .map_or(0.0, |s| s.probability);
+        chart.series.push(Series {
+            label: format!("{id} ({})", percent(probability)),
+            points,
+            color: k,
+            dashed: false,
+        });
+    }
+    let top = if peak > 0.0 { peak * 1.1 } else { 1.0 };
+    let mut cut = |x: f64, label: String, color: usize| {
+        if x > 0.0 && x < d.max_roll {
+            chart.series.push(Series {
+                label,
+                points: vec![(x, 0.0), (x, top)],
+                color,
+                dashed: true,
+            });
+        }
+    };
+    let evidence = &analysis.case.evidence;
+    if evidence.min_roll > 0.0 {
+        cut(
+            evidence.min_roll,
+            format!(
+                "quarter-turn cutoff ({} rolls)",
+                fixed(evidence.min_roll, 2)
+            ),
+            6,
+        );
+    }
+    if let Some(portal) = &u.occupant.portal
+        && let Some(g) = evidence.glazing.iter().find(|g| &g.portal == portal)
+        && let OpenedAt::Roll(r) = g.opened_at
+    {
+        cut(
+            r,
+            format!("glazing of {portal} breaks ({} rolls)", fixed(r, 2)),
+            6,
+        );
+    }
+    if let Some(observed) = &u.occupant.observed {
+        chart.markers.push(Marker {
+            label: None,
+            x: observed.roll,
+            y: 0.0,
+            color: 6,
+            filled: true,
+            shape: Shape::Triangle,
+        });
+        chart.marker_names = vec![MarkerName::new(
+            Shape::Triangle,
+            true,
+            format!("observed ejection (roll {})", fixed(observed.roll, 2)),
+        )];
+    }
+    chart.x_range = Some((0.0, d.max_roll));
+    chart.y_range = Some((0.0, top));
+    chart
+}
+
+fn density_alt(u: &OccupantUncertainty) -> String {
+    let each: Vec<String> = u
+        .summary
+        .scenarios
+        .iter()
+        .filter_map(|s| {
+            s.intervals.map(|i| {
+                format!(
+                    "{} with probability {}, roll {} (95 % {} to {})",
+                    s.id,
+                    percent(s.probability),
+                    fixed(i[0].median, 2),
+                    fixed(i[0].low, 2),
+                    fixed(i[0].high, 2)
+                )
+            })
+        })
+        .collect();
+    format!(
+        "Posterior density of occupant {}'s roll number at ejection over {} draws: {}.",
+        u.occupant.id,
+        u.summary.draws,
+        each.join("; ")
+    )
+}
+
+/// One bar per ranged parameter: the scenario's roll number with that
+/// parameter at its low end (circle) and its high end (square), the others
+/// at their middle (dashed: all at their middle).
+fn tornado_chart(t: &crate::uncertainty::tornado::Tornado) -> Chart {
+    let mut chart = super::plot::chart(
+        &format!("Roll number of {} at ejection", t.scenario),
+        "Parameter (see legend)".to_string(),
+    );
+    chart.marker_names = vec![
+        MarkerName::new(Shape::Circle, true, "low end"),
+        MarkerName::new(Shape::Square, true, "high end"),
+    ];
+    let n = t.bars.len();
+    for (k, bar) in t.bars.iter().enumerate() {
+        let y = (n - k) as f64;
+        let ends: Vec<(f64, f64)> = [bar.roll_at_low, bar.roll_at_high]
+            .iter()
+            .flatten()
+            .map(|&x| (x, y))
+            .collect();
+        let label = match (bar.roll_at_low, bar.roll_at_high) {
+            (Some(_), Some(_)) => {
+                format!("{}: swing {} rolls", bar.parameter, fixed(bar.swing(), 3))
+            }
+            (None, Some(_)) => format!("{}: no root at its low end", bar.parameter),
+            (Some(_), None) => format!("{}: no root at its high end", bar.parameter),
+            (None, None) => format!("{}: no root at either end", bar.parameter),
+        };
+        chart.series.push(Series {
+            label,
+            points: ends,
+            color: k,
+            dashed: false,
+        });
+        for (value, shape) in [
+            (bar.roll_at_low, Shape::Circle),
+            (bar.roll_at_high, Shape::Square),
+        ] {
+            if let Some(x) = value {
+                chart.markers.push(Marker {
+                    label: (shape == Shape::Circle).then(|| bar.parameter.clone()),
+                    x,
+                    y,
+                    color: k,
+                    filled: true,
+                    shape,
+                });
+            }
+        }
+    }
+    if let Some(b) = t.baseline {
+        chart.series.push(Series {
+            label: format!("all at their middle (roll {})", fixed(b, 3)),
+            points: vec![(b, 0.5), (b, n as f64 + 0.5)],
+            color: 6,
+            dashed: true,
+        });
+    }
+    chart.y_range = Some((0.0, n as f64 + 1.0));
+    // The ends and the baseline, padded: a tenth of their spread each side,
+    // and at least 0.05 rolls, so a small swing still reads against ticks.
+    let xs: Vec<f64> = t
+        .bars
+        .iter()
+        .flat_map(|b| [b.roll_at_low, b.roll_at_high])
+        .chain([t.baseline])
+        .flatten()
+        .collect();
+    if let (Some(lo), Some(hi)) = (
+        xs.iter().copied().reduce(f64::min),
+        xs.iter().copied().reduce(f64::max),
+    ) {
+        let pad = (0.1 * (hi - lo)).max(0.05);
+        chart.x_range = Some((lo - pad, hi + pad));
+    }
+    chart
+}
+
+fn tornado_alt(t: &crate::uncertainty::tornado::Tornado) -> String {
+    let roll = |r: Option<f64>| r.map_or("no root".to_string(), |r| fixed(r, 3));
+    let each: Vec<String> = t
+        .bars
+        .iter()
+        .map(|b| {
+            format!(
+                "{}: roll {} at its low end, {} at its high end",
+                b.parameter,
+                roll(b.roll_at_low),
+                roll(b.roll_at_high)
+            )
+        })
+        .collect();
+    format!(
+        "Tornado chart of scenario {}'s roll number at ejection, every parameter at its middle giving {}; {}.",
+        t.scenario,
+        roll(t.baseline),
+        each.join("; ")
+    )
+}

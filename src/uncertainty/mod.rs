@@ -1,0 +1,414 @@
+//! Which ejection is most likely: a Bayesian Monte Carlo over the uncertain
+//! parameters and the ejection time (ejreport's extension of the paper).
+//!
+//! The paper's model finds every ejection that lands an occupant at the
+//! documented rest position, and brackets them over the corners of the
+//! parameter box; it cannot say which is most likely. Here the parameters p
+//! are drawn from their distributions ([`crate::case::distribution`]), and
+//! for each draw k the posterior density over the ejection time,
+//! g(t; p_k) = π(t | p_k) · N(R(t; p_k) − R_obs; 0, σ_R) · 1[evidence keeps t]
+//! ([`density`]), is integrated over the times of each scenario S: its mass
+//! m_k(S), in 1/length. The probability of S is
+//!
+//! ```text
+//! P(S) = Σ_k m_k(S) / Σ_k Σ_S' m_k(S')
+//! ```
+//!
+//! — the posterior probability that the ejection belongs to S, given the
+//! documented rest position (within σ_R), the evidence's hard exclusions and
+//! the priors. [`summary`] turns the draws into probabilities, their
+//! standard errors, coverages and posterior intervals; [`tornado`] shows
+//! which parameter moves the most probable scenario's ejection most.
+//!
+//! Deterministic: draw k's random numbers come from its own stream
+//! ([`draw::Stream`]), draws are computed in parallel in fixed chunks and
+//! every sum is taken in draw order, so the same seed gives the same bytes
+//! on any number of threads. Pure: no I/O (progress is reported through a
+//! callback).
+
+pub mod density;
+pub mod draw;
+pub mod quadrature;
+pub mod summary;
+pub mod tornado;
+
+use std::collections::BTreeMap;
+
+use rayon::prelude::*;
+
+use crate::case::{Case, Draws, Occupant, Uncertainty};
+use crate::solve::scenario::ScenarioId;
+use crate::solve::search::Root;
+use crate::solve::{Corner, CornerModel, Residual};
+use crate::verdict;
+pub use draw::Parameters;
+pub use summary::{OccupantSummary, ScenarioSummary};
+
+/// The draws of one batch of `draws: auto` (JCGM 101, 7.9: M = max(J, 10⁴)
+/// trials per batch with J = 100/(1 − 0.95) = 2000).
+pub const BATCH_DRAWS: usize = 10_000;
+/// The most batches `draws: auto` makes (10⁶ draws) before it stops and
+/// says the tolerance was not reached.
+pub const MAX_BATCHES: usize = 100;
+/// Draws computed together by one thread: the unit of parallel work, fixed
+/// so that the partial sums do not depend on the number of threads.
+const CHUNK: usize = 64;
+/// Bins of the posterior density over the roll number.
+pub const ROLL_BINS: usize = 200;
+
+/// The quantities a scenario's posterior intervals are given for, in order.
+pub const POSTERIOR_QUANTITIES: [crate::solve::quantity::Quantity; 6] = {
+    use crate::solve::quantity::Quantity::*;
+    [Roll, Time, Throw, MaxHeight, Slide, LandingSpeed]
+};
+
+/// A scenario's share of one draw.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScenarioDraw {
+    pub id: ScenarioId,
+    /// m_k(S), 1/m.
+    pub mass: f64,
+    /// The scenario's flank crosses the documented rest position at a time
+    /// the evidence keeps.
+    pub kept_root: bool,
+    /// One ejection drawn from the scenario's posterior over t in this draw
+    /// (SI values of [`POSTERIOR_QUANTITIES`]); `None` without mass.
+    pub pick: Option<[f64; 6]>,
+}
+
+/// One draw: its parameters and what each scenario got.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DrawOutcome {
+    pub parameters: Parameters,
+    /// In time order; empty when no t has mass.
+    pub scenarios: Vec<ScenarioDraw>,
+    /// The motion cannot be built at these parameters (a roll mark's time
+    /// falls after the vehicle stops): the draw explains nothing.
+    pub impossible_motion: bool,
+}
+
+impl DrawOutcome {
+    /// Σ_S m_k(S), 1/m.
+    pub fn total_mass(&self) -> f64 {
+        self.scenarios.iter().map(|s| s.mass).sum()
+    }
+}
+
+/// The posterior density over the roll number at ejection, binned: mass per
+/// bin for each scenario, summed over draws (1/m).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RollDensity {
+    /// Bins of equal width over [0, `max_roll`] revolutions.
+    pub max_roll: f64,
+    pub by_scenario: BTreeMap<ScenarioId, Vec<f64>>,
+}
+
+impl RollDensity {
+    fn new(max_roll: f64) -> RollDensity {
+        RollDensity {
+            max_roll,
+            by_scenario: BTreeMap::new(),
+        }
+    }
+
+    fn add(&mut self, id: ScenarioId, roll: f64, mass: f64) {
+        let bins = self
+            .by_scenario
+            .entry(id)
+            .or_insert_with(|| vec![0.0; ROLL_BINS]);
+        let at = ((roll / self.max_roll) * ROLL_BINS as f64).floor();
+        let index = (at.max(0.0) as usize).min(ROLL_BINS - 1);
+        bins[index] += mass;
+    }
+
+    fn merge(&mut self, other: RollDensity) {
+        for (id, bins) in other.by_scenario {
+            let mine = self
+                .by_scenario
+                .entry(id)
+                .or_insert_with(|| vec![0.0; ROLL_BINS]);
+            for (a, b) in mine.iter_mut().zip(bins) {
+                *a += b;
+            }
+        }
+    }
+
+    /// The bins summed over scenarios.
+    pub fn total(&self) -> Vec<f64> {
+        let mut out = vec![0.0; ROLL_BINS];
+        for bins in self.by_scenario.values() {
+            for (a, b) in out.iter_mut().zip(bins) {
+                *a += b;
+            }
+        }
+        out
+    }
+
+    /// The roll number at the middle of bin `i`.
+    pub fn centre(&self, i: usize) -> f64 {
+        (i as f64 + 0.5) * self.max_roll / ROLL_BINS as f64
+    }
+}
+
+/// Everything the Monte Carlo computed for one occupant.
+#[derive(Debug, Clone)]
+pub struct OccupantUncertainty {
+    pub occupant: Occupant,
+    /// σ_R used, m.
+    pub rest_sd: f64,
+    /// The uncertain parameters, in draw order.
+    pub parameters: Vec<(String, crate::case::Bracket)>,
+    /// Every draw, in order.
+    pub draws: Vec<DrawOutcome>,
+    pub density: RollDensity,
+    /// With `draws: auto`: the batches made (0 otherwise).
+    pub batches: usize,
+    /// Whether the tolerance was met: by the batches of `draws: auto`, or
+    /// by every 2·standard error with a number of draws and a tolerance
+    /// (true without a tolerance).
+    pub stabilised: bool,
+    pub summary: OccupantSummary,
+    pub tornado: Option<tornado::Tornado>,
+}
+
+/// The Monte Carlo of a whole case.
+#[derive(Debug, Clone)]
+pub struct CaseUncertainty {
+    pub settings: Uncertainty,
+    pub occupants: Vec<OccupantUncertainty>,
+}
+
+/// Runs the Monte Carlo for every occupant of `case` under `settings`;
+/// `progress` is told how many draws are done, of how many (an estimate for
+/// `draws: auto`).
+pub fn run(
+    case: &Case,
+    settings: &Uncertainty,
+    progress: &(dyn Fn(u64, u64) + Sync),
+) -> CaseUncertainty {
+    let occupants = case
+        .occupants
+        .iter()
+        .enumerate()
+        .map(|(index, o)| run_occupant(case, settings, index, o, progress))
+        .collect();
+    CaseUncertainty {
+        settings: *settings,
+        occupants,
+    }
+}
+
+fn run_occupant(
+    case: &Case,
+    settings: &Uncertainty,
+    index: usize,
+    occupant: &Occupant,
+    progress: &(dyn Fn(u64, u64) + Sync),
+) -> OccupantUncertainty {
+    let rest_sd = occupant.rest_sd(settings);
+    let parameters = draw::brackets(case, occupant);
+    let max_roll = case.vehicle.total_roll() / std::f64::consts::TAU;
+    let context = verdict::Context::for_occupant(case, occupant);
+    let job = Job {
+        case,
+        occupant,
+        occupant_index: index,
+        settings,
+        rest_sd,
+        parameters: &parameters,
+        context: &context,
+        max_roll,
+    };
+    let mut draws = Vec::new();
+    let mut density = RollDensity::new(max_roll);
+    let (mut batches, mut stabilised) = (0, true);
+    let done = std::sync::atomic::AtomicU64::new(0);
+    let report = |n: u64, total: u64| {
+        let now = done.fetch_add(n, std::sync::atomic::Ordering::Relaxed) + n;
+        progress(now, total);
+    };
+    match settings.draws {
+        Draws::Fixed(n) => {
+            let (outcomes, d) = job.draws(0..n, &|k| report(k, n as u64));
+            draws = outcomes;
+            density.merge(d);
+        }
+        Draws::Auto { tolerance } => {
+            stabilised = false;
+            let mut batch_probabilities: Vec<BTreeMap<ScenarioId, f64>> = Vec::new();
+            while batches < MAX_BATCHES {
+                let start = batches * BATCH_DRAWS;
+                let estimate = ((batches + 1).max(2) * BATCH_DRAWS) as u64;
+                let (outcomes, d) = job.draws(start..start + BATCH_DRAWS, &|k| report(k, estimate));
+                batch_probabilities.push(summary::probabilities(&outcomes));
+                draws.extend(outcomes);
+                density.merge(d);
+                batches += 1;
+                if batches >= 2 && summary::batch_half_width(&batch_probabilities) < tolerance {
+                    stabilised = true;
+                    break;
+                }
+            }
+        }
+    }
+    let summary = summary::summarise(&draws, &density, occupant);
+    // With a fixed number of draws a tolerance is a check on the result.
+    if let (Draws::Fixed(_), Some(tolerance)) = (settings.draws, settings.tolerance) {
+        stabilised = summary
+            .scenarios
+            .iter()
+            .all(|s| 2.0 * s.std_error < tolerance);
+    }
+    let tornado = summary
+        .most_probable()
+        .map(|best| tornado::tornado(case, occupant, &parameters, best.id));
+    OccupantUncertainty {
+        occupant: occupant.clone(),
+        rest_sd,
+        parameters,
+        draws,
+        density,
+        batches,
+        stabilised,
+        summary,
+        tornado,
+    }
+}
+
+/// What every draw of one occupant shares.
+struct Job<'a> {
+    case: &'a Case,
+    occupant: &'a Occupant,
+    occupant_index: usize,
+    settings: &'a Uncertainty,
+    rest_sd: f64,
+    parameters: &'a [(String, crate::case::Bracket)],
+    context: &'a verdict::Context<'a>,
+    max_roll: f64,
+}
+
+impl Job<'_> {
+    /// The draws with indices `range`, in order, and their roll density,
+    /// computed in parallel in fixed chunks.
+    fn draws(
+        &self,
+        range: std::ops::Range<usize>,
+        progress: &(dyn Fn(u64) + Sync),
+    ) -> (Vec<DrawOutcome>, RollDensity) {
+        let indices: Vec<usize> = range.collect();
+        let chunks: Vec<(Vec<DrawOutcome>, RollDensity)> = indices
+            .par_chunks(CHUNK)
+            .map(|chunk| {
+                let mut density = RollDensity::new(self.max_roll);
+                let outcomes: Vec<DrawOutcome> =
+                    chunk.iter().map(|&k| self.draw(k, &mut density)).collect();
+                progress(chunk.len() as u64);
+                (outcomes, density)
+            })
+            .collect();
+        let mut outcomes = Vec::with_capacity(indices.len());
+        let mut density = RollDensity::new(self.max_roll);
+        for (o, d) in chunks {
+            outcomes.extend(o);
+            density.merge(d);
+        }
+        (outcomes, density)
+    }
+
+    /// Draw `k`: its parameters, the masses of its scenarios, one pick from
+    /// each, and its nodes added to `density`.
+    fn draw(&self, k: usize, density: &mut RollDensity) -> DrawOutcome {
+        let mut stream = draw::Stream::new(self.settings.seed, self.occupant_index, k);
+        let parameters = draw::draw(self.parameters, &mut stream);
+        let Some(model) = model_at(self.case, self.occupant, &parameters) else {
+            return DrawOutcome {
+                parameters,
+                scenarios: Vec::new(),
+                impossible_motion: true,
+            };
+        };
+        let residual = Residual {
+            model: &model,
+            target: &self.occupant.rest_position,
+        };
+        let masses = masses_of(&model, self.context, self.rest_sd, self.settings.prior);
+        let scenarios = masses
+            .into_iter()
+            .map(|m| {
+                for node in &m.nodes {
+                    density.add(m.id, node.roll, node.mass);
+                }
+                let pick = (m.mass > 0.0).then(|| {
+                    let s = pick_s(&m.nodes, stream.uniform() * m.mass);
+                    let candidate = residual.candidate(Root {
+                        s,
+                        flank: m.id.flank,
+                        peak_s: s,
+                    });
+                    POSTERIOR_QUANTITIES.map(|q| (q.field().get)(&candidate))
+                });
+                ScenarioDraw {
+                    id: m.id,
+                    mass: m.mass,
+                    kept_root: m.kept_root,
+                    pick,
+                }
+            })
+            .collect();
+        DrawOutcome {
+            parameters,
+            scenarios,
+            impossible_motion: false,
+        }
+    }
+}
+
+/// Every scenario's mass for `model` (an occupant at one parameter point)
+/// under the evidence `context`, σ_R = `rest_sd` and `prior`.
+pub fn masses_of(
+    model: &CornerModel,
+    context: &verdict::Context,
+    rest_sd: f64,
+    prior: crate::case::Prior,
+) -> Vec<density::ScenarioMass> {
+    let grid = crate::solve::with_ground_events(
+        crate::solve::search_grid_with(
+            model.motion.as_ref(),
+            &model.terrain,
+            density::SAMPLES_PER_ROLL,
+        ),
+        model,
+    );
+    let residual = Residual {
+        model,
+        target: &context.occupant.rest_position,
+    };
+    density::Density::new(residual, rest_sd, prior, context).masses(&grid)
+}
+
+/// The s at which the nodes' cumulative mass reaches `target`, linear
+/// between neighbouring nodes: the inverse CDF of the scenario's posterior
+/// over s on its quadrature nodes.
+fn pick_s(nodes: &[density::Node], target: f64) -> f64 {
+    let mut cumulative = 0.0;
+    let mut previous = nodes.first().map_or(0.0, |n| n.s);
+    for node in nodes {
+        if node.mass > 0.0 && cumulative + node.mass >= target {
+            let fraction = ((target - cumulative) / node.mass).clamp(0.0, 1.0);
+            return previous + fraction * (node.s - previous);
+        }
+        cumulative += node.mass;
+        previous = node.s;
+    }
+    previous
+}
+
+/// The model of `occupant` at a parameter point, `None` when the vehicle's
+/// motion cannot be built there.
+pub fn model_at(case: &Case, occupant: &Occupant, p: &Parameters) -> Option<CornerModel> {
+    let corner = Corner::point(p.drag_factors.clone(), p.launch_radius, p.slide_friction);
+    let motion =
+        crate::case::vehicle::motion_at(&case.vehicle.motion, &corner.vehicle, case.gravity)
+            .ok()?;
+    Some(CornerModel::with_motion(case, occupant, &corner, motion))
+}

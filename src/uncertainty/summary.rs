@@ -1,0 +1,265 @@
+//! From the draws to what a report states: each scenario's probability,
+//! its Monte Carlo standard error, its coverage and posterior intervals,
+//! and the highest-density region an observed ejection falls in.
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use super::{DrawOutcome, RollDensity};
+use crate::case::Occupant;
+use crate::solve::scenario::ScenarioId;
+
+/// A posterior median and central 95 % interval, SI.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Interval {
+    pub low: f64,
+    pub median: f64,
+    pub high: f64,
+}
+
+/// What the Monte Carlo says about one scenario.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScenarioSummary {
+    pub id: ScenarioId,
+    /// P(S) = Σ_k m_k(S) / Σ_k Σ_S' m_k(S').
+    pub probability: f64,
+    /// Its Monte Carlo standard error (delta method for the ratio).
+    pub std_error: f64,
+    /// The share of draws in which the scenario has a kept root.
+    pub coverage: f64,
+    /// Posterior median and 95 % interval of each of
+    /// [`super::POSTERIOR_QUANTITIES`], weighted by the posterior; `None` when the
+    /// scenario has no mass.
+    pub intervals: Option<[Interval; 6]>,
+}
+
+/// Where an observed ejection roll falls in the posterior over the roll number.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ObservedRoll {
+    pub roll: f64,
+    /// The smallest highest-density region containing it: the posterior
+    /// mass of the roll numbers at least as probable (1 when the posterior
+    /// gives its bin no mass).
+    pub hdr: f64,
+    /// The posterior gives the observed roll's bin no mass at all.
+    pub outside: bool,
+}
+
+/// What the Monte Carlo says about one occupant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OccupantSummary {
+    pub draws: usize,
+    /// Every scenario with mass or a kept root in some draw, in scenario order.
+    pub scenarios: Vec<ScenarioSummary>,
+    /// The share of draws whose documented rest position no kept ejection
+    /// reaches (no kept root in any scenario).
+    pub nowhere: f64,
+    /// The share of draws without any posterior mass.
+    pub massless: f64,
+    /// Draws whose motion cannot be built (a roll mark after the stop).
+    pub impossible: usize,
+    /// The mean over draws of Σ_S m_k(S), 1/m: the evidence's likelihood of
+    /// the documented rest position, averaged over the priors.
+    pub mean_mass: f64,
+    pub observed: Option<ObservedRoll>,
+}
+
+impl OccupantSummary {
+    /// The most probable scenario (the first of equal ones).
+    pub fn most_probable(&self) -> Option<&ScenarioSummary> {
+        self.scenarios.iter().fold(None, |best, s| match best {
+            Some(b) if b.probability >= s.probability => Some(b),
+            _ => Some(s),
+        })
+    }
+}
+
+/// P(S) for every scenario of `draws`.
+pub fn probabilities(draws: &[DrawOutcome]) -> BTreeMap<ScenarioId, f64> {
+    let mut mass: BTreeMap<ScenarioId, f64> = BTreeMap::new();
+    for d in draws {
+        for s in &d.scenarios {
+            *mass.entry(s.id).or_insert(0.0) += s.mass;
+        }
+    }
+    let total: f64 = draws.iter().map(DrawOutcome::total_mass).sum();
+    mass.into_iter()
+        .map(|(id, m)| (id, if total > 0.0 { m / total } else { 0.0 }))
+        .collect()
+}
+
+/// JCGM 101, 7.9.4: the largest over scenarios of 2 s_P, with s_P the
+/// standard deviation of the mean of the batches' probabilities,
+/// √(Σ_r (P_r − P̄)² / (h (h − 1))) over h batches.
+pub fn batch_half_width(batches: &[BTreeMap<ScenarioId, f64>]) -> f64 {
+    let h = batches.len() as f64;
+    let ids: BTreeSet<ScenarioId> = batches.iter().flat_map(|b| b.keys().copied()).collect();
+    ids.iter()
+        .map(|id| {
+            let p: Vec<f64> = batches
+                .iter()
+                .map(|b| b.get(id).copied().unwrap_or(0.0))
+                .collect();
+            let mean = p.iter().sum::<f64>() / h;
+            let sum_sq: f64 = p.iter().map(|x| (x - mean).powi(2)).sum();
+            2.0 * (sum_sq / (h * (h - 1.0))).sqrt()
+        })
+        .fold(0.0, f64::max)
+}
+
+/// The summary of an occupant's draws.
+pub fn summarise(
+    draws: &[DrawOutcome],
+    density: &RollDensity,
+    occupant: &Occupant,
+) -> OccupantSummary {
+    let n = draws.len();
+    let ids: BTreeSet<ScenarioId> = draws
+        .iter()
+        .flat_map(|d| d.scenarios.iter().map(|s| s.id))
+        .collect();
+    let totals: Vec<f64> = draws.iter().map(DrawOutcome::total_mass).collect();
+    let total: f64 = totals.iter().sum();
+    let mean_total = total / n as f64;
+    let scenarios = ids
+        .iter()
+        .map(|&id| {
+            let masses: Vec<f64> = draws
+                .iter()
+                .map(|d| {
+                    d.scenarios
+                        .iter()
+                        .filter(|s| s.id == id)
+                        .map(|s| s.mass)
+                        .sum()
+                })
+                .collect();
+            let probability = if total > 0.0 {
+                masses.iter().sum::<f64>() / total
+            } else {
+                0.0
+            };
+            // Delta method for a ratio of means: Var(ā/b̄) ≈ s²(a − P b) / (n b̄²).
+            let std_error = if total > 0.0 && n > 1 {
+                let spread: f64 = masses
+                    .iter()
+                    .zip(&totals)
+                    .map(|(a, b)| (a - probability * b).powi(2))
+                    .sum::<f64>()
+                    / (n as f64 - 1.0);
+                (spread / (n as f64 * mean_total * mean_total)).sqrt()
+            } else {
+                0.0
+            };
+            let covered = draws
+                .iter()
+                .filter(|d| d.scenarios.iter().any(|s| s.id == id && s.kept_root))
+                .count();
+            let picks: Vec<([f64; 6], f64)> = draws
+                .iter()
+                .flat_map(|d| d.scenarios.iter())
+                .filter(|s| s.id == id)
+                .filter_map(|s| s.pick.map(|p| (p, s.mass)))
+                .collect();
+            let intervals = (!picks.is_empty()).then(|| {
+                std::array::from_fn(|q| {
+                    let mut weighted: Vec<(f64, f64)> =
+                        picks.iter().map(|(p, w)| (p[q], *w)).collect();
+                    weighted.sort_by(|a, b| a.0.total_cmp(&b.0));
+                    Interval {
+                        low: weighted_quantile(&weighted, 0.025),
+                        median: weighted_quantile(&weighted, 0.5),
+                        high: weighted_quantile(&weighted, 0.975),
+                    }
+                })
+            });
+            ScenarioSummary {
+                id,
+                probability,
+                std_error,
+                coverage: covered as f64 / n as f64,
+                intervals,
+            }
+        })
+        .collect();
+    let nowhere = draws
+        .iter()
+        .filter(|d| !d.scenarios.iter().any(|s| s.kept_root))
+        .count() as f64
+        / n as f64;
+    let massless = totals.iter().filter(|&&m| m <= 0.0).count() as f64 / n as f64;
+    let observed = occupant.observed.as_ref().map(|o| hdr_of(density, o.roll));
+    OccupantSummary {
+        draws: n,
+        scenarios,
+        nowhere,
+        massless,
+        impossible: draws.iter().filter(|d| d.impossible_motion).count(),
+        mean_mass: mean_total,
+        observed,
+    }
+}
+
+/// The `q` quantile of values sorted with their weights: the first value at
+/// which the cumulative weight reaches q of the total.
+pub fn weighted_quantile(sorted: &[(f64, f64)], q: f64) -> f64 {
+    let total: f64 = sorted.iter().map(|p| p.1).sum();
+    let mut cumulative = 0.0;
+    for &(value, weight) in sorted {
+        cumulative += weight;
+        if cumulative >= q * total {
+            return value;
+        }
+    }
+    sorted.last().map_or(f64::NAN, |p| p.0)
+}
+
+/// The highest-density region of the binned roll density that contains `roll`.
+pub fn hdr_of(density: &RollDensity, roll: f64) -> ObservedRoll {
+    let bins = density.total();
+    let total: f64 = bins.iter().sum();
+    let at = ((roll / density.max_roll) * bins.len() as f64).floor();
+    let index = (at.max(0.0) as usize).min(bins.len() - 1);
+    let level = bins[index];
+    if total <= 0.0 || level <= 0.0 || roll < 0.0 || roll > density.max_roll {
+        return ObservedRoll {
+            roll,
+            hdr: 1.0,
+            outside: true,
+        };
+    }
+    let inside: f64 = bins.iter().filter(|&&b| b >= level).sum();
+    ObservedRoll {
+        roll,
+        hdr: inside / total,
+        outside: false,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn weighted_quantiles_of_hand_values() {
+        let v = [(1.0, 1.0), (2.0, 1.0), (3.0, 2.0)];
+        assert_eq!(weighted_quantile(&v, 0.25), 1.0);
+        assert_eq!(weighted_quantile(&v, 0.5), 2.0);
+        assert_eq!(weighted_quantile(&v, 0.51), 3.0);
+    }
+
+    #[test]
+    fn batch_half_width_is_twice_the_standard_deviation_of_the_mean() {
+        let id = ScenarioId {
+            revolution: 1,
+            flank: crate::solve::Flank::Rising,
+            repeat: 1,
+        };
+        let batches: Vec<BTreeMap<ScenarioId, f64>> = [0.4, 0.5, 0.6]
+            .iter()
+            .map(|&p| BTreeMap::from([(id, p)]))
+            .collect();
+        // s = √((0.01 + 0 + 0.01) / (3 · 2)) = √(1/300).
+        let expected = 2.0 * (0.02f64 / 6.0).sqrt();
+        assert!((batch_half_width(&batches) - expected).abs() < 1e-15);
+    }
+}

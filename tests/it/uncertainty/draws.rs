@@ -1,0 +1,305 @@
+//! Draws: byte-identical results on 1 and 2 threads, seeds that agree
+//! within their standard errors, parameters that follow their stated
+//! distributions (Kolmogorov–Smirnov), a samples file whose masses imply
+//! the reported probabilities, and kept roots that agree with the solver's
+//! at every corner.
+
+use std::collections::BTreeMap;
+
+use ejreport::case::{Case, Draws};
+use ejreport::export::uncertainty::{samples_csv, to_json};
+use ejreport::uncertainty::{self, CaseUncertainty};
+
+use crate::common::repo;
+
+fn validation(draws: usize, seed: u64) -> Case {
+    let text = std::fs::read_to_string(repo("cases/expedition-dolly.yaml")).unwrap();
+    ejreport::case::parse(&with_draws(&text, draws, seed), "expedition-dolly.yaml").unwrap()
+}
+
+/// The validation case's text with `draws` and `seed` in its `uncertainty:`.
+pub(super) fn with_draws(text: &str, draws: usize, seed: u64) -> String {
+    let (from, to) = (
+        "  draws: 20000                # per occupant\n  seed: 1\n",
+        format!("  draws: {draws}\n  seed: {seed}\n"),
+    );
+    assert!(
+        text.contains(from),
+        "the validation case's uncertainty block changed"
+    );
+    text.replacen(from, &to, 1)
+}
+
+fn run_on(threads: usize, case: &Case) -> CaseUncertainty {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    let settings = case.uncertainty.unwrap();
+    pool.install(|| uncertainty::run(case, &settings, &|_, _| {}))
+}
+
+#[test]
+fn one_and_two_threads_give_the_same_bytes() {
+    let case = validation(300, 11);
+    let (one, two) = (run_on(1, &case), run_on(2, &case));
+    assert_eq!(to_json(&case, &one), to_json(&case, &two));
+    assert_eq!(
+        samples_csv(&case, &one).unwrap(),
+        samples_csv(&case, &two).unwrap()
+    );
+}
+
+#[test]
+fn different_seeds_agree_within_their_standard_errors() {
+    let (a, b) = (validation(1500, 1), validation(1500, 2));
+    let (ra, rb) = (run_on(2, &a), run_on(2, &b));
+    let mut compared = 0;
+    for (oa, ob) in ra.occupants.iter().zip(&rb.occupants) {
+        let by_id: BTreeMap<_, _> = ob.summary.scenarios.iter().map(|s| (s.id, s)).collect();
+        for s in &oa.summary.scenarios {
+            let Some(t) = by_id.get(&s.id) else {
+                assert!(
+                    s.probability < 0.01,
+                    "{} {}: only in one run",
+                    oa.occupant.id,
+                    s.id
+                );
+                continue;
+            };
+            // Two independent estimates: their difference has standard
+            // deviation √(se₁² + se₂²); 5 of them is a 1-in-10⁶ event.
+            let combined = (s.std_error.powi(2) + t.std_error.powi(2)).sqrt();
+            assert!(
+                (s.probability - t.probability).abs() <= 5.0 * combined + 1e-12,
+                "{} {}: {} ± {} vs {} ± {}",
+                oa.occupant.id,
+                s.id,
+                s.probability,
+                s.std_error,
+                t.probability,
+                t.std_error
+            );
+            compared += 1;
+        }
+    }
+    assert!(compared >= 25, "{compared} scenarios compared");
+}
+
+#[test]
+fn the_samples_file_implies_the_reported_probabilities() {
+    let case = validation(400, 3);
+    let result = run_on(2, &case);
+    let csv = samples_csv(&case, &result).unwrap();
+    let mut reader = csv::Reader::from_reader(csv.as_bytes());
+    let headers = reader.headers().unwrap().clone();
+    assert_eq!(
+        headers.iter().collect::<Vec<_>>(),
+        [
+            "occupant",
+            "draw",
+            "drag_factor",
+            "launch_radius_in",
+            "slide_friction",
+            "scenario",
+            "mass",
+            "kept_root"
+        ]
+    );
+    // occupant → scenario → (Σ mass, draws with a kept root); and draws seen.
+    let mut mass: BTreeMap<String, BTreeMap<String, (f64, usize)>> = BTreeMap::new();
+    let mut draws: BTreeMap<String, std::collections::BTreeSet<String>> = BTreeMap::new();
+    for row in reader.records() {
+        let row = row.unwrap();
+        draws
+            .entry(row[0].to_string())
+            .or_default()
+            .insert(row[1].to_string());
+        let m: f64 = row[6].parse().unwrap();
+        if row[5].is_empty() {
+            assert_eq!(m, 0.0, "a row without a scenario has no mass");
+            continue;
+        }
+        let entry = mass
+            .entry(row[0].to_string())
+            .or_default()
+            .entry(row[5].to_string())
+            .or_insert((0.0, 0));
+        entry.0 += m;
+        entry.1 += usize::from(&row[7] == "true");
+    }
+    for o in &result.occupants {
+        let id = &o.occupant.id;
+        assert_eq!(draws[id].len(), 400, "{id}: every draw has a row");
+        let total: f64 = mass[id].values().map(|v| v.0).sum();
+        for s in &o.summary.scenarios {
+            let (m, kept) = mass[id][&s.id.to_string()];
+            // The CSV's shortest round-trip decimals sum to the same value
+            // up to the rounding of the sum itself.
+            assert!(
+                (m / total - s.probability).abs() <= 1e-12,
+                "{id} {}: {} from the samples, {} reported",
+                s.id,
+                m / total,
+                s.probability
+            );
+            assert_eq!(kept as f64 / 400.0, s.coverage, "{id} {}: coverage", s.id);
+        }
+    }
+}
+
+/// The Kolmogorov–Smirnov statistic of `values` against `cdf`.
+fn ks(mut values: Vec<f64>, cdf: impl Fn(f64) -> f64) -> f64 {
+    values.sort_by(f64::total_cmp);
+    let n = values.len() as f64;
+    values
+        .iter()
+        .enumerate()
+        .map(|(i, &x)| {
+            let f = cdf(x);
+            (f - i as f64 / n)
+                .abs()
+                .max((f - (i as f64 + 1.0) / n).abs())
+        })
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn drawn_parameters_follow_their_distributions() {
+    let text = std::fs::read_to_string(repo("cases/expedition-dolly.yaml")).unwrap();
+    let text = text
+        .replace(
+            "drag_factor: [0.3, 0.5]",
+            "drag_factor: {normal: [0.4, 0.05]}",
+        )
+        .replacen(
+            "launch_radius: [48 in, 54 in]",
+            "launch_radius: {triangular: [46 in, 49 in, 56 in]}",
+            1,
+        )
+        .replacen(
+            "slide_friction: [0.5, 0.7]",
+            "slide_friction: {uniform: [0.45, 0.75]}",
+            1,
+        );
+    let text = with_draws(&text, 4000, 9);
+    let mut case = ejreport::case::parse(&text, "dists.yaml").unwrap();
+    case.occupants.truncate(1);
+    let result = run_on(2, &case);
+    let draws = &result.occupants[0].draws;
+    let n = draws.len() as f64;
+    // The critical value at α = 0.001 is 1.95/√n (Smirnov's asymptote).
+    let critical = 1.95 / n.sqrt();
+    let normal = statrs::function::erf::erfc;
+    let drag = ks(
+        draws.iter().map(|d| d.parameters.drag_factors[0]).collect(),
+        |x| 0.5 * normal(-(x - 0.4) / (0.05 * std::f64::consts::SQRT_2)),
+    );
+    let (a, c, b) = (46.0 * 0.0254, 49.0 * 0.0254, 56.0 * 0.0254);
+    let radius = ks(
+        draws.iter().map(|d| d.parameters.launch_radius).collect(),
+        |x| {
+            if x <= a {
+                0.0
+            } else if x <= c {
+                (x - a).powi(2) / ((b - a) * (c - a))
+            } else if x < b {
+                1.0 - (b - x).powi(2) / ((b - a) * (b - c))
+            } else {
+                1.0
+            }
+        },
+    );
+    let friction = ks(
+        draws.iter().map(|d| d.parameters.slide_friction).collect(),
+        |x| ((x - 0.45) / 0.3).clamp(0.0, 1.0),
+    );
+    for (what, d) in [("drag", drag), ("radius", radius), ("friction", friction)] {
+        assert!(d < critical, "{what}: KS statistic {d} ≥ {critical}");
+    }
+    // A wrong distribution is caught: the friction draws against a uniform
+    // over a range 10 % narrower.
+    let wrong = ks(
+        draws.iter().map(|d| d.parameters.slide_friction).collect(),
+        |x| ((x - 0.465) / 0.27).clamp(0.0, 1.0),
+    );
+    assert!(wrong > critical, "the KS check cannot fail: {wrong}");
+    // The corners of a normal are its 2.5 % and 97.5 % quantiles.
+    let df = case.vehicle.drag_brackets()[0];
+    assert!((df.low - (0.4 - 1.959_963_984_540_054 * 0.05)).abs() < 1e-15);
+    assert!((df.high - (0.4 + 1.959_963_984_540_054 * 0.05)).abs() < 1e-15);
+}
+
+#[test]
+fn kept_roots_at_the_corners_are_the_solvers_kept_scenarios() {
+    for file in [
+        "cases/expedition-dolly.yaml",
+        "cases/evidence-glazing.yaml",
+        "cases/evidence-obstacle.yaml",
+        "cases/evidence-curve.yaml",
+        "cases/roll-marks.yaml",
+        "cases/embankment.yaml",
+    ] {
+        let case = crate::common::case(&repo(file));
+        let settings = case
+            .uncertainty
+            .unwrap_or_else(|| ejreport::case::Uncertainty::defaults(case.units));
+        let analysis = ejreport::analysis::analyse(&case);
+        for o in &analysis.occupants {
+            let context = ejreport::verdict::Context::for_occupant(&case, &o.occupant);
+            for corner in &o.corners {
+                let p = uncertainty::Parameters {
+                    drag_factors: corner.vehicle.drag_factors.clone(),
+                    launch_radius: corner.launch_radius,
+                    slide_friction: corner.slide_friction,
+                };
+                let model = uncertainty::model_at(&case, &o.occupant, &p).unwrap();
+                let masses = uncertainty::masses_of(
+                    &model,
+                    &context,
+                    o.occupant.rest_sd(&settings),
+                    settings.prior,
+                );
+                let mine: Vec<String> = masses
+                    .iter()
+                    .filter(|m| m.kept_root)
+                    .map(|m| m.id.to_string())
+                    .collect();
+                let solver: Vec<String> = o
+                    .candidates
+                    .iter()
+                    .filter(|a| a.candidate.corner.index == corner.index && a.verdict.kept())
+                    .map(|a| a.scenario.to_string())
+                    .collect();
+                let mut sorted = solver.clone();
+                sorted.sort();
+                let mut mine_sorted = mine.clone();
+                mine_sorted.sort();
+                assert_eq!(
+                    mine_sorted,
+                    sorted,
+                    "{file} {} {}",
+                    o.occupant.id,
+                    corner.code()
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn auto_draws_stop_when_every_half_width_is_below_the_tolerance() {
+    let mut case = validation(10, 4);
+    case.occupants.retain(|o| o.id == "3R");
+    let mut settings = case.uncertainty.unwrap();
+    settings.draws = Draws::Auto { tolerance: 0.01 };
+    let result = uncertainty::run(&case, &settings, &|_, _| {});
+    let o = &result.occupants[0];
+    assert!(o.stabilised);
+    assert!(o.batches >= 2);
+    assert_eq!(o.draws.len(), o.batches * uncertainty::BATCH_DRAWS);
+    // The reported standard errors are then well below the tolerance too.
+    for s in &o.summary.scenarios {
+        assert!(2.0 * s.std_error < 0.01, "{}: {}", s.id, s.std_error);
+    }
+}

@@ -1,0 +1,218 @@
+//! The `uncertainty:` block, distributions and `rest_sd` in a case file:
+//! what they mean once read, and a clear error with line and column for
+//! every mistake.
+
+use ejreport::case::{CaseErrors, Draws, Prior, Shape, parse};
+
+use crate::common::assert_error;
+
+const GOOD: &str = "\
+title: Test case
+vehicle:
+  roll_distance: 106 ft
+  rolls: 4
+  drag_factor: [0.3, 0.5]
+uncertainty:
+  draws: 500
+  seed: 3
+occupants:
+  - id: 1L
+    side: leading
+    launch_radius: [48 in, 54 in]
+    slide_friction: [0.5, 0.7]
+    rest_position: 191 ft
+";
+
+fn fails(from: &str, to: &str) -> CaseErrors {
+    assert!(GOOD.contains(from), "fixture lacks {from:?}");
+    match parse(&GOOD.replacen(from, to, 1), "case.yaml") {
+        Ok(_) => panic!("expected an error for {to:?}"),
+        Err(e) => e,
+    }
+}
+
+#[test]
+fn settings_and_their_defaults() {
+    let case = parse(GOOD, "case.yaml").unwrap();
+    let u = case.uncertainty.unwrap();
+    assert_eq!(u.draws, Draws::Fixed(500));
+    assert_eq!((u.seed, u.prior, u.tolerance), (3, Prior::Time, None));
+    assert_eq!(u.rest_sd, 0.3048, "1 ft in a us case");
+    let si = parse(
+        &GOOD.replace("title: Test case", "title: Test case\nunits: si"),
+        "c.yaml",
+    )
+    .unwrap();
+    assert_eq!(si.uncertainty.unwrap().rest_sd, 0.3, "0.3 m in an si case");
+    let auto = parse(
+        &GOOD.replace(
+            "draws: 500",
+            "draws: auto\n  tolerance: 0.01\n  prior: roll\n  rest_sd: 50 cm",
+        ),
+        "c.yaml",
+    )
+    .unwrap();
+    let u = auto.uncertainty.unwrap();
+    assert_eq!(u.draws, Draws::Auto { tolerance: 0.01 });
+    assert_eq!((u.prior, u.rest_sd), (Prior::Roll, 0.5));
+    let own = parse(
+        &GOOD.replace(
+            "rest_position: 191 ft",
+            "rest_position: 191 ft\n    rest_sd: 2 ft",
+        ),
+        "c.yaml",
+    )
+    .unwrap();
+    assert_eq!(
+        own.occupants[0].rest_sd(&own.uncertainty.unwrap()),
+        2.0 * 0.3048
+    );
+}
+
+#[test]
+fn distributions_set_the_corners_and_the_shape() {
+    let case = parse(
+        &GOOD
+            .replace(
+                "drag_factor: [0.3, 0.5]",
+                "drag_factor: {triangular: [0.3, 0.35, 0.5]}",
+            )
+            .replace(
+                "launch_radius: [48 in, 54 in]",
+                "launch_radius: {normal: [51 in, 1 in]}",
+            )
+            .replace(
+                "slide_friction: [0.5, 0.7]",
+                "slide_friction: {uniform: [0.5, 0.7]}",
+            ),
+        "c.yaml",
+    )
+    .unwrap();
+    let drag = case.vehicle.drag_brackets()[0];
+    assert_eq!(
+        (drag.low, drag.high, drag.shape),
+        (0.3, 0.5, Shape::Triangular { mode: 0.35 })
+    );
+    let r = case.occupants[0].launch_radius;
+    let z = ejreport::case::distribution::NORMAL_CORNER_Z;
+    assert!(
+        (r.low - (51.0 - z) * 0.0254).abs() < 1e-15 && (r.high - (51.0 + z) * 0.0254).abs() < 1e-15
+    );
+    assert!(
+        matches!(r.shape, Shape::Normal { mean, sd, lower, upper } if (mean - 51.0 * 0.0254).abs() < 1e-15 && sd == 0.0254 && lower == 0.1 && upper == 5.0)
+    );
+    let mu = case.occupants[0].slide_friction;
+    assert_eq!((mu.low, mu.high, mu.shape), (0.5, 0.7, Shape::Uniform));
+}
+
+#[test]
+fn bad_settings_are_named_with_their_line_and_column() {
+    assert_error(
+        &fails("draws: 500", "draws: 5"),
+        "uncertainty.draws",
+        7,
+        10,
+        "from 10 to 10000000",
+    );
+    assert_error(
+        &fails("draws: 500", "draws: lots"),
+        "uncertainty.draws",
+        7,
+        10,
+        "or `auto`",
+    );
+    assert_error(
+        &fails("draws: 500", "draws: 500.5"),
+        "uncertainty.draws",
+        7,
+        10,
+        "a number of draws",
+    );
+    assert_error(
+        &fails("seed: 3", "seed: -1"),
+        "uncertainty.seed",
+        8,
+        9,
+        "whole number",
+    );
+    assert_error(
+        &fails("seed: 3", "seed: 3\n  tolerance: 0.9"),
+        "uncertainty.tolerance",
+        9,
+        14,
+        "above 0.5",
+    );
+    assert_error(
+        &fails("seed: 3", "seed: 3\n  rest_sd: 2"),
+        "uncertainty.rest_sd",
+        9,
+        12,
+        "unit",
+    );
+    assert_error(
+        &fails("seed: 3", "seed: 3\n  rest_sd: 500 m"),
+        "uncertainty.rest_sd",
+        9,
+        12,
+        "plausible",
+    );
+    let e = fails("seed: 3", "seed: 3\n  prior: uniform");
+    assert!(e.to_string().contains("case.yaml:9:"), "{e}");
+    let e = fails("seed: 3", "seed: 3\n  sigma: 1 ft");
+    assert!(e.to_string().contains("sigma"), "{e}");
+}
+
+#[test]
+fn bad_distributions_are_named_with_their_line_and_column() {
+    let at = |to: &str| fails("slide_friction: [0.5, 0.7]", to);
+    assert_error(
+        &at("slide_friction: {gamma: [1, 2]}"),
+        "occupants[0].slide_friction",
+        13,
+        22,
+        "unknown distribution `gamma`",
+    );
+    assert_error(
+        &at("slide_friction: {normal: [0.6]}"),
+        "occupants[0].slide_friction.normal",
+        13,
+        30,
+        "takes 2 values",
+    );
+    assert_error(
+        &at("slide_friction: {normal: [0.6, 0]}"),
+        "occupants[0].slide_friction.normal[1]",
+        13,
+        36,
+        "greater than zero",
+    );
+    assert_error(
+        &at("slide_friction: {triangular: [0.5, 0.8, 0.7]}"),
+        "occupants[0].slide_friction.triangular",
+        13,
+        34,
+        "low <= mode <= high",
+    );
+    assert_error(
+        &at("slide_friction: {uniform: [0.6, 0.6]}"),
+        "occupants[0].slide_friction.uniform",
+        13,
+        31,
+        "low < high",
+    );
+    // A normal reaching outside the plausible range is not truncated silently.
+    assert_error(
+        &at("slide_friction: {normal: [0.1, 0.05]}"),
+        "occupants[0].slide_friction.normal",
+        13,
+        30,
+        "mean ± 5 sd",
+    );
+    let e = at("slide_friction: {normal: [0.6, 0.05], uniform: [0.5, 0.7]}");
+    assert!(e.to_string().contains("exactly one key"), "{e}");
+    let e = fails(
+        "launch_radius: [48 in, 54 in]",
+        "launch_radius: {normal: [51, 1 in]}",
+    );
+    assert_error(&e, "occupants[0].launch_radius.normal[0]", 12, 30, "unit");
+}

@@ -1,0 +1,8 @@
+//! The Bayesian Monte Carlo (`ejreport uncertainty`, src/uncertainty):
+//! masses against an independent quadrature, determinism across threads
+//! and seeds, the draws' distributions, and the samples file.
+
+mod draws;
+mod input;
+mod oracle;
+mod outputs;

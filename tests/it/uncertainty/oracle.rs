@@ -1,0 +1,113 @@
+//! Per-point posterior masses against the independent quadrature of
+//! `tests/oracle/posterior_cases.py` (its own model, evidence, scenario
+//! rule and quadrature). Rerun the oracle with
+//! `python3 tests/oracle/posterior_cases.py --check`; regenerate its data
+//! (`tests/it/data/posterior_oracle.json`) by running it without arguments.
+
+use std::collections::BTreeMap;
+
+use ejreport::uncertainty::{Parameters, masses_of, model_at};
+use ejreport::verdict::Context;
+use serde_json::Value;
+
+use crate::common::repo;
+
+/// The largest relative difference of a total mass the issue allows.
+const TOTAL_TOLERANCE: f64 = 1e-3;
+
+#[test]
+fn masses_match_the_independent_quadrature() {
+    let oracle: Value = serde_json::from_str(
+        &std::fs::read_to_string(repo("tests/it/data/posterior_oracle.json")).unwrap(),
+    )
+    .unwrap();
+    let cases = oracle["cases"].as_array().unwrap();
+    assert!(cases.len() >= 8, "the oracle's cases are missing");
+    let (mut points, mut rootless, mut worst_total, mut worst_share) = (0, 0, 0.0_f64, 0.0_f64);
+    let mut worst_at = String::new();
+    for c in cases {
+        let name = c["name"].as_str().unwrap();
+        let case = ejreport::case::parse(c["yaml"].as_str().unwrap(), name)
+            .unwrap_or_else(|e| panic!("{e}"));
+        let settings = case.uncertainty.expect("oracle cases have `uncertainty:`");
+        for want in c["occupants"].as_array().unwrap() {
+            let id = want["id"].as_str().unwrap();
+            let occupant = case.occupants.iter().find(|o| o.id == id).unwrap();
+            let rest_sd = occupant.rest_sd(&settings);
+            assert!(
+                (rest_sd - want["sigma_m"].as_f64().unwrap()).abs() < 1e-12,
+                "{name} {id}: σ_R"
+            );
+            let context = Context::for_occupant(&case, occupant);
+            for point in want["points"].as_array().unwrap() {
+                let number = |key: &str| point[key].as_f64().unwrap();
+                let p = Parameters {
+                    drag_factors: vec![number("drag_factor")],
+                    launch_radius: number("launch_radius_m"),
+                    slide_friction: number("slide_friction"),
+                };
+                let at = format!("{name} {id} {p:?}");
+                let model = model_at(&case, occupant, &p).unwrap();
+                let masses = masses_of(&model, &context, rest_sd, settings.prior);
+                let mine: BTreeMap<String, f64> =
+                    masses.iter().map(|m| (m.id.to_string(), m.mass)).collect();
+                let total: f64 = mine.values().sum();
+                let expected_total = number("total_mass_per_m");
+                points += 1;
+                if expected_total == 0.0 {
+                    assert!(
+                        total < 1e-12,
+                        "{at}: mass {total} where the oracle has none"
+                    );
+                    continue;
+                }
+                let relative = (total - expected_total).abs() / expected_total;
+                if relative > worst_total {
+                    worst_total = relative;
+                    worst_at = at.clone();
+                }
+                assert!(
+                    relative <= TOTAL_TOLERANCE,
+                    "{at}: total mass {total} vs {expected_total}"
+                );
+                let expected: BTreeMap<String, f64> = point["masses_per_m"]
+                    .as_object()
+                    .unwrap()
+                    .iter()
+                    .map(|(k, v)| (k.clone(), v.as_f64().unwrap()))
+                    .collect();
+                // Every scenario's share of the total, by name; shares below
+                // 1e-9 are tails either side may round away.
+                for name_ in expected.keys().chain(mine.keys()) {
+                    let (a, b) = (
+                        mine.get(name_).copied().unwrap_or(0.0),
+                        expected.get(name_).copied().unwrap_or(0.0),
+                    );
+                    let share = (a - b).abs() / expected_total;
+                    worst_share = worst_share.max(share);
+                    assert!(share <= TOTAL_TOLERANCE, "{at}: {name_} mass {a} vs {b}");
+                }
+                let kept: Vec<String> = masses
+                    .iter()
+                    .filter(|m| m.kept_root)
+                    .map(|m| m.id.to_string())
+                    .collect();
+                let expected_kept: Vec<String> = point["kept_roots"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|v| v.as_str().unwrap().to_string())
+                    .collect();
+                assert_eq!(kept, expected_kept, "{at}: scenarios with a kept root");
+                if point["roots"].as_array().is_some_and(|r| r.is_empty()) {
+                    rootless += 1;
+                }
+            }
+        }
+    }
+    assert!(points >= 100, "{points} points");
+    assert!(rootless >= 1, "no point with mass but no root");
+    eprintln!(
+        "{points} points; worst relative total {worst_total:.2e} ({worst_at}), worst scenario share {worst_share:.2e}"
+    );
+}

@@ -1,0 +1,152 @@
+//! What a user sees of the Monte Carlo: the `uncertainty` command's
+//! formats and samples file, its errors, and the report's section and
+//! figures.
+
+use std::fs;
+
+use ejreport::analysis::with_uncertainty;
+use ejreport::chart::{LegendPlacement, legend_placement};
+
+use crate::common::{ejreport_in, repo, text};
+
+/// The validation case with `draws` draws, in a temporary folder.
+fn small_case(draws: usize) -> (tempfile::TempDir, String) {
+    let dir = tempfile::tempdir().unwrap();
+    let source = fs::read_to_string(repo("cases/expedition-dolly.yaml")).unwrap();
+    let source = super::draws::with_draws(&source, draws, 1);
+    fs::write(dir.path().join("case.yaml"), &source).unwrap();
+    (dir, source)
+}
+
+#[test]
+fn the_command_prints_every_format_and_writes_the_samples() {
+    let (dir, _) = small_case(200);
+    let table = ejreport_in(dir.path(), &["uncertainty", "case.yaml"]);
+    assert!(table.status.success(), "{}", text(&table.stderr));
+    let table = text(&table.stdout);
+    assert!(table.contains("1L: 200 draws"), "{table}");
+    assert!(
+        table.contains("observed ejection at roll 1.76: inside the"),
+        "{table}"
+    );
+    let csv = ejreport_in(
+        dir.path(),
+        &[
+            "uncertainty",
+            "case.yaml",
+            "--format",
+            "csv",
+            "--samples",
+            "draws.csv",
+        ],
+    );
+    assert!(csv.status.success(), "{}", text(&csv.stderr));
+    let csv = text(&csv.stdout);
+    assert!(csv.starts_with("occupant,scenario,probability,std_error,coverage,roll_low,roll_median,roll_high,time_low_s,"), "{csv}");
+    let samples = fs::read_to_string(dir.path().join("draws.csv")).unwrap();
+    assert!(samples.starts_with(
+        "occupant,draw,drag_factor,launch_radius_in,slide_friction,scenario,mass,kept_root\n"
+    ));
+    // 5 occupants × 200 draws, each at least one row.
+    assert!(samples.lines().count() > 1000);
+    let json = ejreport_in(
+        dir.path(),
+        &["uncertainty", "case.yaml", "--format", "json"],
+    );
+    let value: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
+    assert_eq!(value["settings"]["mass_unit"], "1/ft");
+    assert_eq!(value["occupants"][0]["draws"], 200);
+    let sum: f64 = value["occupants"][0]["scenarios"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["probability"].as_f64().unwrap())
+        .sum();
+    assert!((sum - 1.0).abs() < 1e-12, "probabilities sum to {sum}");
+}
+
+#[test]
+fn a_samples_file_that_cannot_be_written_fails_and_leaves_nothing() {
+    let (dir, _) = small_case(20);
+    let out = ejreport_in(
+        dir.path(),
+        &["uncertainty", "case.yaml", "--samples", "missing/draws.csv"],
+    );
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        text(&out.stderr).contains("missing/draws.csv"),
+        "{}",
+        text(&out.stderr)
+    );
+    // A bad case is a bad input, with its line.
+    fs::write(
+        dir.path().join("bad.yaml"),
+        fs::read_to_string(dir.path().join("case.yaml"))
+            .unwrap()
+            .replace("seed: 1", "seed: one"),
+    )
+    .unwrap();
+    let out = ejreport_in(dir.path(), &["uncertainty", "bad.yaml"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        text(&out.stderr).contains("uncertainty.seed"),
+        "{}",
+        text(&out.stderr)
+    );
+}
+
+#[test]
+fn the_report_has_the_probabilities_figures_and_observed_rolls() {
+    let (dir, source) = small_case(300);
+    let case = ejreport::folder::input::parse_case(&dir.path().join("case.yaml"), &source).unwrap();
+    let analysis = with_uncertainty(&case);
+    let rendered = ejreport::report::render(&analysis, "case.yaml", &source, None).unwrap();
+    let typ = &rendered.typst;
+    assert!(typ.contains("= Which ejection is most likely <sec-posterior>"));
+    assert!(typ.contains("== Which ejection is most likely: the posterior"));
+    assert!(
+        typ.contains("most probably"),
+        "summary names the most probable scenario"
+    );
+    assert_eq!(
+        typ.matches("the smallest highest-density region of the posterior")
+            .count(),
+        5,
+        "one observed-roll check per ATD"
+    );
+    for figure in ejreport::report::all_figures(&analysis)
+        .iter()
+        .filter(|f| f.file.ends_with("-posterior.svg") || f.file.ends_with("-tornado.svg"))
+    {
+        if let Some(LegendPlacement::Inside { covered }) = legend_placement(&figure.chart).unwrap()
+        {
+            assert_eq!(covered, 0, "{}: legend covers data", figure.file);
+        }
+        assert!(
+            figure.alt.len() > 40 && figure.alt.ends_with('.'),
+            "{}",
+            figure.alt
+        );
+        assert!(
+            typ.contains(&format!("image(\"{}\"", figure.file)),
+            "{} is not in the report",
+            figure.file
+        );
+    }
+    assert_eq!(
+        rendered
+            .figures
+            .iter()
+            .filter(|(f, _)| f.ends_with("-posterior.svg"))
+            .count(),
+        5
+    );
+    assert_eq!(
+        rendered
+            .figures
+            .iter()
+            .filter(|(f, _)| f.ends_with("-tornado.svg"))
+            .count(),
+        5
+    );
+}
