@@ -103,6 +103,18 @@ pub fn assert_error(errors: &CaseErrors, path: &str, line: usize, column: usize,
     );
 }
 
+/// The validation case's text without its `uncertainty:` block (and the
+/// comment above it): the same case, built without the Monte Carlo, for
+/// tests about something else that rebuild it under a deadline.
+pub fn without_uncertainty(text: &str) -> String {
+    let start = text
+        .find("# Which ejection is most likely")
+        .expect("the validation case's uncertainty comment");
+    let end = text.find("\noccupants:\n").expect("occupants") + 1;
+    assert!(start < end && text[start..end].contains("uncertainty:"));
+    format!("{}{}", &text[..start], &text[end..])
+}
+
 /// Every shipped case file (not calibration files), sorted.
 pub fn shipped_cases() -> Vec<PathBuf> {
     let mut cases: Vec<PathBuf> = fs::read_dir(repo("cases"))

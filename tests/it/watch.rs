@@ -151,13 +151,16 @@ impl Watcher {
     }
 }
 
-/// A temp folder with a copy of the dolly case, as `case.yaml`.
+/// A temp folder with a copy of the dolly case, as `case.yaml`, without
+/// its Monte Carlo (the tests time rebuilds; `watch` runs it like `build`).
 fn setup() -> (tempfile::TempDir, PathBuf, String) {
     let tmp = tempfile::tempdir().unwrap();
-    let text = fs::read_to_string(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/expedition-dolly.yaml"),
-    )
-    .unwrap();
+    let text = crate::common::without_uncertainty(
+        &fs::read_to_string(
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/expedition-dolly.yaml"),
+        )
+        .unwrap(),
+    );
     let case = tmp.path().join("case.yaml");
     fs::write(&case, &text).unwrap();
     (tmp, case, text)
