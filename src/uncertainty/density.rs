@@ -19,27 +19,33 @@
 //!
 //! # How it is integrated
 //! In the solver's variable s = √(t / t_end) (dt = 2 t_end s ds), on the
-//! solver's own search grid:
+//! solver's kind of search grid (its knots and ground events, with
+//! [`SAMPLES_PER_ROLL`] uniform samples per roll):
 //!
 //! 1. F is sampled on the grid, and cut into runs at the sampled extrema.
 //!    An extremum that may come within [`WINDOW_SD`]·σ_R of zero (its
 //!    sampled value, less its largest step to a neighbour, is that close:
 //!    a smooth extremum exceeds its sample by at most an eighth of that
-//!    step) is located by golden section, so that no t is put on the wrong
-//!    flank.
-//! 2. On each run, F is monotone: the window where |F| ≤ 7 σ_R is bracketed
-//!    by Brent's method. Beyond it lies less than 2.6e-12 of the normal's
-//!    mass, which is left out.
-//! 3. The window is cut at its root (the density's peak) and at the
-//!    motion's knots (where F's slope jumps), and each piece integrated by
-//!    adaptive Gauss–Kronrod 7–15 ([`super::quadrature`]) until
-//!    |K₁₅ − G₇| ≤ 1e-6 of the piece's first estimate. Every panel also
-//!    asks the evidence at its 15 nodes and both ends; where the answer
-//!    changes between two of them the switch is bisected and the panel
-//!    split there, so an exclusion's edge is integrated exactly.
+//!    step, a kink by the step) is located by golden section, so that no t
+//!    is put on the wrong flank.
+//! 2. On each run, F is monotone: the window where |F| ≤ 7 σ_R is found by
+//!    the Illinois method, its edges to within 0.25 σ_R. Beyond 6.75 σ_R
+//!    lies less than 1.5e-11 of the normal's mass, which is left out.
+//! 3. The window is cut at its root (the density's peak; Brent's method to
+//!    1e-13 in s, kept as a root only where |F| ≤ 1 µm, as the solver's)
+//!    and at the motion's knots (where F's slope jumps), and each piece
+//!    integrated by adaptive Gauss–Kronrod 7–15 ([`super::quadrature`])
+//!    until |K₁₅ − G₇| ≤ 1e-3 of the piece's first estimate. |K₁₅ − G₇| is
+//!    the error of the 7-point rule, far above the 15-point rule's own (on
+//!    a half-Gaussian piece 3.7e-5 against 3.4e-10); against the oracle the
+//!    masses agree to 3.3e-5, and to 9.6e-8 with the acceptance at 1e-6.
+//!    Every panel also asks the evidence at its 15 nodes and both ends;
+//!    where the answer changes between two of them the switch is bisected
+//!    and the panel split there, so an exclusion's edge is integrated
+//!    exactly.
 //!
 //! The oracle `tests/oracle/posterior_cases.py` checks the masses against
-//! an independent quadrature.
+//! an independent quadrature (`tests/it/uncertainty/oracle.rs`).
 
 use std::collections::BTreeMap;
 
@@ -491,7 +497,7 @@ impl Panel {
 }
 
 /// The sub-interval of a monotone run where |F| ≤ `band`, if any: where
-/// it enters the band and where it leaves it, by Brent's method between
+/// it enters the band and where it leaves it, by the Illinois method between
 /// the run's points that bracket each level.
 fn window(run: &Run, band: f64, tolerance: f64, f: &dyn Fn(f64) -> f64) -> Option<(f64, f64)> {
     let points = &run.points;
