@@ -12,6 +12,24 @@ use crate::units::UnitSystem;
 /// The range separator: an en dash with spaces, as in `77 – 136 ft`.
 pub const RANGE_DASH: &str = " – ";
 
+/// A share as a percentage with one decimal, e.g. `62.0%`.
+pub fn percent(share: f64) -> String {
+    format!("{}%", fixed(100.0 * share, 1))
+}
+
+/// A count with thousands separators, e.g. `20,000`.
+pub fn thousands(n: usize) -> String {
+    let digits = n.to_string();
+    let mut out = String::new();
+    for (i, c) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i).is_multiple_of(3) {
+            out.push(',');
+        }
+        out.push(c);
+    }
+    out
+}
+
 /// Formats `value` with `decimals` decimals, without a negative zero.
 pub fn fixed(value: f64, decimals: usize) -> String {
     if !value.is_finite() {

@@ -4,7 +4,7 @@
 //! [`ejreport::case::template::template`]; this file only checks the name and writes
 //! the file atomically, never over an existing one without `--force`.
 
-use std::io::{ErrorKind, Write};
+use std::io::ErrorKind;
 use std::path::{Path, PathBuf};
 
 use super::{Failure, emit};
@@ -36,7 +36,7 @@ pub fn run(args: Args) -> Result<(), Failure> {
     if !args.force && path.symlink_metadata().is_ok() {
         return Err(exists());
     }
-    write_atomically(&args.dir, &path, &init::template(&args.name), args.force).map_err(
+    create_dir_and_write(&args.dir, &path, &init::template(&args.name), args.force).map_err(
         |e| match e.kind() {
             ErrorKind::AlreadyExists if !args.force => exists(),
             _ => Failure::other(format!("cannot write {}: {e}", path.display())),
@@ -44,7 +44,7 @@ pub fn run(args: Args) -> Result<(), Failure> {
     )?;
     // The schema the case's first line names, for editors; always current.
     let schema_path = args.dir.join(init::SCHEMA_FILE);
-    write_atomically(&args.dir, &schema_path, &case_file_schema(), true)
+    create_dir_and_write(&args.dir, &schema_path, &case_file_schema(), true)
         .map_err(|e| Failure::other(format!("cannot write {}: {e}", schema_path.display())))?;
     let shown = path.display().to_string();
     emit(&format!(
@@ -54,22 +54,10 @@ pub fn run(args: Args) -> Result<(), Failure> {
     ))
 }
 
-/// Writes `text` to a temporary file in `dir` and moves it to `path` in one
-/// step, so that `path` is never seen half written; without `replace`, the
-/// move fails (`AlreadyExists`) rather than replace a file that appeared
-/// meanwhile.
-fn write_atomically(dir: &Path, path: &Path, text: &str, replace: bool) -> std::io::Result<()> {
+/// [`super::write_atomically`] into `dir`, created first if missing.
+fn create_dir_and_write(dir: &Path, path: &Path, text: &str, replace: bool) -> std::io::Result<()> {
     std::fs::create_dir_all(dir)?;
-    let mut staging =
-        ejreport::folder::staging::ordinary_file(".ejreport-init-").tempfile_in(dir)?;
-    staging.write_all(text.as_bytes())?;
-    staging.as_file().sync_all()?;
-    if replace {
-        staging.persist(path).map_err(|e| e.error)?;
-    } else {
-        staging.persist_noclobber(path).map_err(|e| e.error)?;
-    }
-    Ok(())
+    super::write_atomically(dir, path, text, replace)
 }
 
 /// `word` as one shell word: as it is when it holds only safe characters,

@@ -76,6 +76,25 @@ pub fn emit(text: &str) -> Result<(), Failure> {
     }
 }
 
+/// Writes `text` to a temporary file in `dir` (the folder of `path`) and
+/// moves it to `path` in one step, so that `path` is never seen half
+/// written and a failed run leaves nothing behind; without `replace`, the
+/// move fails (`AlreadyExists`) rather than replace a file that appeared
+/// meanwhile.
+pub fn write_atomically(dir: &Path, path: &Path, text: &str, replace: bool) -> std::io::Result<()> {
+    use std::io::Write;
+    let mut staging =
+        ejreport::folder::staging::ordinary_file(".ejreport-write-").tempfile_in(dir)?;
+    staging.write_all(text.as_bytes())?;
+    staging.as_file().sync_all()?;
+    if replace {
+        staging.persist(path).map_err(|e| e.error)?;
+    } else {
+        staging.persist_noclobber(path).map_err(|e| e.error)?;
+    }
+    Ok(())
+}
+
 /// Reads and validates a case file.
 pub fn read_case(path: &Path) -> Result<Case, Failure> {
     let text = ejreport::folder::input::read_input(path, "case file")?;

@@ -1,7 +1,7 @@
 //! `ejreport uncertainty CASE`: the Bayesian Monte Carlo's probability of
 //! each scenario, as a table, CSV or JSON, and optionally every draw.
 
-use std::io::{IsTerminal, Write};
+use std::io::IsTerminal;
 use std::path::PathBuf;
 
 use super::{Failure, read_case};
@@ -64,7 +64,11 @@ pub fn run(args: Args) -> Result<(), Failure> {
     if let Some(path) = &args.samples {
         let text = export::uncertainty::samples_csv(&case, &result)
             .map_err(|e| Failure::other(format!("writing CSV: {e}")))?;
-        write_atomically(path, &text)
+        let dir = match path.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        super::write_atomically(&dir, path, &text, true)
             .map_err(|e| Failure::other(format!("writing {}: {e}", path.display())))?;
     }
     let text = match args.format {
@@ -74,19 +78,4 @@ pub fn run(args: Args) -> Result<(), Failure> {
         super::solve::Format::Json => export::uncertainty::to_json(&case, &result),
     };
     super::emit(&text)
-}
-
-/// Writes `text` to `path` through a staging file in its folder, so a
-/// failed run never leaves a half-written file behind.
-fn write_atomically(path: &std::path::Path, text: &str) -> std::io::Result<()> {
-    let dir = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let mut staging =
-        ejreport::folder::staging::ordinary_file(".ejreport-samples-").tempfile_in(&dir)?;
-    staging.write_all(text.as_bytes())?;
-    staging.as_file().sync_all()?;
-    staging.persist(path).map_err(|e| e.error)?;
-    Ok(())
 }

@@ -8,7 +8,7 @@
 use serde_json::{Value, json};
 
 use crate::case::{Case, Prior};
-use crate::format::{Formatter, aligned_columns};
+use crate::format::{Formatter, aligned_columns, percent};
 use crate::solve::quantity::Field;
 use crate::uncertainty::summary::{Interval, ScenarioSummary};
 use crate::uncertainty::{CaseUncertainty, OccupantUncertainty, POSTERIOR_QUANTITIES};
@@ -288,9 +288,4 @@ pub fn hdr_text(h: &crate::uncertainty::summary::ObservedRoll) -> String {
     } else {
         format!("inside the {} highest-density region", percent(h.hdr))
     }
-}
-
-/// A share as a percentage with one decimal, e.g. `62.0%`.
-pub fn percent(share: f64) -> String {
-    format!("{}%", crate::format::fixed(100.0 * share, 1))
 }

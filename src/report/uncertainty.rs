@@ -9,8 +9,8 @@ use super::refs::{AltTexts, Figure, FigureRef, file_stem};
 use crate::analysis::{Analysis, OccupantAnalysis};
 use crate::case::{Draws, OpenedAt};
 use crate::chart::{Chart, Marker, MarkerName, Series, Shape};
-use crate::export::uncertainty::{hdr_text, percent, prior_name};
-use crate::format::fixed;
+use crate::export::uncertainty::{hdr_text, prior_name};
+use crate::format::{fixed, percent, thousands};
 use crate::solve::scenario::Span;
 use crate::tool::files;
 use crate::uncertainty::summary::Interval;
@@ -158,19 +158,6 @@ pub fn probability_text(probability: f64, std_error: f64) -> String {
         fixed(100.0 * probability, decimals),
         fixed(error, decimals)
     )
-}
-
-/// `20,000`.
-fn thousands(n: usize) -> String {
-    let digits = n.to_string();
-    let mut out = String::new();
-    for (i, c) in digits.chars().enumerate() {
-        if i > 0 && (digits.len() - i).is_multiple_of(3) {
-            out.push(',');
-        }
-        out.push(c);
-    }
-    out
 }
 
 fn occupant(

@@ -116,9 +116,19 @@ impl RollDensity {
             .by_scenario
             .entry(id)
             .or_insert_with(|| vec![0.0; ROLL_BINS]);
-        let at = ((roll / self.max_roll) * ROLL_BINS as f64).floor();
-        let index = (at.max(0.0) as usize).min(ROLL_BINS - 1);
-        bins[index] += mass;
+        bins[Self::bin_of(self.max_roll, roll)] += mass;
+    }
+
+    /// The bin of `roll` over [0, `max_roll`], the ends clamped into the
+    /// first and last bins.
+    fn bin_of(max_roll: f64, roll: f64) -> usize {
+        let at = ((roll / max_roll) * ROLL_BINS as f64).floor();
+        (at.max(0.0) as usize).min(ROLL_BINS - 1)
+    }
+
+    /// The bin of `roll`.
+    pub fn bin(&self, roll: f64) -> usize {
+        Self::bin_of(self.max_roll, roll)
     }
 
     fn merge(&mut self, other: RollDensity) {

@@ -217,9 +217,7 @@ pub fn weighted_quantile(sorted: &[(f64, f64)], q: f64) -> f64 {
 pub fn hdr_of(density: &RollDensity, roll: f64) -> ObservedRoll {
     let bins = density.total();
     let total: f64 = bins.iter().sum();
-    let at = ((roll / density.max_roll) * bins.len() as f64).floor();
-    let index = (at.max(0.0) as usize).min(bins.len() - 1);
-    let level = bins[index];
+    let level = bins[density.bin(roll)];
     if total <= 0.0 || level <= 0.0 || roll < 0.0 || roll > density.max_roll {
         return ObservedRoll {
             roll,
