@@ -1,9 +1,12 @@
 //! Building the validation report. Targets: the whole build with the PDF
 //! under 1.5 s without the Monte Carlo (figures and templating under 100 ms
 //! of that), and with its `uncertainty:` block (5 occupants × 20,000 draws)
-//! at most twice that (the target; see the README for what is
-//! measured). Also what the reproduction record costs: checking a folder,
-//! packaging and verifying it.
+//! at most twice that (the target). That ratio is measured on
+//! `ejreport build` run as a user runs it, one fresh process per build
+//! ("CLI build ..."): in one process Typst memoizes the whole layout of a
+//! report it has typeset before, so the in-process builds below show the
+//! Monte Carlo against a build with almost no typesetting. Also what the
+//! reproduction record costs: checking a folder, packaging and verifying it.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -48,6 +51,25 @@ fn bench(c: &mut Criterion) {
     std::fs::write(&plain_path, format!("{}{}", &text[..start], &text[end..])).expect("writes");
     group.bench_function("whole build with PDF, without the Monte Carlo", |b| {
         b.iter(|| build(black_box(&plain_path), &options).expect("builds"))
+    });
+    // As a user runs it: one process per build, nothing memoized.
+    let cli = |case: &Path, out: &Path| {
+        let status = std::process::Command::new(env!("CARGO_BIN_EXE_ejreport"))
+            .arg("build")
+            .arg(case)
+            .arg("--out")
+            .arg(out)
+            .stdout(std::process::Stdio::null())
+            .status()
+            .expect("runs ejreport");
+        assert!(status.success());
+    };
+    let cli_out = tempfile::tempdir().expect("temp dir");
+    group.bench_function("CLI build with PDF and the Monte Carlo", |b| {
+        b.iter(|| cli(&case_path, cli_out.path()))
+    });
+    group.bench_function("CLI build with PDF, without the Monte Carlo", |b| {
+        b.iter(|| cli(&plain_path, cli_out.path()))
     });
     // What a reviewer's `verify` and an engineer's `package` add to a build.
     let dir = build(&case_path, &options).expect("builds").dir;

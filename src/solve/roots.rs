@@ -1,5 +1,5 @@
-//! Bracketed one-dimensional numerics: Brent's root finder and a
-//! golden-section extremum search.
+//! Bracketed one-dimensional numerics: Brent's root finder, a
+//! golden-section extremum search and Brent's extremum search.
 //!
 //! These are generic over any continuous function; they know nothing of the
 //! model. The candidate solver ([`crate::solve`]) decides where to look.
@@ -115,9 +115,101 @@ pub fn golden_minimum(
     if f1 <= f2 { (x1, f1) } else { (x2, f2) }
 }
 
+/// Finds a minimiser of `f` on `[a, b]` by Brent's method (Brent 1973,
+/// ch. 5, `localmin`): parabolic interpolation through the three best
+/// points, with golden-section steps where a parabola would step badly, so
+/// it converges superlinearly on a smooth minimum and never slower than
+/// golden section. Returns `(x, f(x))` with x within
+/// √ε·|x| + `tolerance` of the minimiser of a unimodal `f`.
+pub fn brent_minimum(
+    f: &mut impl FnMut(f64) -> f64,
+    mut a: f64,
+    mut b: f64,
+    tolerance: f64,
+) -> (f64, f64) {
+    const GOLDEN: f64 = 0.381_966_011_250_105_1; // (3 − √5)/2
+    let relative = f64::EPSILON.sqrt();
+    let mut x = a + GOLDEN * (b - a);
+    let (mut w, mut v) = (x, x);
+    let mut fx = f(x);
+    let (mut fw, mut fv) = (fx, fx);
+    let (mut d, mut e) = (0.0_f64, 0.0_f64);
+    for _ in 0..200 {
+        let m = 0.5 * (a + b);
+        let tol = relative * x.abs() + tolerance;
+        let t2 = 2.0 * tol;
+        if (x - m).abs() <= t2 - 0.5 * (b - a) {
+            break;
+        }
+        let (mut p, mut q, mut r) = (0.0, 0.0, 0.0);
+        if e.abs() > tol {
+            // The parabola through x, w and v.
+            r = (x - w) * (fx - fv);
+            q = (x - v) * (fx - fw);
+            p = (x - v) * q - (x - w) * r;
+            q = 2.0 * (q - r);
+            if q > 0.0 {
+                p = -p;
+            } else {
+                q = -q;
+            }
+            r = e;
+            e = d;
+        }
+        if p.abs() < (0.5 * q * r).abs() && p > q * (a - x) && p < q * (b - x) {
+            d = p / q;
+            let u = x + d;
+            if u - a < t2 || b - u < t2 {
+                d = if x < m { tol } else { -tol };
+            }
+        } else {
+            e = if x < m { b - x } else { a - x };
+            d = GOLDEN * e;
+        }
+        let u = x + if d.abs() >= tol { d } else { tol.copysign(d) };
+        let fu = f(u);
+        if fu <= fx {
+            if u < x {
+                b = x;
+            } else {
+                a = x;
+            }
+            (v, fv, w, fw, x, fx) = (w, fw, x, fx, u, fu);
+        } else {
+            if u < x {
+                a = u;
+            } else {
+                b = u;
+            }
+            if fu <= fw || w == x {
+                (v, fv, w, fw) = (w, fw, u, fu);
+            } else if fu <= fv || v == x || v == w {
+                (v, fv) = (u, fu);
+            }
+        }
+    }
+    (x, fx)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn brent_minimum_finds_smooth_and_kinked_minima() {
+        let mut calls = 0;
+        let mut f = |x: f64| {
+            calls += 1;
+            (x - 0.3).powi(2) + 0.1 * (x - 0.3).powi(3)
+        };
+        let (x, _) = brent_minimum(&mut f, 0.0, 1.0, 1e-10);
+        assert!((x - 0.3).abs() < 1e-8, "{x}");
+        // Superlinear: far fewer calls than golden section's ~50.
+        assert!(calls < 20, "{calls} calls");
+        let mut kink = |x: f64| (x - 0.71).abs();
+        let (x, fx) = brent_minimum(&mut kink, 0.0, 1.0, 1e-10);
+        assert!((x - 0.71).abs() < 1e-7 && fx < 1e-7, "{x}");
+    }
 
     #[test]
     fn brent_finds_a_simple_root_to_full_precision() {

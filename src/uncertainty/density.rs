@@ -26,30 +26,46 @@
 //!    An extremum that may come within [`WINDOW_SD`]·σ_R of zero (its
 //!    sampled value, less its largest step to a neighbour, is that close:
 //!    a smooth extremum exceeds its sample by at most an eighth of that
-//!    step, a kink by the step) is located by golden section, so that no t
+//!    step, a kink by the step) is located by Brent's method, so that no t
 //!    is put on the wrong flank.
-//! 2. On each run, F is monotone: the window where |F| ≤ 7 σ_R is found by
-//!    the Illinois method, its edges to within 0.25 σ_R. Beyond 6.75 σ_R
-//!    lies less than 1.5e-11 of the normal's mass, which is left out.
-//! 3. The window is cut at its root (the density's peak; Brent's method to
-//!    1e-13 in s, kept as a root only where |F| ≤ 1 µm, as the solver's)
-//!    and at the motion's knots (where F's slope jumps), and each piece
-//!    integrated by adaptive Gauss–Kronrod 7–15 ([`super::quadrature`])
-//!    until |K₁₅ − G₇| ≤ 1e-3 of the piece's first estimate. |K₁₅ − G₇| is
-//!    the error of the 7-point rule, far above the 15-point rule's own (on
-//!    a half-Gaussian piece 3.7e-5 against 3.4e-10); against the oracle the
-//!    masses agree to 3.3e-5, and to 9.6e-8 with the acceptance at 1e-6.
-//!    Every panel also asks the evidence at its 15 nodes and both ends;
-//!    where the answer changes between two of them the switch is bisected
-//!    and the panel split there, so an exclusion's edge is integrated
-//!    exactly.
+//! 2. A run that crosses zero over flat ground is first tried by Laplace's
+//!    method ([`laplace`]): the Illinois method comes within σ_R of the
+//!    root, a quartic through five values of F about it (steps of about
+//!    δ = σ_R/|F′|) gives the root (kept where |F| ≤ 1 µm, as the solver
+//!    keeps its roots, after one Newton step on F itself if needed) and the
+//!    expansion's coefficients, and the mass is
+//!    the fourth-order series. It is used only when the stencil and the
+//!    window r ± 7δ lie inside the run with no knot in them, the series'
+//!    terms are small, F at r ± 7δ is the quartic's to within 0.02 σ_R,
+//!    and the evidence gives one answer at all eight points; its mass is
+//!    then spread over ten nodes at the normal's decile midpoints for the
+//!    posterior intervals. On the validation case 90 % of crossing runs
+//!    take this path, at 9 evaluations of F each.
+//! 3. Every other run (near-tangent, clipped by the run's or the motion's
+//!    end, bent, across an evidence edge or a terrain) is integrated: on
+//!    a monotone run the window where |F| ≤ 7 σ_R is found by the Illinois
+//!    method, its edges to within 0.25 σ_R (beyond 6.75 σ_R lies less than
+//!    1.5e-11 of the normal's mass, which is left out); it is cut at its
+//!    root (Brent's method to 1e-13 in s, kept as a root only where
+//!    |F| ≤ 1 µm, as the solver's) and at the motion's knots (where F's
+//!    slope jumps), and each piece integrated by adaptive Gauss–Kronrod
+//!    7–15 ([`super::quadrature`]) until |K₁₅ − G₇| ≤ 1e-3 of the piece's
+//!    first estimate. |K₁₅ − G₇| is the error of the 7-point rule, far
+//!    above the 15-point rule's own (on a half-Gaussian piece 3.7e-5
+//!    against 3.4e-10). Every panel also asks the evidence at its 15 nodes
+//!    and both ends; where the answer changes between two of them the
+//!    switch is bisected and the panel split there, so an exclusion's edge
+//!    is integrated exactly.
+//!
+//! Against the oracle the total masses agree to 5.3e-5 (120 randomized
+//! points, both paths).
 //!
 //! The oracle `tests/oracle/posterior_cases.py` checks the masses against
 //! an independent quadrature (`tests/it/uncertainty/oracle.rs`).
 
 use std::collections::BTreeMap;
 
-use super::quadrature;
+use super::{laplace, quadrature};
 use crate::case::{Prior, RestPosition};
 use crate::solve::candidate::Flank;
 use crate::solve::scenario::{ScenarioId, revolution};
@@ -57,17 +73,14 @@ use crate::solve::search::{Grid, REST_TOLERANCE};
 use crate::solve::{CornerModel, Residual, roots};
 use crate::verdict::{self, Context, Judged};
 
-/// Grid samples per revolution of total roll: a third of the solver's
-/// ([`crate::solve::SAMPLES_PER_ROLL`]), still at least ~18 per revolution
-/// of the release angle where the roll is fastest. The solver's density is
-/// for separating near-tangent root pairs; here a pair that close is one
-/// run's extremum near zero, which step 1 locates, and its mass is
-/// integrated wherever it lies. Measured on the validation case (15,000
-/// draws): every scenario mass equals the one on the solver's grid to
-/// within 1.7e-9 per ft, where masses are about 1e-3 per ft; and
-/// `tests/it/uncertainty` checks that at every corner the scenarios with a
-/// kept root are the solver's kept ones.
-pub const SAMPLES_PER_ROLL: usize = 32;
+/// Grid samples per revolution of total roll over flat ground (a terrain
+/// gets the solver's grid, [`super::masses_of`]): a sixth of the solver's,
+/// at least ~9 per revolution of the release angle where the roll is
+/// fastest. A near-tangent pair of roots that this grid cannot separate is
+/// one run's extremum near zero, which step 1 locates. `tests/it/uncertainty`
+/// checks, at 780 drawn points of five cases, the same scenarios, kept
+/// roots and masses (within 8e-5 of the total) as on the solver's grid.
+pub const SAMPLES_PER_ROLL: usize = 16;
 /// How many σ_R either side of the documented rest position the density is
 /// integrated over.
 pub const WINDOW_SD: f64 = 7.0;
@@ -81,6 +94,14 @@ const S_TOLERANCE: f64 = 1e-13;
 /// there is e^−24.5 of its peak, so an edge between 6.75 and 7.25 σ_R
 /// changes a mass by less than 1.6e-11 of it.
 const EDGE_TOLERANCE_SD: f64 = 0.25;
+
+/// Where Laplace's method checks F against its quartic, in σ_R either side
+/// of the root: beyond it F is above 6.9 σ_R, where the density is below
+/// 5e-11 of its peak.
+const LAPLACE_CHECK_SD: f64 = 7.0;
+/// How far F may be from the quartic at ±[`LAPLACE_CHECK_SD`], in σ_R: a
+/// fifth-order term that large changes the mass by less than 2e-5 of it.
+const LAPLACE_END_TOLERANCE_SD: f64 = 0.02;
 
 /// The posterior density of one occupant at one parameter point.
 pub struct Density<'a> {
@@ -123,6 +144,14 @@ pub struct ScenarioMass {
     pub nodes: Vec<Node>,
 }
 
+/// A crossing's window integrated by Laplace's method.
+struct Smooth {
+    root: f64,
+    kept_root: bool,
+    mass: f64,
+    nodes: Vec<Node>,
+}
+
 /// The density and what the evidence says, at one s.
 #[derive(Debug, Clone, Copy)]
 struct Point {
@@ -131,7 +160,14 @@ struct Point {
     density: f64,
     kept: bool,
     roll: f64,
+    /// F, m.
+    residual: f64,
+    /// The prior density in s, π(t) dt/ds.
+    prior: f64,
 }
+
+/// Room for a run's points: half a revolution at [`SAMPLES_PER_ROLL`].
+const RUN_CAPACITY: usize = SAMPLES_PER_ROLL / 2 + 4;
 
 /// A monotone run of F between sampled (or located) extrema.
 struct Run {
@@ -154,7 +190,8 @@ impl Run {
             } else {
                 Flank::Falling
             },
-            points: std::mem::take(points),
+            // The next run starts with room for a typical run's points.
+            points: std::mem::replace(points, Vec::with_capacity(RUN_CAPACITY)),
             peak_index: if rising { end } else { start },
         }
     }
@@ -200,7 +237,8 @@ impl<'a> Density<'a> {
         let duration = self.duration;
         let state = model.motion.state(duration * s * s);
         let ejection = model.eject_from(&state);
-        let z = self.residual.of(&ejection) / self.rest_sd;
+        let residual = self.residual.of(&ejection);
+        let z = residual / self.rest_sd;
         let prior = match self.prior {
             Prior::Time => self.prior_scale,
             Prior::Roll => state.roll_rate * self.prior_scale,
@@ -216,11 +254,14 @@ impl<'a> Density<'a> {
             launch_radius: model.occupant.launch_radius,
             direction_error,
         };
+        let prior = prior * 2.0 * duration * s;
         Point {
             s,
-            density: prior * normal * 2.0 * duration * s,
+            density: prior * normal,
             kept: !verdict::excludes(&judged, self.evidence),
             roll: ejection.roll_number(),
+            residual,
+            prior,
         }
     }
 
@@ -240,10 +281,19 @@ impl<'a> Density<'a> {
             let (first, last) = (run.points[0].1, run.points[run.points.len() - 1].1);
             // A sign change is a root only where F is zero, as the solver
             // requires ([`REST_TOLERANCE`]): not across a step of a terrain.
-            let root = ((first < 0.0) != (last < 0.0) && first != 0.0 && last != 0.0)
-                .then(|| self.root_in(&run))
-                .flatten()
-                .filter(|&r| self.f(r).abs() <= REST_TOLERANCE);
+            let straddles = (first < 0.0) != (last < 0.0) && first != 0.0 && last != 0.0;
+            let smooth = if straddles {
+                self.smooth_window(&run, grid)
+            } else {
+                None
+            };
+            let root = match &smooth {
+                Some(w) => Some(w.root),
+                None => straddles
+                    .then(|| self.root_in(&run))
+                    .flatten()
+                    .filter(|&r| self.f(r).abs() <= REST_TOLERANCE),
+            };
             let crosses = root.is_some();
             let peak_t = self.time(grid.s[run.peak_index]);
             let revolution = revolution(self.model.motion.roll_angle(peak_t) + portal, portal);
@@ -252,38 +302,13 @@ impl<'a> Density<'a> {
             if crosses {
                 *before += 1;
             }
-            let edge_tolerance = EDGE_TOLERANCE_SD * self.rest_sd;
-            let Some((lo, hi)) = window(&run, band, edge_tolerance, &|s| self.f(s)) else {
+            let integrated = match smooth {
+                Some(w) => Some((w.mass, w.kept_root, w.nodes)),
+                None => self.integrate_run(&run, root, grid, band),
+            };
+            let Some((mass, kept_root, nodes)) = integrated else {
                 continue;
             };
-            let mut cuts = vec![lo];
-            if let Some(r) = root
-                && r > lo
-                && r < hi
-            {
-                cuts.push(r);
-            }
-            cuts.extend(
-                grid.s
-                    .iter()
-                    .zip(&grid.at_knot)
-                    .filter(|&(&s, &knot)| knot && s > lo && s < hi)
-                    .map(|(&s, _)| s),
-            );
-            cuts.push(hi);
-            cuts.sort_by(f64::total_cmp);
-            cuts.dedup();
-            let ends: Vec<Point> = cuts.iter().map(|&c| self.point(c)).collect();
-            let mut nodes = Vec::with_capacity(16 * ends.len());
-            let mut mass = 0.0;
-            for pair in ends.windows(2) {
-                mass += self.integrate_piece(pair[0], pair[1], &mut nodes);
-            }
-            let kept_root = root.is_some_and(|r| {
-                ends.iter()
-                    .find(|p| p.s == r)
-                    .map_or_else(|| self.point(r).kept, |p| p.kept)
-            });
             if mass <= 0.0 && !kept_root {
                 continue;
             }
@@ -310,6 +335,197 @@ impl<'a> Density<'a> {
         out
     }
 
+    /// The mass of `run` (with its `root`, if any) by adaptive quadrature
+    /// over the window where |F| ≤ `band`: the mass, whether the root is
+    /// kept, and the nodes; `None` when F stays outside the band.
+    fn integrate_run(
+        &self,
+        run: &Run,
+        root: Option<f64>,
+        grid: &Grid,
+        band: f64,
+    ) -> Option<(f64, bool, Vec<Node>)> {
+        let edge_tolerance = EDGE_TOLERANCE_SD * self.rest_sd;
+        let (lo, hi) = window(run, band, edge_tolerance, &|s| self.f(s))?;
+        let mut cuts = vec![lo];
+        if let Some(r) = root
+            && r > lo
+            && r < hi
+        {
+            cuts.push(r);
+        }
+        cuts.extend(
+            grid.s
+                .iter()
+                .zip(&grid.at_knot)
+                .filter(|&(&s, &knot)| knot && s > lo && s < hi)
+                .map(|(&s, _)| s),
+        );
+        cuts.push(hi);
+        cuts.sort_by(f64::total_cmp);
+        cuts.dedup();
+        let ends: Vec<Point> = cuts.iter().map(|&c| self.point(c)).collect();
+        let mut nodes = Vec::with_capacity(16 * ends.len());
+        let mut mass = 0.0;
+        for pair in ends.windows(2) {
+            mass += self.integrate_piece(pair[0], pair[1], &mut nodes);
+        }
+        let kept_root = root.is_some_and(|r| {
+            ends.iter()
+                .find(|p| p.s == r)
+                .map_or_else(|| self.point(r).kept, |p| p.kept)
+        });
+        Some((mass, kept_root, nodes))
+    }
+
+    /// The window of a crossing `run` by Laplace's method ([`laplace`]),
+    /// or `None` wherever one of its conditions fails: the terrain is flat;
+    /// the five-point stencil about a point within σ_R of the root, the root
+    /// and the window's ends at ±[`LAPLACE_CHECK_SD`] lie inside the run,
+    /// with no knot of the motion within them; the quartic's root (after
+    /// one Newton step on F itself if needed) has |F| ≤ [`REST_TOLERANCE`],
+    /// the solver's test of a root; the expansion's terms are small; F at
+    /// the ends is the quartic's to within [`LAPLACE_END_TOLERANCE_SD`]; and
+    /// the evidence gives the same answer at all eight or nine points.
+    fn smooth_window(&self, run: &Run, grid: &Grid) -> Option<Smooth> {
+        if !self.model.terrain.is_flat() {
+            return None;
+        }
+        let sd = self.rest_sd;
+        let pair = run
+            .points
+            .windows(2)
+            .find(|p| (p[0].1 < 0.0) != (p[1].1 < 0.0))?;
+        let (centre_point, slope) = self.near_root(pair[0], pair[1])?;
+        let centre = centre_point.s;
+        let step = sd / slope.abs();
+        let (run_start, run_end) = (run.points[0].0, run.points[run.points.len() - 1].0);
+        let inside = |s: f64| s > run_start && s < run_end && s > 0.0 && s < 1.0;
+        if !(step.is_finite() && inside(centre - 2.0 * step) && inside(centre + 2.0 * step)) {
+            return None;
+        }
+        let stencil = [-2.0, -1.0, 0.0, 1.0, 2.0].map(|k| {
+            if k == 0.0 {
+                centre_point
+            } else {
+                self.point(centre + k * step)
+            }
+        });
+        let g = laplace::quartic(stencil.map(|p| p.residual / sd));
+        let u1 = laplace::root(&g, 2.0)?;
+        // The quartic's root, or one Newton step on F itself from it.
+        let first = self.point(centre + u1 * step);
+        let (u2, root) = if first.residual.abs() <= REST_TOLERANCE {
+            (u1, first)
+        } else {
+            let u2 = u1 - first.residual / sd / laplace::slope(&g, u1);
+            (u2, self.point(centre + u2 * step))
+        };
+        if root.residual.abs() > REST_TOLERANCE {
+            return None;
+        }
+        let about_root = laplace::shifted(&g, u2);
+        let expansion = laplace::Expansion::new(
+            &about_root,
+            &laplace::shifted(&laplace::quartic(stencil.map(|p| p.prior)), u2),
+        );
+        let (t2, t4, size) = expansion.terms();
+        if t2.abs() > laplace::MAX_SECOND_ORDER || size > laplace::MAX_FOURTH_ORDER {
+            return None;
+        }
+        // δ in s, and the window's ends.
+        let delta = step / about_root[1].abs();
+        let (lo, hi) = (
+            root.s - LAPLACE_CHECK_SD * delta,
+            root.s + LAPLACE_CHECK_SD * delta,
+        );
+        if !(inside(lo) && inside(hi)) {
+            return None;
+        }
+        if grid
+            .s
+            .iter()
+            .zip(&grid.at_knot)
+            .any(|(&s, &knot)| knot && s > lo && s < hi)
+        {
+            return None;
+        }
+        let ends = [lo, hi].map(|s| self.point(s));
+        let matches = ends.iter().all(|p| {
+            let modelled = laplace::value(&g, (p.s - centre) / step);
+            (p.residual / sd - modelled).abs() <= LAPLACE_END_TOLERANCE_SD
+        });
+        let kept = root.kept;
+        if !matches || stencil.iter().chain(&ends).any(|p| p.kept != kept) {
+            return None;
+        }
+        let mass = if kept {
+            root.prior * delta / sd * (1.0 + t2 + t4)
+        } else {
+            0.0
+        };
+        // The roll number moves linearly across a window this narrow.
+        let roll_rate = (stencil[3].roll - stencil[1].roll) / (2.0 * step);
+        let share = mass / laplace::SPREAD_NODES.len() as f64;
+        let nodes = laplace::SPREAD_NODES
+            .iter()
+            .map(|&z| {
+                let s = root.s + delta * expansion.inverse(z);
+                Node {
+                    s,
+                    roll: root.roll + roll_rate * (s - root.s),
+                    mass: share,
+                }
+            })
+            .collect();
+        Some(Smooth {
+            root: root.s,
+            kept_root: kept,
+            mass,
+            nodes,
+        })
+    }
+
+    /// A point within σ_R of the root between `a` and `b` ((s, F) of
+    /// opposite signs), by the Illinois method, and F's slope there from
+    /// the last two points evaluated; `None` if eight steps do not get there.
+    fn near_root(&self, a: (f64, f64), b: (f64, f64)) -> Option<(Point, f64)> {
+        let sd = self.rest_sd;
+        // The bracket with its true values, and the values Illinois halves.
+        let (mut a, mut b) = (a, b);
+        let (mut ga, mut gb) = (a.1, b.1);
+        let mut previous = a;
+        let mut side = 0;
+        for _ in 0..8 {
+            let s = (a.0 * gb - b.0 * ga) / (gb - ga);
+            if !(s > a.0.min(b.0) && s < a.0.max(b.0)) {
+                return None;
+            }
+            let p = self.point(s);
+            let slope = (p.residual - previous.1) / (p.s - previous.0);
+            if p.residual.abs() <= sd {
+                return Some((p, slope));
+            }
+            previous = (p.s, p.residual);
+            if (p.residual < 0.0) == (a.1 < 0.0) {
+                a = (p.s, p.residual);
+                ga = p.residual;
+                if side == -1 {
+                    gb /= 2.0;
+                }
+                side = -1;
+            } else {
+                b = (p.s, p.residual);
+                gb = p.residual;
+                if side == 1 {
+                    ga /= 2.0;
+                }
+                side = 1;
+            }
+        }
+        None
+    }
+
     /// F's runs on the grid, cut at its extrema; the extrema that may come
     /// within `band` of zero located.
     fn runs(&self, grid: &Grid, band: f64) -> Vec<Run> {
@@ -329,8 +545,9 @@ impl<'a> Density<'a> {
                 previous.unwrap_or(true)
             });
         }
-        let mut runs = Vec::new();
-        let mut points = vec![(s[0], values[0])];
+        let mut runs = Vec::with_capacity(n / (SAMPLES_PER_ROLL / 4) + 2);
+        let mut points = Vec::with_capacity(RUN_CAPACITY);
+        points.push((s[0], values[0]));
         let mut start_index = 0;
         for i in 1..=n {
             let turns = i < n && rising[i] != rising[i - 1];
@@ -348,7 +565,7 @@ impl<'a> Density<'a> {
                 let (at, value) = if values[i].abs() - step <= band {
                     let sign = if rising[i - 1] { -1.0 } else { 1.0 };
                     let mut g = |x: f64| sign * self.f(x);
-                    let (x, gx) = roots::golden_minimum(&mut g, s[i - 1], s[i + 1], 1e-10);
+                    let (x, gx) = roots::brent_minimum(&mut g, s[i - 1], s[i + 1], 1e-10);
                     // Never worse than the sample itself (g = sign·F is minimised).
                     if gx <= sign * values[i] {
                         (x, sign * gx)

@@ -28,11 +28,13 @@
 
 pub mod density;
 pub mod draw;
+pub mod laplace;
 pub mod quadrature;
 pub mod summary;
 pub mod tornado;
 
 use std::collections::BTreeMap;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use rayon::prelude::*;
 
@@ -111,12 +113,16 @@ impl RollDensity {
         }
     }
 
-    fn add(&mut self, id: ScenarioId, roll: f64, mass: f64) {
+    /// Adds the mass of each of a scenario's `nodes` to its roll bin.
+    fn add(&mut self, id: ScenarioId, nodes: &[density::Node]) {
+        let max_roll = self.max_roll;
         let bins = self
             .by_scenario
             .entry(id)
             .or_insert_with(|| vec![0.0; ROLL_BINS]);
-        bins[Self::bin_of(self.max_roll, roll)] += mass;
+        for node in nodes {
+            bins[Self::bin_of(max_roll, node.roll)] += node.mass;
+        }
     }
 
     /// The bin of `roll` over [0, `max_roll`], the ends clamped into the
@@ -190,21 +196,48 @@ pub struct CaseUncertainty {
 
 /// Runs the Monte Carlo for every occupant of `case` under `settings`;
 /// `progress` is told how many draws are done, of how many (an estimate for
-/// `draws: auto`).
+/// `draws: auto`), over all occupants. The occupants run at once, so that
+/// one's summary overlaps another's draws; each is a pure function of its
+/// own draws, collected in occupant order.
 pub fn run(
     case: &Case,
     settings: &Uncertainty,
     progress: &(dyn Fn(u64, u64) + Sync),
 ) -> CaseUncertainty {
+    let progress = Progress {
+        report: progress,
+        done: AtomicU64::new(0),
+        expected: AtomicU64::new(0),
+    };
     let occupants = case
         .occupants
-        .iter()
+        .par_iter()
         .enumerate()
-        .map(|(index, o)| run_occupant(case, settings, index, o, progress))
+        .map(|(index, o)| run_occupant(case, settings, index, o, &progress))
         .collect();
     CaseUncertainty {
         settings: *settings,
         occupants,
+    }
+}
+
+/// The draws done and expected over every occupant of a run.
+struct Progress<'a> {
+    report: &'a (dyn Fn(u64, u64) + Sync),
+    done: AtomicU64,
+    expected: AtomicU64,
+}
+
+impl Progress<'_> {
+    /// `n` more draws are expected.
+    fn expect(&self, n: usize) {
+        self.expected.fetch_add(n as u64, Ordering::Relaxed);
+    }
+
+    /// `n` more draws are done.
+    fn advance(&self, n: u64) {
+        let now = self.done.fetch_add(n, Ordering::Relaxed) + n;
+        (self.report)(now, self.expected.load(Ordering::Relaxed).max(now));
     }
 }
 
@@ -213,7 +246,7 @@ fn run_occupant(
     settings: &Uncertainty,
     index: usize,
     occupant: &Occupant,
-    progress: &(dyn Fn(u64, u64) + Sync),
+    progress: &Progress,
 ) -> OccupantUncertainty {
     let rest_sd = occupant.rest_sd(settings);
     let parameters = draw::brackets(case, occupant);
@@ -232,24 +265,25 @@ fn run_occupant(
     let mut draws = Vec::new();
     let mut density = RollDensity::new(max_roll);
     let (mut batches, mut stabilised) = (0, true);
-    let done = std::sync::atomic::AtomicU64::new(0);
-    let report = |n: u64, total: u64| {
-        let now = done.fetch_add(n, std::sync::atomic::Ordering::Relaxed) + n;
-        progress(now, total);
-    };
+    let report = |n: u64| progress.advance(n);
     match settings.draws {
         Draws::Fixed(n) => {
-            let (outcomes, d) = job.draws(0..n, &|k| report(k, n as u64));
+            progress.expect(n);
+            let (outcomes, d) = job.draws(0..n, &report);
             draws = outcomes;
             density.merge(d);
         }
         Draws::Auto { tolerance } => {
             stabilised = false;
             let mut batch_probabilities: Vec<BTreeMap<ScenarioId, f64>> = Vec::new();
+            // At least two batches, then one more at a time.
+            progress.expect(2 * BATCH_DRAWS);
             while batches < MAX_BATCHES {
+                if batches >= 2 {
+                    progress.expect(BATCH_DRAWS);
+                }
                 let start = batches * BATCH_DRAWS;
-                let estimate = ((batches + 1).max(2) * BATCH_DRAWS) as u64;
-                let (outcomes, d) = job.draws(start..start + BATCH_DRAWS, &|k| report(k, estimate));
+                let (outcomes, d) = job.draws(start..start + BATCH_DRAWS, &report);
                 batch_probabilities.push(summary::probabilities(&outcomes));
                 draws.extend(outcomes);
                 density.merge(d);
@@ -345,9 +379,7 @@ impl Job<'_> {
         let scenarios = masses
             .into_iter()
             .map(|m| {
-                for node in &m.nodes {
-                    density.add(m.id, node.roll, node.mass);
-                }
+                density.add(m.id, &m.nodes);
                 let pick = (m.mass > 0.0).then(|| {
                     let s = pick_s(&m.nodes, stream.uniform() * m.mass);
                     let candidate = residual.candidate(Root {
@@ -374,19 +406,38 @@ impl Job<'_> {
 }
 
 /// Every scenario's mass for `model` (an occupant at one parameter point)
-/// under the evidence `context`, σ_R = `rest_sd` and `prior`.
+/// under the evidence `context`, σ_R = `rest_sd` and `prior`: on
+/// [`density::SAMPLES_PER_ROLL`] samples per roll over flat ground, and on
+/// the solver's grid over a terrain, where the residual steps at the
+/// terrain's vertices and two crossings beside a step can lie closer
+/// together than the coarser grid separates (a test found one on
+/// `cases/embankment.yaml`).
 pub fn masses_of(
     model: &CornerModel,
     context: &verdict::Context,
     rest_sd: f64,
     prior: crate::case::Prior,
 ) -> Vec<density::ScenarioMass> {
+    let samples_per_roll = if model.terrain.is_flat() {
+        density::SAMPLES_PER_ROLL
+    } else {
+        crate::solve::SAMPLES_PER_ROLL
+    };
+    masses_on_grid(model, context, rest_sd, prior, samples_per_roll)
+}
+
+/// [`masses_of`] on a search grid of `samples_per_roll` samples per
+/// revolution (the Monte Carlo uses [`density::SAMPLES_PER_ROLL`]; a test
+/// compares it with the solver's denser grid).
+pub fn masses_on_grid(
+    model: &CornerModel,
+    context: &verdict::Context,
+    rest_sd: f64,
+    prior: crate::case::Prior,
+    samples_per_roll: usize,
+) -> Vec<density::ScenarioMass> {
     let grid = crate::solve::with_ground_events(
-        crate::solve::search_grid_with(
-            model.motion.as_ref(),
-            &model.terrain,
-            density::SAMPLES_PER_ROLL,
-        ),
+        crate::solve::search_grid_with(model.motion.as_ref(), &model.terrain, samples_per_roll),
         model,
     );
     let residual = Residual {
@@ -396,21 +447,22 @@ pub fn masses_of(
     density::Density::new(residual, rest_sd, prior, context).masses(&grid)
 }
 
-/// The s at which the nodes' cumulative mass reaches `target`, linear
-/// between neighbouring nodes: the inverse CDF of the scenario's posterior
-/// over s on its quadrature nodes.
+/// The node at which the nodes' cumulative mass reaches `target`: the
+/// inverse CDF of the scenario's posterior over s on its nodes, which carry
+/// it as point masses (a node's mass is its share of the integral).
 fn pick_s(nodes: &[density::Node], target: f64) -> f64 {
     let mut cumulative = 0.0;
-    let mut previous = nodes.first().map_or(0.0, |n| n.s);
     for node in nodes {
-        if node.mass > 0.0 && cumulative + node.mass >= target {
-            let fraction = ((target - cumulative) / node.mass).clamp(0.0, 1.0);
-            return previous + fraction * (node.s - previous);
-        }
         cumulative += node.mass;
-        previous = node.s;
+        if node.mass > 0.0 && cumulative >= target {
+            return node.s;
+        }
     }
-    previous
+    nodes
+        .iter()
+        .rev()
+        .find(|n| n.mass > 0.0)
+        .map_or(0.0, |n| n.s)
 }
 
 /// The model of `occupant` at a parameter point, `None` when the vehicle's

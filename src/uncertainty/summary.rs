@@ -4,6 +4,8 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
+use rayon::prelude::*;
+
 use super::{DrawOutcome, RollDensity};
 use crate::case::Occupant;
 use crate::solve::scenario::ScenarioId;
@@ -120,8 +122,12 @@ pub fn summarise(
     let totals: Vec<f64> = draws.iter().map(DrawOutcome::total_mass).collect();
     let total: f64 = totals.iter().sum();
     let mean_total = total / n as f64;
+    // Scenarios are summarised in parallel; each is a pure function of the
+    // draws, collected in the order of `ids`, so the result does not
+    // depend on the number of threads.
+    let ids: Vec<ScenarioId> = ids.into_iter().collect();
     let scenarios = ids
-        .iter()
+        .par_iter()
         .map(|&id| {
             let masses: Vec<f64> = draws
                 .iter()
@@ -164,7 +170,7 @@ pub fn summarise(
                 std::array::from_fn(|q| {
                     let mut weighted: Vec<(f64, f64)> =
                         picks.iter().map(|(p, w)| (p[q], *w)).collect();
-                    weighted.sort_by(|a, b| a.0.total_cmp(&b.0));
+                    weighted.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
                     Interval {
                         low: weighted_quantile(&weighted, 0.025),
                         median: weighted_quantile(&weighted, 0.5),

@@ -1,8 +1,9 @@
 //! Draws: byte-identical results on 1 and 2 threads, seeds that agree
 //! within their standard errors, parameters that follow their stated
 //! distributions (Kolmogorov–Smirnov), a samples file whose masses imply
-//! the reported probabilities, and kept roots that agree with the solver's
-//! at every corner.
+//! the reported probabilities, kept roots that agree with the solver's at
+//! every corner, and masses on the Monte Carlo's search grid that are the
+//! ones on the solver's three times denser grid.
 
 use std::collections::BTreeMap;
 
@@ -11,6 +12,16 @@ use ejreport::export::uncertainty::{samples_csv, to_json};
 use ejreport::uncertainty::{self, CaseUncertainty};
 
 use crate::common::repo;
+
+/// Shipped cases over flat ground with every kind of evidence, a curving
+/// path, drag segments and roll marks.
+const FLAT_CASES: [&str; 5] = [
+    "cases/expedition-dolly.yaml",
+    "cases/evidence-glazing.yaml",
+    "cases/evidence-obstacle.yaml",
+    "cases/evidence-curve.yaml",
+    "cases/roll-marks.yaml",
+];
 
 fn validation(draws: usize, seed: u64) -> Case {
     let text = std::fs::read_to_string(repo("cases/expedition-dolly.yaml")).unwrap();
@@ -232,14 +243,7 @@ fn drawn_parameters_follow_their_distributions() {
 
 #[test]
 fn kept_roots_at_the_corners_are_the_solvers_kept_scenarios() {
-    for file in [
-        "cases/expedition-dolly.yaml",
-        "cases/evidence-glazing.yaml",
-        "cases/evidence-obstacle.yaml",
-        "cases/evidence-curve.yaml",
-        "cases/roll-marks.yaml",
-        "cases/embankment.yaml",
-    ] {
+    for file in FLAT_CASES.iter().chain(&["cases/embankment.yaml"]) {
         let case = crate::common::case(&repo(file));
         let settings = case
             .uncertainty
@@ -285,6 +289,58 @@ fn kept_roots_at_the_corners_are_the_solvers_kept_scenarios() {
             }
         }
     }
+}
+
+/// Over flat ground the Monte Carlo samples the residual 16 times per roll,
+/// the solver 96 times: at drawn parameter points of five shipped cases
+/// (the validation case's smooth windows and every kind of fallback:
+/// evidence edges, a curving path, drag segments and roll marks), the two
+/// grids give the same scenarios, the same kept roots and the same masses
+/// to within the quadrature's accuracy. (Over a terrain the Monte Carlo
+/// uses the solver's grid: see `uncertainty::masses_of`.)
+#[test]
+fn the_monte_carlo_grid_gives_the_masses_of_the_solvers_grid() {
+    let (mut compared, mut worst) = (0, 0.0_f64);
+    for file in FLAT_CASES {
+        let case = crate::common::case(&repo(file));
+        assert!(case.terrain.is_flat(), "{file}");
+        let settings = case
+            .uncertainty
+            .unwrap_or_else(|| ejreport::case::Uncertainty::defaults(case.units));
+        for (index, occupant) in case.occupants.iter().enumerate() {
+            let context = ejreport::verdict::Context::for_occupant(&case, occupant);
+            let brackets = uncertainty::draw::brackets(&case, occupant);
+            let rest_sd = occupant.rest_sd(&settings);
+            for k in 0..60 {
+                let mut stream = uncertainty::draw::Stream::new(7, index, k);
+                let p = uncertainty::draw::draw(&brackets, &mut stream);
+                let Some(model) = uncertainty::model_at(&case, occupant, &p) else {
+                    continue;
+                };
+                let masses = |per_roll| {
+                    uncertainty::masses_on_grid(&model, &context, rest_sd, settings.prior, per_roll)
+                };
+                let (coarse, dense) = (
+                    masses(uncertainty::density::SAMPLES_PER_ROLL),
+                    masses(ejreport::solve::SAMPLES_PER_ROLL),
+                );
+                let at = format!("{file} {} draw {k}", occupant.id);
+                let names = |m: &[uncertainty::density::ScenarioMass]| -> Vec<(String, bool)> {
+                    m.iter().map(|m| (m.id.to_string(), m.kept_root)).collect()
+                };
+                assert_eq!(names(&coarse), names(&dense), "{at}");
+                let total: f64 = dense.iter().map(|m| m.mass).sum();
+                for (a, b) in coarse.iter().zip(&dense) {
+                    let share = (a.mass - b.mass).abs() / total;
+                    worst = worst.max(share);
+                    assert!(share <= 2e-4, "{at} {}: {} vs {}", a.id, a.mass, b.mass);
+                }
+                compared += 1;
+            }
+        }
+    }
+    assert!(compared >= 400, "{compared} draws compared");
+    eprintln!("{compared} draws; worst difference of a scenario's mass {worst:.1e} of the total");
 }
 
 #[test]

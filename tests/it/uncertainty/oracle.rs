@@ -14,6 +14,10 @@ use crate::common::repo;
 
 /// The largest relative difference of a total mass the issue allows.
 const TOTAL_TOLERANCE: f64 = 1e-3;
+/// What ejreport's method achieves (5.3e-5 measured), with room: a larger
+/// difference means its Laplace path or its quadrature lost accuracy, even
+/// if the issue's tolerance still holds.
+const METHOD_ACCURACY: f64 = 2e-4;
 
 #[test]
 fn masses_match_the_independent_quadrature() {
@@ -106,6 +110,10 @@ fn masses_match_the_independent_quadrature() {
         }
     }
     assert!(points >= 100, "{points} points");
+    assert!(
+        worst_total <= METHOD_ACCURACY,
+        "worst relative total {worst_total:.2e} ({worst_at})"
+    );
     assert!(rootless >= 1, "no point with mass but no root");
     eprintln!(
         "{points} points; worst relative total {worst_total:.2e} ({worst_at}), worst scenario share {worst_share:.2e}"
