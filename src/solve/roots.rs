@@ -1,5 +1,5 @@
-//! Bracketed one-dimensional numerics: Brent's root finder, a
-//! golden-section extremum search and Brent's extremum search.
+//! Bracketed one-dimensional numerics: Brent's root finder, the Illinois
+//! method, a golden-section extremum search and Brent's extremum search.
 //!
 //! These are generic over any continuous function; they know nothing of the
 //! model. The candidate solver ([`crate::solve`]) decides where to look.
@@ -82,6 +82,68 @@ pub fn brent(
         fb = f(b);
     }
     b
+}
+
+/// Two points (s, g) of opposite signs.
+pub type Bracket = ((f64, f64), (f64, f64));
+
+/// A point the Illinois method reached ([`illinois`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Reached<T> {
+    pub s: f64,
+    /// g(s), within the tolerance of zero.
+    pub value: f64,
+    /// What `g` gave beside its value at s.
+    pub payload: T,
+    /// The point evaluated before s (or the bracket's first end), with its
+    /// true value: with (s, value) a secant of g.
+    pub previous: (f64, f64),
+}
+
+/// The Illinois variant of regula falsi between `a` and `b` ((s, g) of
+/// opposite signs): converges superlinearly and keeps the bracket, halving
+/// the value kept at an end that stays twice in a row. `g` gives its value
+/// and a payload; stops at the first point with |g| ≤ `tolerance`, or
+/// gives the last bracket when an interpolant leaves it or after `steps`.
+pub fn illinois<T>(
+    g: &mut impl FnMut(f64) -> (f64, T),
+    mut a: (f64, f64),
+    mut b: (f64, f64),
+    tolerance: f64,
+    steps: usize,
+) -> Result<Reached<T>, Bracket> {
+    let mut previous = a;
+    let mut side = 0;
+    for _ in 0..steps {
+        let s = (a.0 * b.1 - b.0 * a.1) / (b.1 - a.1);
+        if !(s > a.0.min(b.0) && s < a.0.max(b.0)) {
+            break;
+        }
+        let (value, payload) = g(s);
+        if value.abs() <= tolerance {
+            return Ok(Reached {
+                s,
+                value,
+                payload,
+                previous,
+            });
+        }
+        previous = (s, value);
+        if (value < 0.0) == (a.1 < 0.0) {
+            a = (s, value);
+            if side == -1 {
+                b.1 /= 2.0;
+            }
+            side = -1;
+        } else {
+            b = (s, value);
+            if side == 1 {
+                a.1 /= 2.0;
+            }
+            side = 1;
+        }
+    }
+    Err((a, b))
 }
 
 /// Finds the minimiser of `f` on `[a, b]` by golden-section search, assuming
@@ -209,6 +271,32 @@ mod tests {
         let mut kink = |x: f64| (x - 0.71).abs();
         let (x, fx) = brent_minimum(&mut kink, 0.0, 1.0, 1e-10);
         assert!((x - 0.71).abs() < 1e-7 && fx < 1e-7, "{x}");
+    }
+
+    #[test]
+    fn illinois_reaches_the_tolerance_and_gives_a_secant() {
+        let mut calls = 0;
+        let mut g = |x: f64| {
+            calls += 1;
+            (x * x * x - 2.0, calls)
+        };
+        let r = illinois(&mut g, (0.0, -2.0), (2.0, 6.0), 1e-12, 100).unwrap();
+        assert!((r.s - 2f64.cbrt()).abs() < 1e-12);
+        assert_eq!(r.payload, calls);
+        // The secant through the last two points is g's slope near the root.
+        let slope = (r.value - r.previous.1) / (r.s - r.previous.0);
+        assert!((slope - 3.0 * 2f64.cbrt().powi(2)).abs() < 1e-3, "{slope}");
+        // Too few steps: the last bracket, still around the root.
+        let Err((a, b)) = illinois(
+            &mut |x: f64| (x * x * x - 2.0, ()),
+            (0.0, -2.0),
+            (2.0, 6.0),
+            1e-12,
+            2,
+        ) else {
+            panic!("two steps reached 1e-12");
+        };
+        assert!(a.0.min(b.0) < 2f64.cbrt() && 2f64.cbrt() < a.0.max(b.0));
     }
 
     #[test]

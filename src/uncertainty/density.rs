@@ -354,13 +354,7 @@ impl<'a> Density<'a> {
         {
             cuts.push(r);
         }
-        cuts.extend(
-            grid.s
-                .iter()
-                .zip(&grid.at_knot)
-                .filter(|&(&s, &knot)| knot && s > lo && s < hi)
-                .map(|(&s, _)| s),
-        );
+        cuts.extend(knots_within(grid, lo, hi));
         cuts.push(hi);
         cuts.sort_by(f64::total_cmp);
         cuts.dedup();
@@ -442,12 +436,7 @@ impl<'a> Density<'a> {
         if !(inside(lo) && inside(hi)) {
             return None;
         }
-        if grid
-            .s
-            .iter()
-            .zip(&grid.at_knot)
-            .any(|(&s, &knot)| knot && s > lo && s < hi)
-        {
+        if knots_within(grid, lo, hi).next().is_some() {
             return None;
         }
         let ends = [lo, hi].map(|s| self.point(s));
@@ -490,40 +479,14 @@ impl<'a> Density<'a> {
     /// opposite signs), by the Illinois method, and F's slope there from
     /// the last two points evaluated; `None` if eight steps do not get there.
     fn near_root(&self, a: (f64, f64), b: (f64, f64)) -> Option<(Point, f64)> {
-        let sd = self.rest_sd;
-        // The bracket with its true values, and the values Illinois halves.
-        let (mut a, mut b) = (a, b);
-        let (mut ga, mut gb) = (a.1, b.1);
-        let mut previous = a;
-        let mut side = 0;
-        for _ in 0..8 {
-            let s = (a.0 * gb - b.0 * ga) / (gb - ga);
-            if !(s > a.0.min(b.0) && s < a.0.max(b.0)) {
-                return None;
-            }
+        let mut g = |s: f64| {
             let p = self.point(s);
-            let slope = (p.residual - previous.1) / (p.s - previous.0);
-            if p.residual.abs() <= sd {
-                return Some((p, slope));
-            }
-            previous = (p.s, p.residual);
-            if (p.residual < 0.0) == (a.1 < 0.0) {
-                a = (p.s, p.residual);
-                ga = p.residual;
-                if side == -1 {
-                    gb /= 2.0;
-                }
-                side = -1;
-            } else {
-                b = (p.s, p.residual);
-                gb = p.residual;
-                if side == 1 {
-                    ga /= 2.0;
-                }
-                side = 1;
-            }
-        }
-        None
+            (p.residual, p)
+        };
+        let found = roots::illinois(&mut g, a, b, self.rest_sd, 8).ok()?;
+        let (s0, f0) = found.previous;
+        let slope = (found.value - f0) / (found.s - s0);
+        Some((found.payload, slope))
     }
 
     /// F's runs on the grid, cut at its extrema; the extrema that may come
@@ -758,39 +721,27 @@ fn window(run: &Run, band: f64, tolerance: f64, f: &dyn Fn(f64) -> f64) -> Optio
     (hi > lo).then_some((lo, hi))
 }
 
+/// The motion's knots on `grid` strictly between `lo` and `hi`.
+fn knots_within(grid: &Grid, lo: f64, hi: f64) -> impl Iterator<Item = f64> + '_ {
+    grid.s
+        .iter()
+        .zip(&grid.at_knot)
+        .filter(move |&(&s, &knot)| knot && s > lo && s < hi)
+        .map(|(&s, _)| s)
+}
+
 /// A point where `g` is within `tolerance` of zero, between `a` and `b`
-/// (s, g) of opposite signs: the Illinois variant of regula falsi, which
-/// converges superlinearly and keeps the bracket.
-fn edge(g: &dyn Fn(f64) -> f64, mut a: (f64, f64), mut b: (f64, f64), tolerance: f64) -> f64 {
+/// (s, g) of opposite signs ([`roots::illinois`]), or the middle of the
+/// last bracket if it does not get there.
+fn edge(g: &dyn Fn(f64) -> f64, a: (f64, f64), b: (f64, f64), tolerance: f64) -> f64 {
     if a.1.abs() <= tolerance {
         return a.0;
     }
     if b.1.abs() <= tolerance {
         return b.0;
     }
-    let mut side = 0;
-    for _ in 0..100 {
-        let s = (a.0 * b.1 - b.0 * a.1) / (b.1 - a.1);
-        if !(s > a.0.min(b.0) && s < a.0.max(b.0)) {
-            break;
-        }
-        let gs = g(s);
-        if gs.abs() <= tolerance {
-            return s;
-        }
-        if (gs < 0.0) == (a.1 < 0.0) {
-            a = (s, gs);
-            if side == -1 {
-                b.1 /= 2.0;
-            }
-            side = -1;
-        } else {
-            b = (s, gs);
-            if side == 1 {
-                a.1 /= 2.0;
-            }
-            side = 1;
-        }
+    match roots::illinois(&mut |s| (g(s), ()), a, b, tolerance, 100) {
+        Ok(found) => found.s,
+        Err((a, b)) => 0.5 * (a.0 + b.0),
     }
-    0.5 * (a.0 + b.0)
 }
