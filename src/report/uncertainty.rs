@@ -27,6 +27,8 @@ pub struct UncertaintyInfo {
     /// How many σ_R the density is integrated over either side.
     pub window_sd: f64,
     pub samples_per_roll: usize,
+    /// The largest roll between the Monte Carlo's samples over flat ground, rad.
+    pub max_roll_step: f64,
     pub bins: usize,
     pub occupants: Vec<OccupantPosterior>,
 }
@@ -138,6 +140,7 @@ pub fn context(analysis: &Analysis, alt: &AltTexts) -> Option<UncertaintyInfo> {
         prior: prior_name(settings.prior),
         window_sd: density::WINDOW_SD,
         samples_per_roll: density::SAMPLES_PER_ROLL,
+        max_roll_step: density::MAX_ROLL_STEP,
         bins: ROLL_BINS,
         occupants,
     })

@@ -183,19 +183,44 @@ pub fn golden_minimum(
 /// it converges superlinearly on a smooth minimum and never slower than
 /// golden section. Returns `(x, f(x))` with x within
 /// √ε·|x| + `tolerance` of the minimiser of a unimodal `f`.
-pub fn brent_minimum(
+pub fn brent_minimum(f: &mut impl FnMut(f64) -> f64, a: f64, b: f64, tolerance: f64) -> (f64, f64) {
+    let x = a + GOLDEN_SECTION * (b - a);
+    let fx = f(x);
+    localmin(f, a, b, [(x, fx); 3], 0.0, tolerance)
+}
+
+/// [`brent_minimum`] on a bracket `a` < `x` < `b` (each (point, f)) whose
+/// middle point is at or below both ends, as a sampled minimum is: the
+/// search starts from the parabola through the three, and needs no
+/// evaluation to begin.
+pub fn brent_minimum_bracketed(
+    f: &mut impl FnMut(f64) -> f64,
+    a: (f64, f64),
+    x: (f64, f64),
+    b: (f64, f64),
+    tolerance: f64,
+) -> (f64, f64) {
+    // w is the second-best point, v the third; the "step before last" is
+    // the bracket, so that the first step may be parabolic.
+    let (w, v) = if a.1 <= b.1 { (a, b) } else { (b, a) };
+    localmin(f, a.0, b.0, [x, w, v], b.0 - a.0, tolerance)
+}
+
+/// (3 − √5)/2: golden section's step.
+const GOLDEN_SECTION: f64 = 0.381_966_011_250_105_1;
+
+/// Brent's `localmin` on `[a, b]` from its best three points `[x, w, v]`
+/// (x the lowest) and the length `e` of the step before last.
+fn localmin(
     f: &mut impl FnMut(f64) -> f64,
     mut a: f64,
     mut b: f64,
+    [(mut x, mut fx), (mut w, mut fw), (mut v, mut fv)]: [(f64, f64); 3],
+    mut e: f64,
     tolerance: f64,
 ) -> (f64, f64) {
-    const GOLDEN: f64 = 0.381_966_011_250_105_1; // (3 − √5)/2
     let relative = f64::EPSILON.sqrt();
-    let mut x = a + GOLDEN * (b - a);
-    let (mut w, mut v) = (x, x);
-    let mut fx = f(x);
-    let (mut fw, mut fv) = (fx, fx);
-    let (mut d, mut e) = (0.0_f64, 0.0_f64);
+    let mut d = 0.0_f64;
     for _ in 0..200 {
         let m = 0.5 * (a + b);
         let tol = relative * x.abs() + tolerance;
@@ -226,7 +251,7 @@ pub fn brent_minimum(
             }
         } else {
             e = if x < m { b - x } else { a - x };
-            d = GOLDEN * e;
+            d = GOLDEN_SECTION * e;
         }
         let u = x + if d.abs() >= tol { d } else { tol.copysign(d) };
         let fu = f(u);
@@ -270,6 +295,51 @@ mod tests {
         assert!(calls < 20, "{calls} calls");
         let mut kink = |x: f64| (x - 0.71).abs();
         let (x, fx) = brent_minimum(&mut kink, 0.0, 1.0, 1e-10);
+        assert!((x - 0.71).abs() < 1e-7 && fx < 1e-7, "{x}");
+    }
+
+    #[test]
+    fn a_bracketed_start_finds_the_same_minimum_in_fewer_calls() {
+        let f = |x: f64| (x - 0.3).powi(2) + 0.1 * (x - 0.3).powi(3);
+        let (mut from_golden, mut from_bracket) = (0, 0);
+        let (x1, _) = brent_minimum(
+            &mut |x| {
+                from_golden += 1;
+                f(x)
+            },
+            0.2,
+            0.45,
+            1e-10,
+        );
+        // Three samples about the minimum, the middle one lowest.
+        let (x2, fx2) = brent_minimum_bracketed(
+            &mut |x| {
+                from_bracket += 1;
+                f(x)
+            },
+            (0.2, f(0.2)),
+            (0.32, f(0.32)),
+            (0.45, f(0.45)),
+            1e-10,
+        );
+        assert!(
+            (x1 - 0.3).abs() < 1e-8 && (x2 - 0.3).abs() < 1e-8,
+            "{x1} {x2}"
+        );
+        assert_eq!(fx2, f(x2));
+        assert!(
+            from_bracket < from_golden,
+            "{from_bracket} vs {from_golden}"
+        );
+        // A kink: the parabola is wrong, golden-section steps still get there.
+        let kink = |x: f64| (x - 0.71).abs();
+        let (x, fx) = brent_minimum_bracketed(
+            &mut |x| kink(x),
+            (0.5, 0.21),
+            (0.7, 0.01),
+            (0.9, 0.19),
+            1e-10,
+        );
         assert!((x - 0.71).abs() < 1e-7 && fx < 1e-7, "{x}");
     }
 

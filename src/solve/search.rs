@@ -229,6 +229,40 @@ pub struct Grid {
     pub at_knot: Vec<bool>,
 }
 
+impl Grid {
+    /// The samples of this grid that keep every step of `quantity` (a
+    /// non-decreasing function of s, given at each sample in `values`) at
+    /// most `max_step`, and no step longer than `max_merged` of the grid's
+    /// own: a sample is dropped where the next one is still within both of
+    /// the last one kept. The ends and the knots are always kept, and a
+    /// step of the grid itself larger than `max_step` is kept as it is.
+    pub fn thinned(&self, values: &[f64], max_step: f64, max_merged: usize) -> Grid {
+        let n = self.s.len();
+        let knot = |i: usize| self.at_knot.get(i).copied().unwrap_or(false);
+        let mut kept = Vec::with_capacity(n);
+        let mut last = 0;
+        for i in 0..n {
+            let keep = i == 0
+                || i + 1 == n
+                || knot(i)
+                || values[i + 1] - values[last] > max_step
+                || i + 1 - last > max_merged;
+            if keep {
+                kept.push(i);
+                last = i;
+            }
+        }
+        Grid {
+            s: kept.iter().map(|&i| self.s[i]).collect(),
+            at_knot: if self.at_knot.is_empty() {
+                Vec::new()
+            } else {
+                kept.iter().map(|&i| self.at_knot[i]).collect()
+            },
+        }
+    }
+}
+
 /// The search grid for a motion that lasts `duration` and rolls
 /// `total_roll_revolutions`: `samples_per_roll` per revolution (the solver
 /// uses [`SAMPLES_PER_ROLL`]), uniform in s, at least one revolution's
@@ -420,5 +454,43 @@ fn slope_sign(before: f64, after: f64) -> Flank {
         Flank::Falling
     } else {
         Flank::Tangent
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_thinned_grid_keeps_its_ends_its_knots_and_steps_below_the_limit() {
+        // values = 10 s² on s = 0, 0.1, ..., 1, with a knot at s = 0.1:
+        // 0, 0.1, 0.4, 0.9, 1.6, 2.5, ... Steps of at most 1 keep s = 0 and
+        // 0.1 (a knot), drop 0.2 (0.9 − 0.1 ≤ 1), keep 0.3 (1.6 − 0.1 > 1)
+        // and every later sample, whose own steps exceed 1.
+        let s: Vec<f64> = (0..=10).map(|i| i as f64 / 10.0).collect();
+        let values: Vec<f64> = s.iter().map(|x| 10.0 * x * x).collect();
+        let mut at_knot = vec![false; 11];
+        at_knot[1] = true;
+        let grid = Grid { s, at_knot };
+        let thinned = grid.thinned(&values, 1.0, 10);
+        let kept: Vec<usize> = [0, 1, 3, 4, 5, 6, 7, 8, 9, 10].into();
+        assert_eq!(
+            thinned.s,
+            kept.iter().map(|&i| grid.s[i]).collect::<Vec<_>>()
+        );
+        assert!(thinned.at_knot[1]);
+        assert_eq!(thinned.at_knot.iter().filter(|&&k| k).count(), 1);
+        // Without knots, a slowly growing quantity keeps only the ends.
+        let flat = Grid {
+            s: grid.s.clone(),
+            at_knot: Vec::new(),
+        };
+        let slow: Vec<f64> = values.iter().map(|v| v / 100.0).collect();
+        let thinned = flat.thinned(&slow, 1.0, 10);
+        assert_eq!(thinned.s, vec![0.0, 1.0]);
+        assert!(thinned.at_knot.is_empty());
+        // ... or every fourth sample when no step may merge more than four.
+        let thinned = flat.thinned(&slow, 1.0, 4);
+        assert_eq!(thinned.s, vec![0.0, 0.4, 0.8, 1.0]);
     }
 }

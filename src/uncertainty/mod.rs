@@ -40,7 +40,7 @@ use rayon::prelude::*;
 
 use crate::case::{Case, Draws, Occupant, Uncertainty};
 use crate::solve::scenario::ScenarioId;
-use crate::solve::search::Root;
+use crate::solve::search::{Grid, Root};
 use crate::solve::{Corner, CornerModel, Residual};
 use crate::verdict;
 pub use draw::Parameters;
@@ -406,29 +406,55 @@ impl Job<'_> {
 }
 
 /// Every scenario's mass for `model` (an occupant at one parameter point)
-/// under the evidence `context`, σ_R = `rest_sd` and `prior`: on
-/// [`density::SAMPLES_PER_ROLL`] samples per roll over flat ground, and on
-/// the solver's grid over a terrain, where the residual steps at the
-/// terrain's vertices and two crossings beside a step can lie closer
-/// together than the coarser grid separates (a test found one on
-/// `cases/embankment.yaml`).
+/// under the evidence `context`, σ_R = `rest_sd` and `prior`, on the Monte
+/// Carlo's search grid ([`search_grid`]).
 pub fn masses_of(
     model: &CornerModel,
     context: &verdict::Context,
     rest_sd: f64,
     prior: crate::case::Prior,
 ) -> Vec<density::ScenarioMass> {
-    let samples_per_roll = if model.terrain.is_flat() {
-        density::SAMPLES_PER_ROLL
-    } else {
-        crate::solve::SAMPLES_PER_ROLL
-    };
-    masses_on_grid(model, context, rest_sd, prior, samples_per_roll)
+    masses_on(&search_grid(model), model, context, rest_sd, prior)
 }
 
-/// [`masses_of`] on a search grid of `samples_per_roll` samples per
-/// revolution (the Monte Carlo uses [`density::SAMPLES_PER_ROLL`]; a test
-/// compares it with the solver's denser grid).
+/// The Monte Carlo's search grid for `model`. Over flat ground with a
+/// reconstructed motion (eqs. 1 to 7, drag segments, roll marks): the
+/// solver's kind of grid at [`density::SAMPLES_PER_ROLL`] samples per roll,
+/// thinned to steps of at most [`density::MAX_ROLL_STEP`] of roll and
+/// [`density::MAX_MERGED_STEPS`] of its own ([`Grid::thinned`]). Over a
+/// terrain, or with a measured history, the solver's grid: a terrain's
+/// residual steps at its vertices, and two crossings beside a step can lie
+/// closer together than the coarser grid separates (a test found one on
+/// `cases/embankment.yaml`); a history's roll need not slow with its
+/// translation, and on `cases/history.yaml` the coarse grid missed a near
+/// miss and put up to 1.4e-3 of a scenario's mass on another.
+pub fn search_grid(model: &CornerModel) -> Grid {
+    let motion = model.motion.as_ref();
+    if !model.terrain.is_flat() || motion.is_measured() {
+        return plain_grid(model, crate::solve::SAMPLES_PER_ROLL);
+    }
+    let grid = plain_grid(model, density::SAMPLES_PER_ROLL);
+    let duration = motion.duration();
+    let times: Vec<f64> = grid.s.iter().map(|&s| duration * s * s).collect();
+    grid.thinned(
+        &motion.roll_angles(&times),
+        density::MAX_ROLL_STEP,
+        density::MAX_MERGED_STEPS,
+    )
+}
+
+/// The solver's kind of search grid for `model` at `samples_per_roll`
+/// samples per revolution, uniform in s, with its knots and ground events.
+fn plain_grid(model: &CornerModel, samples_per_roll: usize) -> Grid {
+    crate::solve::with_ground_events(
+        crate::solve::search_grid_with(model.motion.as_ref(), &model.terrain, samples_per_roll),
+        model,
+    )
+}
+
+/// [`masses_of`] on the solver's kind of grid at `samples_per_roll`
+/// samples per revolution, not thinned (a test compares the Monte Carlo's
+/// grid with the solver's three times denser one).
 pub fn masses_on_grid(
     model: &CornerModel,
     context: &verdict::Context,
@@ -436,15 +462,27 @@ pub fn masses_on_grid(
     prior: crate::case::Prior,
     samples_per_roll: usize,
 ) -> Vec<density::ScenarioMass> {
-    let grid = crate::solve::with_ground_events(
-        crate::solve::search_grid_with(model.motion.as_ref(), &model.terrain, samples_per_roll),
+    masses_on(
+        &plain_grid(model, samples_per_roll),
         model,
-    );
+        context,
+        rest_sd,
+        prior,
+    )
+}
+
+fn masses_on(
+    grid: &Grid,
+    model: &CornerModel,
+    context: &verdict::Context,
+    rest_sd: f64,
+    prior: crate::case::Prior,
+) -> Vec<density::ScenarioMass> {
     let residual = Residual {
         model,
         target: &context.occupant.rest_position,
     };
-    density::Density::new(residual, rest_sd, prior, context).masses(&grid)
+    density::Density::new(residual, rest_sd, prior, context).masses(grid)
 }
 
 /// The node at which the nodes' cumulative mass reaches `target`: the

@@ -170,12 +170,9 @@ pub fn summarise(
                 std::array::from_fn(|q| {
                     let mut weighted: Vec<(f64, f64)> =
                         picks.iter().map(|(p, w)| (p[q], *w)).collect();
-                    weighted.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
-                    Interval {
-                        low: weighted_quantile(&weighted, 0.025),
-                        median: weighted_quantile(&weighted, 0.5),
-                        high: weighted_quantile(&weighted, 0.975),
-                    }
+                    let [low, median, high] =
+                        weighted_quantiles(&mut weighted, [0.025, 0.5, 0.975]);
+                    Interval { low, median, high }
                 })
             });
             ScenarioSummary {
@@ -205,18 +202,107 @@ pub fn summarise(
     }
 }
 
-/// The `q` quantile of values sorted with their weights: the first value at
-/// which the cumulative weight reaches q of the total.
-pub fn weighted_quantile(sorted: &[(f64, f64)], q: f64) -> f64 {
-    let total: f64 = sorted.iter().map(|p| p.1).sum();
-    let mut cumulative = 0.0;
-    for &(value, weight) in sorted {
-        cumulative += weight;
-        if cumulative >= q * total {
-            return value;
+/// The `qs` quantiles (each in [0, 1]) of weighted values (value,
+/// weight ≥ 0): for each q the smallest value at which the cumulative
+/// weight of the values up to it reaches q of the total, as a scan of the
+/// sorted values finds it. Found by selection (quickselect with three-way
+/// partitions, shared by all the quantiles: expected linear time), which
+/// reorders `values`; the values are finite.
+pub fn weighted_quantiles<const N: usize>(values: &mut [(f64, f64)], qs: [f64; N]) -> [f64; N] {
+    let total: f64 = values.iter().map(|p| p.1).sum();
+    let mut out = [f64::NAN; N];
+    let mut wanted: Vec<(usize, f64)> = qs.iter().map(|&q| q * total).enumerate().collect();
+    wanted.sort_by(|a, b| a.1.total_cmp(&b.1));
+    select(values, &mut wanted, &mut out, 0);
+    out
+}
+
+/// The quantile of [`weighted_quantiles`] for one q.
+pub fn weighted_quantile(values: &mut [(f64, f64)], q: f64) -> f64 {
+    weighted_quantiles(values, [q])[0]
+}
+
+/// Writes to `out[i]` the value at which the cumulative weight of `values`
+/// reaches `target`, for each (i, target) of `wanted` (increasing targets).
+fn select(values: &mut [(f64, f64)], wanted: &mut [(usize, f64)], out: &mut [f64], depth: u32) {
+    if wanted.is_empty() {
+        return;
+    }
+    // Small or unlucky (a run of poor pivots): scan the sorted values.
+    if values.len() <= 16 || depth >= 64 {
+        values.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+        for &mut (i, target) in wanted {
+            let mut cumulative = 0.0;
+            out[i] = values.last().map_or(f64::NAN, |p| p.0);
+            for &(value, weight) in values.iter() {
+                cumulative += weight;
+                if cumulative >= target {
+                    out[i] = value;
+                    break;
+                }
+            }
+        }
+        return;
+    }
+    let pivot = median_of_three(values);
+    let (below, equal, below_weight, equal_weight) = partition(values, pivot);
+    let (left, rest) = values.split_at_mut(below);
+    let right = &mut rest[equal..];
+    // Targets reached before the pivot go left, at it are the pivot, past
+    // it go right (less what lies before).
+    let to_left = wanted
+        .iter()
+        .take_while(|w| below > 0 && below_weight >= w.1)
+        .count();
+    let (into_left, others) = wanted.split_at_mut(to_left);
+    let at_pivot = others
+        .iter()
+        .take_while(|w| below_weight + equal_weight >= w.1 || right.is_empty())
+        .count();
+    let (pivots, into_right) = others.split_at_mut(at_pivot);
+    for &mut (i, _) in pivots {
+        out[i] = pivot;
+    }
+    for w in into_right.iter_mut() {
+        w.1 -= below_weight + equal_weight;
+    }
+    select(left, into_left, out, depth + 1);
+    select(right, into_right, out, depth + 1);
+}
+
+/// The median of the first, middle and last values.
+fn median_of_three(values: &[(f64, f64)]) -> f64 {
+    let (a, b, c) = (
+        values[0].0,
+        values[values.len() / 2].0,
+        values[values.len() - 1].0,
+    );
+    a.max(b.min(c)).min(b.max(c))
+}
+
+/// Reorders `values` into those below `pivot`, those equal to it and those
+/// above it; returns how many are below and how many equal, and their
+/// weights.
+fn partition(values: &mut [(f64, f64)], pivot: f64) -> (usize, usize, f64, f64) {
+    // Dutch national flag: [0, lt) below, [lt, i) equal, [gt, end) above.
+    let (mut lt, mut i, mut gt) = (0, 0, values.len());
+    let (mut below_weight, mut equal_weight) = (0.0, 0.0);
+    while i < gt {
+        let (value, weight) = values[i];
+        if value < pivot {
+            below_weight += weight;
+            values.swap(lt, i);
+            lt += 1;
+            i += 1;
+        } else if value == pivot {
+            equal_weight += weight;
+            i += 1;
+        } else {
+            gt -= 1;
+            values.swap(i, gt);
         }
     }
-    sorted.last().map_or(f64::NAN, |p| p.0)
+    (lt, gt - lt, below_weight, equal_weight)
 }
 
 /// The highest-density region of the binned roll density that contains `roll`.
@@ -245,10 +331,65 @@ mod tests {
 
     #[test]
     fn weighted_quantiles_of_hand_values() {
-        let v = [(1.0, 1.0), (2.0, 1.0), (3.0, 2.0)];
-        assert_eq!(weighted_quantile(&v, 0.25), 1.0);
-        assert_eq!(weighted_quantile(&v, 0.5), 2.0);
-        assert_eq!(weighted_quantile(&v, 0.51), 3.0);
+        let mut v = [(3.0, 2.0), (1.0, 1.0), (2.0, 1.0)];
+        assert_eq!(weighted_quantile(&mut v, 0.25), 1.0);
+        assert_eq!(weighted_quantile(&mut v, 0.5), 2.0);
+        assert_eq!(weighted_quantile(&mut v, 0.51), 3.0);
+    }
+
+    /// The scan of the sorted values that the selection must agree with.
+    fn by_sorting(values: &[(f64, f64)], q: f64) -> f64 {
+        let mut sorted = values.to_vec();
+        sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let total: f64 = sorted.iter().map(|p| p.1).sum();
+        let mut cumulative = 0.0;
+        for &(value, weight) in &sorted {
+            cumulative += weight;
+            if cumulative >= q * total {
+                return value;
+            }
+        }
+        sorted.last().unwrap().0
+    }
+
+    #[test]
+    fn weighted_quantiles_by_selection_are_those_of_the_sorted_values() {
+        // Weights in eighths (exact sums, so the two orders of summation
+        // agree), values with many ties, zero weights, and sizes either
+        // side of the sorting cut-off; a sorted and a reversed input too.
+        let mut state = 12345_u64;
+        let mut next = move |m: u64| {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 33) % m
+        };
+        for &(n, distinct) in &[(5, 3), (17, 40), (200, 7), (1000, 1000), (5000, 50)] {
+            let mut values: Vec<(f64, f64)> = (0..n)
+                .map(|_| (next(distinct) as f64 * 0.5 - 3.0, next(9) as f64 / 8.0))
+                .collect();
+            values[0].1 += 1.0; // not all weights zero
+            let mut sorted = values.clone();
+            sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let reversed: Vec<_> = sorted.iter().rev().copied().collect();
+            for input in [values, sorted, reversed] {
+                let qs = [0.0, 0.025, 0.3, 0.5, 0.975, 1.0];
+                for q in qs {
+                    let mut work = input.clone();
+                    assert_eq!(
+                        weighted_quantile(&mut work, q),
+                        by_sorting(&input, q),
+                        "n {n}, q {q}"
+                    );
+                }
+                let mut work = input.clone();
+                assert_eq!(
+                    weighted_quantiles(&mut work, qs),
+                    qs.map(|q| by_sorting(&input, q)),
+                    "n {n}"
+                );
+            }
+        }
     }
 
     #[test]

@@ -291,13 +291,14 @@ fn kept_roots_at_the_corners_are_the_solvers_kept_scenarios() {
     }
 }
 
-/// Over flat ground the Monte Carlo samples the residual 16 times per roll,
-/// the solver 96 times: at drawn parameter points of five shipped cases
+/// Over flat ground the Monte Carlo samples the residual at most 40° of roll
+/// apart (16 times per roll, thinned where the roll is slow), the solver 96
+/// times per roll: at drawn parameter points of five shipped cases
 /// (the validation case's smooth windows and every kind of fallback:
 /// evidence edges, a curving path, drag segments and roll marks), the two
 /// grids give the same scenarios, the same kept roots and the same masses
 /// to within the quadrature's accuracy. (Over a terrain the Monte Carlo
-/// uses the solver's grid: see `uncertainty::masses_of`.)
+/// uses the solver's grid: see `uncertainty::search_grid`.)
 #[test]
 fn the_monte_carlo_grid_gives_the_masses_of_the_solvers_grid() {
     let (mut compared, mut worst) = (0, 0.0_f64);
@@ -317,12 +318,15 @@ fn the_monte_carlo_grid_gives_the_masses_of_the_solvers_grid() {
                 let Some(model) = uncertainty::model_at(&case, occupant, &p) else {
                     continue;
                 };
-                let masses = |per_roll| {
-                    uncertainty::masses_on_grid(&model, &context, rest_sd, settings.prior, per_roll)
-                };
                 let (coarse, dense) = (
-                    masses(uncertainty::density::SAMPLES_PER_ROLL),
-                    masses(ejreport::solve::SAMPLES_PER_ROLL),
+                    uncertainty::masses_of(&model, &context, rest_sd, settings.prior),
+                    uncertainty::masses_on_grid(
+                        &model,
+                        &context,
+                        rest_sd,
+                        settings.prior,
+                        ejreport::solve::SAMPLES_PER_ROLL,
+                    ),
                 );
                 let at = format!("{file} {} draw {k}", occupant.id);
                 let names = |m: &[uncertainty::density::ScenarioMass]| -> Vec<(String, bool)> {
@@ -341,6 +345,33 @@ fn the_monte_carlo_grid_gives_the_masses_of_the_solvers_grid() {
     }
     assert!(compared >= 400, "{compared} draws compared");
     eprintln!("{compared} draws; worst difference of a scenario's mass {worst:.1e} of the total");
+}
+
+/// A measured history's roll need not slow with its translation: thinned by
+/// roll, the grid missed a near miss of `cases/history.yaml` and moved up to
+/// 1.4e-3 of a scenario's mass (the comparison above, run on it, failed), so
+/// the Monte Carlo searches a history, as a terrain, on the solver's grid.
+#[test]
+fn a_history_is_searched_on_the_solvers_grid() {
+    let case = crate::common::case(&repo("cases/history.yaml"));
+    let occupant = &case.occupants[0];
+    let brackets = uncertainty::draw::brackets(&case, occupant);
+    let p = uncertainty::draw::draw(&brackets, &mut uncertainty::draw::Stream::new(7, 0, 0));
+    let model = uncertainty::model_at(&case, occupant, &p).unwrap();
+    let solvers = ejreport::solve::search_grid(model.motion.as_ref(), &model.terrain);
+    assert_eq!(uncertainty::search_grid(&model).s, solvers.s);
+    // A reconstructed motion's grid is thinned.
+    let case = crate::common::case(&repo("cases/expedition-dolly.yaml"));
+    let occupant = &case.occupants[0];
+    let brackets = uncertainty::draw::brackets(&case, occupant);
+    let p = uncertainty::draw::draw(&brackets, &mut uncertainty::draw::Stream::new(7, 0, 0));
+    let model = uncertainty::model_at(&case, occupant, &p).unwrap();
+    let coarse = ejreport::solve::search_grid_with(
+        model.motion.as_ref(),
+        &model.terrain,
+        uncertainty::density::SAMPLES_PER_ROLL,
+    );
+    assert!(uncertainty::search_grid(&model).s.len() < coarse.s.len());
 }
 
 #[test]

@@ -20,14 +20,16 @@
 //! # How it is integrated
 //! In the solver's variable s = √(t / t_end) (dt = 2 t_end s ds), on the
 //! solver's kind of search grid (its knots and ground events, with
-//! [`SAMPLES_PER_ROLL`] uniform samples per roll):
+//! [`SAMPLES_PER_ROLL`] uniform samples per roll, thinned over flat ground
+//! to steps of at most [`MAX_ROLL_STEP`] of roll):
 //!
 //! 1. F is sampled on the grid, and cut into runs at the sampled extrema.
 //!    An extremum that may come within [`WINDOW_SD`]·σ_R of zero (its
 //!    sampled value, less its largest step to a neighbour, is that close:
 //!    a smooth extremum exceeds its sample by at most an eighth of that
-//!    step, a kink by the step) is located by Brent's method, so that no t
-//!    is put on the wrong flank.
+//!    step, a kink by the step) is located by Brent's method, started from
+//!    the parabola through the three samples, so that no t is put on the
+//!    wrong flank.
 //! 2. A run that crosses zero over flat ground is first tried by Laplace's
 //!    method ([`laplace`]): the Illinois method comes within σ_R of the
 //!    root, a quartic through five values of F about it (steps of about
@@ -42,7 +44,8 @@
 //!    posterior intervals. On the validation case 90 % of crossing runs
 //!    take this path, at 9 evaluations of F each.
 //! 3. Every other run (near-tangent, clipped by the run's or the motion's
-//!    end, bent, across an evidence edge or a terrain) is integrated: on
+//!    end, bent, across an evidence edge or a terrain) is integrated
+//!    ([`adaptive`]): on
 //!    a monotone run the window where |F| ≤ 7 σ_R is found by the Illinois
 //!    method, its edges to within 0.25 σ_R (beyond 6.75 σ_R lies less than
 //!    1.5e-11 of the normal's mass, which is left out); it is cut at its
@@ -73,28 +76,36 @@ use crate::solve::search::{Grid, REST_TOLERANCE};
 use crate::solve::{CornerModel, Residual, roots};
 use crate::verdict::{self, Context, Judged};
 
-/// Grid samples per revolution of total roll over flat ground (a terrain
-/// gets the solver's grid, [`super::masses_of`]): a sixth of the solver's,
-/// at least ~9 per revolution of the release angle where the roll is
-/// fastest. A near-tangent pair of roots that this grid cannot separate is
-/// one run's extremum near zero, which step 1 locates. `tests/it/uncertainty`
-/// checks, at 780 drawn points of five cases, the same scenarios, kept
-/// roots and masses (within 8e-5 of the total) as on the solver's grid.
+mod adaptive;
+
+/// Grid samples per revolution of total roll over flat ground, before the
+/// grid is thinned to [`MAX_ROLL_STEP`] (a terrain or a measured history
+/// gets the solver's grid, [`super::search_grid`]): a sixth of the solver's.
 pub const SAMPLES_PER_ROLL: usize = 16;
+/// The largest step of roll angle between the Monte Carlo's grid samples
+/// over flat ground, rad (40°: nine per revolution). F oscillates with the
+/// release angle (eqs. 8 to 11 take its sine and cosine), so its features
+/// are spaced in roll, not in s; uniform in s, the grid's roll steps run
+/// from 40° where the roll is fastest down to under 1° at its start and
+/// end, where thinning (with [`MAX_MERGED_STEPS`]) drops nearly a third of
+/// them (validation case: 65 to 46 on average). A near-tangent pair of
+/// roots that the grid cannot separate is one run's extremum near zero,
+/// which step 1 locates. `tests/it/uncertainty`
+/// checks, at 780 drawn points of five cases, the same scenarios, kept
+/// roots and masses (within 2e-4 of the total; 8.1e-5 at worst) as on the
+/// solver's grid.
+pub const MAX_ROLL_STEP: f64 = std::f64::consts::TAU / 9.0;
+/// The most steps of the uniform grid one step of the thinned grid spans.
+/// Neighbouring steps of its uniform part then differ at most 4:1, within
+/// which a parabola's extremum between samples exceeds the sampled one by
+/// at most the larger step to a neighbour (true up to 4.8:1), the margin
+/// step 1 allows.
+pub const MAX_MERGED_STEPS: usize = 4;
 /// How many σ_R either side of the documented rest position the density is
 /// integrated over.
 pub const WINDOW_SD: f64 = 7.0;
-/// The largest relative |K₁₅ − G₇| a piece of a window is accepted with.
-const RELATIVE_TOLERANCE: f64 = 1e-3;
-/// The deepest subdivision of a piece (2⁻³⁰ of it).
-const MAX_DEPTH: u32 = 30;
 /// Bisection of an evidence switch, and the root's tolerance, in s.
 const S_TOLERANCE: f64 = 1e-13;
-/// How close to ±7 σ_R a window's edge is placed, in σ_R: the density
-/// there is e^−24.5 of its peak, so an edge between 6.75 and 7.25 σ_R
-/// changes a mass by less than 1.6e-11 of it.
-const EDGE_TOLERANCE_SD: f64 = 0.25;
-
 /// Where Laplace's method checks F against its quartic, in σ_R either side
 /// of the root: beyond it F is above 6.9 σ_R, where the density is below
 /// 5e-11 of its peak.
@@ -156,8 +167,6 @@ struct Smooth {
 #[derive(Debug, Clone, Copy)]
 struct Point {
     s: f64,
-    /// g(t) dt/ds, 1/m.
-    density: f64,
     kept: bool,
     roll: f64,
     /// F, m.
@@ -238,12 +247,10 @@ impl<'a> Density<'a> {
         let state = model.motion.state(duration * s * s);
         let ejection = model.eject_from(&state);
         let residual = self.residual.of(&ejection);
-        let z = residual / self.rest_sd;
         let prior = match self.prior {
             Prior::Time => self.prior_scale,
             Prior::Roll => state.roll_rate * self.prior_scale,
         };
-        let normal = (-0.5 * z * z).exp() * self.normal_scale;
         // The direction rule reads the direction error only for a plan rest position.
         let direction_error = match self.evidence.occupant.rest_position {
             RestPosition::Plan { .. } => self.residual.direction_error(&ejection),
@@ -257,12 +264,17 @@ impl<'a> Density<'a> {
         let prior = prior * 2.0 * duration * s;
         Point {
             s,
-            density: prior * normal,
             kept: !verdict::excludes(&judged, self.evidence),
             roll: ejection.roll_number(),
             residual,
             prior,
         }
+    }
+
+    /// g(t) dt/ds at `p`, 1/m: its prior times the normal density of its F.
+    fn density(&self, p: &Point) -> f64 {
+        let z = p.residual / self.rest_sd;
+        p.prior * (-0.5 * z * z).exp() * self.normal_scale
     }
 
     /// The mass of every scenario that has any, in the order of their runs
@@ -282,14 +294,19 @@ impl<'a> Density<'a> {
             // A sign change is a root only where F is zero, as the solver
             // requires ([`REST_TOLERANCE`]): not across a step of a terrain.
             let straddles = (first < 0.0) != (last < 0.0) && first != 0.0 && last != 0.0;
-            let smooth = if straddles {
+            let attempt = if straddles {
                 self.smooth_window(&run, grid)
             } else {
-                None
+                Err(None)
             };
-            let root = match &smooth {
-                Some(w) => Some(w.root),
-                None => straddles
+            let (smooth, laplace_root) = match attempt {
+                Ok(w) => (Some(w), None),
+                Err(root) => (None, root),
+            };
+            let root = match (&smooth, laplace_root) {
+                (Some(w), _) => Some(w.root),
+                (None, Some(r)) => Some(r),
+                (None, None) => straddles
                     .then(|| self.root_in(&run))
                     .flatten()
                     .filter(|&r| self.f(r).abs() <= REST_TOLERANCE),
@@ -335,45 +352,9 @@ impl<'a> Density<'a> {
         out
     }
 
-    /// The mass of `run` (with its `root`, if any) by adaptive quadrature
-    /// over the window where |F| ≤ `band`: the mass, whether the root is
-    /// kept, and the nodes; `None` when F stays outside the band.
-    fn integrate_run(
-        &self,
-        run: &Run,
-        root: Option<f64>,
-        grid: &Grid,
-        band: f64,
-    ) -> Option<(f64, bool, Vec<Node>)> {
-        let edge_tolerance = EDGE_TOLERANCE_SD * self.rest_sd;
-        let (lo, hi) = window(run, band, edge_tolerance, &|s| self.f(s))?;
-        let mut cuts = vec![lo];
-        if let Some(r) = root
-            && r > lo
-            && r < hi
-        {
-            cuts.push(r);
-        }
-        cuts.extend(knots_within(grid, lo, hi));
-        cuts.push(hi);
-        cuts.sort_by(f64::total_cmp);
-        cuts.dedup();
-        let ends: Vec<Point> = cuts.iter().map(|&c| self.point(c)).collect();
-        let mut nodes = Vec::with_capacity(16 * ends.len());
-        let mut mass = 0.0;
-        for pair in ends.windows(2) {
-            mass += self.integrate_piece(pair[0], pair[1], &mut nodes);
-        }
-        let kept_root = root.is_some_and(|r| {
-            ends.iter()
-                .find(|p| p.s == r)
-                .map_or_else(|| self.point(r).kept, |p| p.kept)
-        });
-        Some((mass, kept_root, nodes))
-    }
-
     /// The window of a crossing `run` by Laplace's method ([`laplace`]),
-    /// or `None` wherever one of its conditions fails: the terrain is flat;
+    /// or, wherever one of its conditions fails, the root if it was found
+    /// (`Err(Some(s))`): the terrain is flat;
     /// the five-point stencil about a point within σ_R of the root, the root
     /// and the window's ends at ±[`LAPLACE_CHECK_SD`] lie inside the run,
     /// with no knot of the motion within them; the quartic's root (after
@@ -381,22 +362,23 @@ impl<'a> Density<'a> {
     /// the solver's test of a root; the expansion's terms are small; F at
     /// the ends is the quartic's to within [`LAPLACE_END_TOLERANCE_SD`]; and
     /// the evidence gives the same answer at all eight or nine points.
-    fn smooth_window(&self, run: &Run, grid: &Grid) -> Option<Smooth> {
+    fn smooth_window(&self, run: &Run, grid: &Grid) -> Result<Smooth, Option<f64>> {
         if !self.model.terrain.is_flat() {
-            return None;
+            return Err(None);
         }
         let sd = self.rest_sd;
         let pair = run
             .points
             .windows(2)
-            .find(|p| (p[0].1 < 0.0) != (p[1].1 < 0.0))?;
-        let (centre_point, slope) = self.near_root(pair[0], pair[1])?;
+            .find(|p| (p[0].1 < 0.0) != (p[1].1 < 0.0))
+            .ok_or(None)?;
+        let (centre_point, slope) = self.near_root(pair[0], pair[1]).ok_or(None)?;
         let centre = centre_point.s;
         let step = sd / slope.abs();
         let (run_start, run_end) = (run.points[0].0, run.points[run.points.len() - 1].0);
         let inside = |s: f64| s > run_start && s < run_end && s > 0.0 && s < 1.0;
         if !(step.is_finite() && inside(centre - 2.0 * step) && inside(centre + 2.0 * step)) {
-            return None;
+            return Err(None);
         }
         let stencil = [-2.0, -1.0, 0.0, 1.0, 2.0].map(|k| {
             if k == 0.0 {
@@ -406,7 +388,7 @@ impl<'a> Density<'a> {
             }
         });
         let g = laplace::quartic(stencil.map(|p| p.residual / sd));
-        let u1 = laplace::root(&g, 2.0)?;
+        let u1 = laplace::root(&g, 2.0).ok_or(None)?;
         // The quartic's root, or one Newton step on F itself from it.
         let first = self.point(centre + u1 * step);
         let (u2, root) = if first.residual.abs() <= REST_TOLERANCE {
@@ -416,8 +398,11 @@ impl<'a> Density<'a> {
             (u2, self.point(centre + u2 * step))
         };
         if root.residual.abs() > REST_TOLERANCE {
-            return None;
+            return Err(None);
         }
+        // From here on the root is known: a window Laplace's method cannot
+        // take is integrated about it.
+        let found = Err(Some(root.s));
         let about_root = laplace::shifted(&g, u2);
         let expansion = laplace::Expansion::new(
             &about_root,
@@ -425,7 +410,7 @@ impl<'a> Density<'a> {
         );
         let (t2, t4, size) = expansion.terms();
         if t2.abs() > laplace::MAX_SECOND_ORDER || size > laplace::MAX_FOURTH_ORDER {
-            return None;
+            return found;
         }
         // δ in s, and the window's ends.
         let delta = step / about_root[1].abs();
@@ -434,10 +419,10 @@ impl<'a> Density<'a> {
             root.s + LAPLACE_CHECK_SD * delta,
         );
         if !(inside(lo) && inside(hi)) {
-            return None;
+            return found;
         }
         if knots_within(grid, lo, hi).next().is_some() {
-            return None;
+            return found;
         }
         let ends = [lo, hi].map(|s| self.point(s));
         let matches = ends.iter().all(|p| {
@@ -446,7 +431,7 @@ impl<'a> Density<'a> {
         });
         let kept = root.kept;
         if !matches || stencil.iter().chain(&ends).any(|p| p.kept != kept) {
-            return None;
+            return found;
         }
         let mass = if kept {
             root.prior * delta / sd * (1.0 + t2 + t4)
@@ -467,7 +452,7 @@ impl<'a> Density<'a> {
                 }
             })
             .collect();
-        Some(Smooth {
+        Ok(Smooth {
             root: root.s,
             kept_root: kept,
             mass,
@@ -528,7 +513,13 @@ impl<'a> Density<'a> {
                 let (at, value) = if values[i].abs() - step <= band {
                     let sign = if rising[i - 1] { -1.0 } else { 1.0 };
                     let mut g = |x: f64| sign * self.f(x);
-                    let (x, gx) = roots::brent_minimum(&mut g, s[i - 1], s[i + 1], 1e-10);
+                    let (x, gx) = roots::brent_minimum_bracketed(
+                        &mut g,
+                        (s[i - 1], sign * values[i - 1]),
+                        (s[i], sign * values[i]),
+                        (s[i + 1], sign * values[i + 1]),
+                        1e-10,
+                    );
                     // Never worse than the sample itself (g = sign·F is minimised).
                     if gx <= sign * values[i] {
                         (x, sign * gx)
@@ -570,155 +561,6 @@ impl<'a> Density<'a> {
         let mut f = |s: f64| self.f(s);
         Some(roots::brent(&mut f, a.0, b.0, a.1, b.1, S_TOLERANCE))
     }
-
-    /// ∫ g dt over s from `pa` to `pb`, its nodes appended to `nodes`.
-    fn integrate_piece(&self, pa: Point, pb: Point, nodes: &mut Vec<Node>) -> f64 {
-        if pb.s <= pa.s {
-            return 0.0;
-        }
-        let first = self.panel(pa, pb);
-        let tolerance = RELATIVE_TOLERANCE * first.estimate().abs();
-        self.adapt(first, tolerance, 0, nodes)
-    }
-
-    /// The 15 Kronrod points of [a.s, b.s].
-    fn panel(&self, a: Point, b: Point) -> Panel {
-        let abscissae = quadrature::abscissae(a.s, b.s);
-        Panel {
-            a,
-            b,
-            points: abscissae.map(|(s, _)| self.point(s)),
-            weights: abscissae.map(|(_, w)| w),
-        }
-    }
-
-    fn adapt(&self, panel: Panel, tolerance: f64, depth: u32, nodes: &mut Vec<Node>) -> f64 {
-        // Where the evidence's answer changes inside the panel, split there.
-        let answer = |k: usize| match k {
-            0 => panel.a,
-            16 => panel.b,
-            k => panel.points[k - 1],
-        };
-        let switch = (depth < MAX_DEPTH)
-            .then(|| (0..16).find(|&k| answer(k).kept != answer(k + 1).kept))
-            .flatten();
-        if let Some(k) = switch {
-            let (left, right) = self.switch(answer(k), answer(k + 1));
-            let mut mass = 0.0;
-            if left.s > panel.a.s {
-                mass += self.adapt(self.panel(panel.a, left), tolerance / 2.0, depth + 1, nodes);
-            }
-            if panel.b.s > right.s {
-                mass += self.adapt(
-                    self.panel(right, panel.b),
-                    tolerance / 2.0,
-                    depth + 1,
-                    nodes,
-                );
-            }
-            return mass;
-        }
-        if !panel.a.kept {
-            return 0.0;
-        }
-        let estimate = panel.estimate();
-        let half = 0.5 * (panel.b.s - panel.a.s);
-        let gauss = quadrature::gauss_estimate(&panel.points.map(|p| p.density), half);
-        if (estimate - gauss).abs() <= tolerance || depth >= MAX_DEPTH {
-            nodes.extend(panel.points.iter().zip(&panel.weights).map(|(p, w)| Node {
-                s: p.s,
-                roll: p.roll,
-                mass: w * p.density,
-            }));
-            return estimate;
-        }
-        let centre = panel.points[7];
-        let left = self.panel(panel.a, centre);
-        let right = self.panel(centre, panel.b);
-        self.adapt(left, tolerance / 2.0, depth + 1, nodes)
-            + self.adapt(right, tolerance / 2.0, depth + 1, nodes)
-    }
-
-    /// The two points either side of where the evidence's answer changes
-    /// between `a` and `b`, bisected to [`S_TOLERANCE`].
-    fn switch(&self, mut a: Point, mut b: Point) -> (Point, Point) {
-        while b.s - a.s > S_TOLERANCE {
-            let mid = 0.5 * (a.s + b.s);
-            if mid <= a.s || mid >= b.s {
-                break;
-            }
-            let p = self.point(mid);
-            if p.kept == a.kept {
-                a = p;
-            } else {
-                b = p;
-            }
-        }
-        (a, b)
-    }
-}
-
-/// A Gauss–Kronrod panel: its ends and 15 points.
-struct Panel {
-    a: Point,
-    b: Point,
-    points: [Point; 15],
-    weights: [f64; 15],
-}
-
-impl Panel {
-    fn estimate(&self) -> f64 {
-        self.points
-            .iter()
-            .zip(&self.weights)
-            .map(|(p, w)| w * p.density)
-            .sum()
-    }
-}
-
-/// The sub-interval of a monotone run where |F| ≤ `band`, if any: where
-/// it enters the band and where it leaves it, by the Illinois method between
-/// the run's points that bracket each level.
-fn window(run: &Run, band: f64, tolerance: f64, f: &dyn Fn(f64) -> f64) -> Option<(f64, f64)> {
-    let points = &run.points;
-    let (first, last) = (points[0], points[points.len() - 1]);
-    // In d·F the run increases.
-    let d = if run.flank == Flank::Falling {
-        -1.0
-    } else {
-        1.0
-    };
-    if d * last.1 < -band || d * first.1 > band {
-        return None;
-    }
-    let crossing = |level: f64| -> f64 {
-        // The first pair of points with d·F below `level`, then at or above it.
-        let pair = points
-            .windows(2)
-            .find(|p| d * p[0].1 < level && d * p[1].1 >= level);
-        match pair {
-            Some(p) => edge(
-                &|s: f64| d * f(s) - level,
-                (p[0].0, d * p[0].1 - level),
-                (p[1].0, d * p[1].1 - level),
-                tolerance,
-            ),
-            // Monotone and outside the band at one end only: cannot happen,
-            // but an end is then the safe answer.
-            None => first.0,
-        }
-    };
-    let lo = if d * first.1 >= -band {
-        first.0
-    } else {
-        crossing(-band)
-    };
-    let hi = if d * last.1 <= band {
-        last.0
-    } else {
-        crossing(band)
-    };
-    (hi > lo).then_some((lo, hi))
 }
 
 /// The motion's knots on `grid` strictly between `lo` and `hi`.
@@ -728,20 +570,4 @@ fn knots_within(grid: &Grid, lo: f64, hi: f64) -> impl Iterator<Item = f64> + '_
         .zip(&grid.at_knot)
         .filter(move |&(&s, &knot)| knot && s > lo && s < hi)
         .map(|(&s, _)| s)
-}
-
-/// A point where `g` is within `tolerance` of zero, between `a` and `b`
-/// (s, g) of opposite signs ([`roots::illinois`]), or the middle of the
-/// last bracket if it does not get there.
-fn edge(g: &dyn Fn(f64) -> f64, a: (f64, f64), b: (f64, f64), tolerance: f64) -> f64 {
-    if a.1.abs() <= tolerance {
-        return a.0;
-    }
-    if b.1.abs() <= tolerance {
-        return b.0;
-    }
-    match roots::illinois(&mut |s| (g(s), ()), a, b, tolerance, 100) {
-        Ok(found) => found.s,
-        Err((a, b)) => 0.5 * (a.0 + b.0),
-    }
 }
