@@ -3,7 +3,7 @@
 //! over the window where |F| ≤ 7 σ_R by adaptive Gauss–Kronrod 7–15, cut at
 //! the root, the motion's knots and wherever the evidence's answer changes.
 
-use super::{Density, Node, Point, Run, S_TOLERANCE, knots_within, quadrature};
+use super::{Density, Node, Point, Run, S_TOLERANCE, ground_contacts, knots_within, quadrature};
 use crate::solve::candidate::Flank;
 use crate::solve::roots;
 use crate::solve::search::Grid;
@@ -38,6 +38,7 @@ impl Density<'_> {
             cuts.push(r);
         }
         cuts.extend(knots_within(grid, lo, hi));
+        cuts.extend(self.ground_contacts_within(lo, hi));
         cuts.push(hi);
         cuts.sort_by(f64::total_cmp);
         cuts.dedup();
@@ -53,6 +54,32 @@ impl Density<'_> {
                 .map_or_else(|| self.point(r).kept, |p| p.kept)
         });
         Some((mass, kept_root, nodes))
+    }
+
+    /// The s strictly between `lo` and `hi` at which the release angle θ + φ
+    /// passes 270° over flat ground ([`ground_contacts`]), each located by
+    /// bisection in s on the roll angle (monotone) to [`S_TOLERANCE`].
+    fn ground_contacts_within(&self, lo: f64, hi: f64) -> Vec<f64> {
+        if !self.model.terrain.is_flat() {
+            return Vec::new();
+        }
+        ground_contacts(self.release_angle(lo), self.release_angle(hi))
+            .map(|target| {
+                let (mut a, mut b) = (lo, hi);
+                while b - a > S_TOLERANCE {
+                    let mid = 0.5 * (a + b);
+                    if mid <= a || mid >= b {
+                        break;
+                    }
+                    if self.release_angle(mid) < target {
+                        a = mid;
+                    } else {
+                        b = mid;
+                    }
+                }
+                b
+            })
+            .collect()
     }
 
     /// ∫ g dt over s from `pa` to `pb`, its nodes appended to `nodes`.

@@ -37,7 +37,8 @@
 //!    keeps its roots, after one Newton step on F itself if needed) and the
 //!    expansion's coefficients, and the mass is
 //!    the fourth-order series. It is used only when the stencil and the
-//!    window r ± 7δ lie inside the run with no knot in them, the series'
+//!    window r ± 7δ lie inside the run with no knot in them and no ground
+//!    contact within r ± 3δ, the series'
 //!    terms are small, F at r ± 7δ is the quartic's to within 0.02 σ_R,
 //!    and the evidence gives one answer at all eight points; its mass is
 //!    then spread over ten nodes at the normal's decile midpoints for the
@@ -50,8 +51,11 @@
 //!    method, its edges to within 0.25 σ_R (beyond 6.75 σ_R lies less than
 //!    1.5e-11 of the normal's mass, which is left out); it is cut at its
 //!    root (Brent's method to 1e-13 in s, kept as a root only where
-//!    |F| ≤ 1 µm, as the solver's) and at the motion's knots (where F's
-//!    slope jumps), and each piece integrated by adaptive Gauss–Kronrod
+//!    |F| ≤ 1 µm, as the solver's), at the motion's knots (where F's
+//!    slope jumps) and at the ground contacts (release angle 270°, where
+//!    it kinks: [`ground_contacts`]; uncut, one such window of the
+//!    validation case lost 2.7e-4 of its draw's total, cut 1.4e-5), and
+//!    each piece integrated by adaptive Gauss–Kronrod
 //!    7–15 ([`super::quadrature`]) until |K₁₅ − G₇| ≤ 1e-3 of the piece's
 //!    first estimate. |K₁₅ − G₇| is the error of the 7-point rule, far
 //!    above the 15-point rule's own (on a half-Gaussian piece 3.7e-5
@@ -110,6 +114,13 @@ const S_TOLERANCE: f64 = 1e-13;
 /// of the root: beyond it F is above 6.9 σ_R, where the density is below
 /// 5e-11 of its peak.
 const LAPLACE_CHECK_SD: f64 = 7.0;
+/// How near the root, in δ, a ground contact (a kink of F,
+/// [`ground_contacts`]) keeps Laplace's method from being used. A kink u δ
+/// from the root whose change of slope Δ (σ_R per δ) passes the end check,
+/// Δ (7 − u) ≤ 0.02, changes the mass to first order by
+/// Δ ∫_u^∞ z (z − u) φ(z) dz of it: at most 1.4e-3 at the root, 9e-5 at 2δ
+/// and 7e-6 at 3δ (SciPy quadrature).
+const LAPLACE_KINK_SD: f64 = 3.0;
 /// How far F may be from the quartic at ±[`LAPLACE_CHECK_SD`], in σ_R: a
 /// fifth-order term that large changes the mass by less than 2e-5 of it.
 const LAPLACE_END_TOLERANCE_SD: f64 = 0.02;
@@ -236,6 +247,11 @@ impl<'a> Density<'a> {
         self.duration * s * s
     }
 
+    /// The release angle θ + φ at `s`, rad.
+    fn release_angle(&self, s: f64) -> f64 {
+        self.model.motion.roll_angle(self.time(s)) + self.model.occupant.portal_angle
+    }
+
     fn f(&self, s: f64) -> f64 {
         self.residual.at(s)
     }
@@ -357,7 +373,9 @@ impl<'a> Density<'a> {
     /// (`Err(Some(s))`): the terrain is flat;
     /// the five-point stencil about a point within σ_R of the root, the root
     /// and the window's ends at ±[`LAPLACE_CHECK_SD`] lie inside the run,
-    /// with no knot of the motion within them; the quartic's root (after
+    /// with no knot of the motion within them and no ground contact
+    /// ([`ground_contacts`]) within ±[`LAPLACE_KINK_SD`]·δ of the root; the
+    /// quartic's root (after
     /// one Newton step on F itself if needed) has |F| ≤ [`REST_TOLERANCE`],
     /// the solver's test of a root; the expansion's terms are small; F at
     /// the ends is the quartic's to within [`LAPLACE_END_TOLERANCE_SD`]; and
@@ -421,7 +439,15 @@ impl<'a> Density<'a> {
         if !(inside(lo) && inside(hi)) {
             return found;
         }
-        if knots_within(grid, lo, hi).next().is_some() {
+        let (near_lo, near_hi) = (
+            root.s - LAPLACE_KINK_SD * delta,
+            root.s + LAPLACE_KINK_SD * delta,
+        );
+        if knots_within(grid, lo, hi).next().is_some()
+            || ground_contacts(self.release_angle(near_lo), self.release_angle(near_hi))
+                .next()
+                .is_some()
+        {
             return found;
         }
         let ends = [lo, hi].map(|s| self.point(s));
@@ -561,6 +587,18 @@ impl<'a> Density<'a> {
         let mut f = |s: f64| self.f(s);
         Some(roots::brent(&mut f, a.0, b.0, a.1, b.1, S_TOLERANCE))
     }
+}
+
+/// The release angles strictly between `from` and `to` (rad) at which the
+/// launch point touches the ground, 270° (mod 360°): there the time in the
+/// air (eq. 16) grows from zero as |θ + φ − 270°|, so F has a kink, which
+/// a window is cut at (or Laplace's method is not used across).
+fn ground_contacts(from: f64, to: f64) -> impl Iterator<Item = f64> {
+    use std::f64::consts::{PI, TAU};
+    let first = ((from - 1.5 * PI) / TAU).floor() + 1.0;
+    (0..)
+        .map(move |k| 1.5 * PI + TAU * (first + k as f64))
+        .take_while(move |&angle| angle < to)
 }
 
 /// The motion's knots on `grid` strictly between `lo` and `hi`.

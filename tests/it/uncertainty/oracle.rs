@@ -119,3 +119,59 @@ fn masses_match_the_independent_quadrature() {
         "{points} points; worst relative total {worst_total:.2e} ({worst_at}), worst scenario share {worst_share:.2e}"
     );
 }
+
+/// Where the release angle passes 270° the launch point touches the ground
+/// and the residual kinks; a Gauss–Kronrod panel across it loses accuracy
+/// without its error estimate seeing it (3L's late near-tangent window of
+/// the validation case lost 2.7e-4 of this draw's total before the
+/// quadrature cut there). Here the total mass is checked against a
+/// brute-force midpoint rule over the whole roll, 2,000,000 points in s:
+/// its error is about (h/δ)²/24 ≈ 1e-7 even across a kink, with δ ≈ 3e-4
+/// the density's width in s.
+#[test]
+fn a_window_across_a_ground_contact_keeps_its_accuracy() {
+    let case = crate::common::case(&repo("cases/expedition-dolly.yaml"));
+    let settings = case.uncertainty.unwrap();
+    let (index, occupant) = (1, &case.occupants[1]);
+    assert_eq!(occupant.id, "3L");
+    let brackets = ejreport::uncertainty::draw::brackets(&case, occupant);
+    let mut stream = ejreport::uncertainty::draw::Stream::new(settings.seed, index, 6150);
+    let p = ejreport::uncertainty::draw::draw(&brackets, &mut stream);
+    let model = model_at(&case, occupant, &p).unwrap();
+    let context = Context::for_occupant(&case, occupant);
+    let rest_sd = occupant.rest_sd(&settings);
+    assert_eq!(settings.prior, ejreport::case::Prior::Time);
+    let total: f64 = masses_of(&model, &context, rest_sd, settings.prior)
+        .iter()
+        .map(|m| m.mass)
+        .sum();
+    // ∫ π N(F; σ_R) 1[kept] dt with π = 1/t_end and dt = 2 t_end s ds.
+    let residual = ejreport::solve::Residual {
+        model: &model,
+        target: &occupant.rest_position,
+    };
+    let duration = model.motion.duration();
+    let n = 2_000_000;
+    let h = 1.0 / n as f64;
+    let mut brute = 0.0;
+    for i in 0..n {
+        let s = (i as f64 + 0.5) * h;
+        let ejection = model.eject(duration * s * s);
+        let judged = ejreport::verdict::Judged {
+            ejection: &ejection,
+            launch_radius: model.occupant.launch_radius,
+            direction_error: 0.0,
+        };
+        if ejreport::verdict::excludes(&judged, &context) {
+            continue;
+        }
+        let z = residual.of(&ejection) / rest_sd;
+        brute += (-0.5 * z * z).exp() / (rest_sd * std::f64::consts::TAU.sqrt()) * 2.0 * s * h;
+    }
+    let relative = (total - brute).abs() / brute;
+    eprintln!("total {total}, brute force {brute}: {relative:.2e}");
+    assert!(
+        relative < 5e-5,
+        "total {total}, brute force {brute}: {relative:.2e}"
+    );
+}
