@@ -42,26 +42,6 @@ impl History {
         self.position.knots().len()
     }
 
-    /// `at(piece, t)` at each of increasing `times`, the pieces walked once.
-    fn walk<T>(&self, times: &[f64], at: impl Fn(usize, f64) -> T) -> Vec<T> {
-        let knots = self.position.knots();
-        let last = knots.len() - 2;
-        let mut k = times.first().map_or(0, |&t| self.position.piece(t));
-        times
-            .iter()
-            .map(|&t| {
-                while k < last && knots[k + 1] <= t {
-                    k += 1;
-                }
-                if t < knots[k] {
-                    // Not increasing after all: search.
-                    k = self.position.piece(t);
-                }
-                at(k, t)
-            })
-            .collect()
-    }
-
     /// The state at `t` on piece `k` of both interpolants.
     fn state_on(&self, k: usize, t: f64) -> State {
         State {
@@ -110,15 +90,27 @@ impl Motion for History {
     fn state(&self, t: f64) -> State {
         self.state_on(self.position.piece(t), t)
     }
-    /// Increasing times walk the pieces once (a history may have 10⁶ rows).
-    fn states(&self, times: &[f64]) -> Vec<State> {
-        self.walk(times, |k, t| self.state_on(k, t))
-    }
-    fn roll_angles(&self, times: &[f64]) -> Vec<f64> {
-        self.walk(times, |k, t| self.roll.value_on(k, t))
-    }
     fn is_measured(&self) -> bool {
         true
+    }
+    /// Increasing times walk the pieces once (a history may have 10⁶ rows).
+    fn states(&self, times: &[f64]) -> Vec<State> {
+        let knots = self.position.knots();
+        let last = knots.len() - 2;
+        let mut k = times.first().map_or(0, |&t| self.position.piece(t));
+        times
+            .iter()
+            .map(|&t| {
+                while k < last && knots[k + 1] <= t {
+                    k += 1;
+                }
+                if t < knots[k] {
+                    // Not increasing after all: search.
+                    k = self.position.piece(t);
+                }
+                self.state_on(k, t)
+            })
+            .collect()
     }
 }
 
@@ -145,10 +137,6 @@ mod tests {
         let walked = h.states(&times);
         for (t, s) in times.iter().zip(walked) {
             assert_eq!(s, h.state(*t));
-        }
-        let angles = h.roll_angles(&times);
-        for (t, angle) in times.iter().zip(angles) {
-            assert_eq!(angle, h.roll_angle(*t));
         }
         assert_eq!(h.start(), 1.0);
     }

@@ -96,11 +96,6 @@ pub trait Motion: fmt::Debug + Send + Sync {
     fn is_measured(&self) -> bool {
         false
     }
-    /// The roll angles at increasing `times`, in order, as
-    /// [`Motion::roll_angle`] gives them (a history walks its pieces once).
-    fn roll_angles(&self, times: &[f64]) -> Vec<f64> {
-        times.iter().map(|&t| self.roll_angle(t)).collect()
-    }
     /// The CG's final position (the roll distance), m.
     fn roll_distance(&self) -> f64 {
         self.position(self.duration())

@@ -177,23 +177,16 @@ pub fn golden_minimum(
     if f1 <= f2 { (x1, f1) } else { (x2, f2) }
 }
 
-/// Finds a minimiser of `f` on `[a, b]` by Brent's method (Brent 1973,
-/// ch. 5, `localmin`): parabolic interpolation through the three best
-/// points, with golden-section steps where a parabola would step badly, so
-/// it converges superlinearly on a smooth minimum and never slower than
-/// golden section. Returns `(x, f(x))` with x within
-/// √ε·|x| + `tolerance` of the minimiser of a unimodal `f`.
-pub fn brent_minimum(f: &mut impl FnMut(f64) -> f64, a: f64, b: f64, tolerance: f64) -> (f64, f64) {
-    let x = a + GOLDEN_SECTION * (b - a);
-    let fx = f(x);
-    localmin(f, a, b, [(x, fx); 3], 0.0, tolerance)
-}
-
-/// [`brent_minimum`] on a bracket `a` < `x` < `b` (each (point, f)) whose
-/// middle point is at or below both ends, as a sampled minimum is: the
-/// search starts from the parabola through the three, and needs no
-/// evaluation to begin.
-pub fn brent_minimum_bracketed(
+/// Finds a minimiser of `f` on the bracket `a` < `x` < `b` (each (point,
+/// f)) whose middle point is at or below both ends, as a sampled minimum
+/// is, by Brent's method (Brent 1973, ch. 5, `localmin`): parabolic
+/// interpolation through the three best points, with golden-section steps
+/// where a parabola would step badly, so it converges superlinearly on a
+/// smooth minimum and never slower than golden section. It starts from the
+/// parabola through the three points and needs no evaluation to begin.
+/// Returns `(x, f(x))` with x within √ε·|x| + `tolerance` of the minimiser
+/// of a unimodal `f`.
+pub fn brent_minimum(
     f: &mut impl FnMut(f64) -> f64,
     a: (f64, f64),
     x: (f64, f64),
@@ -284,56 +277,25 @@ mod tests {
 
     #[test]
     fn brent_minimum_finds_smooth_and_kinked_minima() {
+        let f = |x: f64| (x - 0.3).powi(2) + 0.1 * (x - 0.3).powi(3);
         let mut calls = 0;
-        let mut f = |x: f64| {
-            calls += 1;
-            (x - 0.3).powi(2) + 0.1 * (x - 0.3).powi(3)
-        };
-        let (x, _) = brent_minimum(&mut f, 0.0, 1.0, 1e-10);
+        let (x, fx) = brent_minimum(
+            &mut |x| {
+                calls += 1;
+                f(x)
+            },
+            (0.0, f(0.0)),
+            (0.4, f(0.4)),
+            (1.0, f(1.0)),
+            1e-10,
+        );
         assert!((x - 0.3).abs() < 1e-8, "{x}");
+        assert_eq!(fx, f(x));
         // Superlinear: far fewer calls than golden section's ~50.
         assert!(calls < 20, "{calls} calls");
-        let mut kink = |x: f64| (x - 0.71).abs();
-        let (x, fx) = brent_minimum(&mut kink, 0.0, 1.0, 1e-10);
-        assert!((x - 0.71).abs() < 1e-7 && fx < 1e-7, "{x}");
-    }
-
-    #[test]
-    fn a_bracketed_start_finds_the_same_minimum_in_fewer_calls() {
-        let f = |x: f64| (x - 0.3).powi(2) + 0.1 * (x - 0.3).powi(3);
-        let (mut from_golden, mut from_bracket) = (0, 0);
-        let (x1, _) = brent_minimum(
-            &mut |x| {
-                from_golden += 1;
-                f(x)
-            },
-            0.2,
-            0.45,
-            1e-10,
-        );
-        // Three samples about the minimum, the middle one lowest.
-        let (x2, fx2) = brent_minimum_bracketed(
-            &mut |x| {
-                from_bracket += 1;
-                f(x)
-            },
-            (0.2, f(0.2)),
-            (0.32, f(0.32)),
-            (0.45, f(0.45)),
-            1e-10,
-        );
-        assert!(
-            (x1 - 0.3).abs() < 1e-8 && (x2 - 0.3).abs() < 1e-8,
-            "{x1} {x2}"
-        );
-        assert_eq!(fx2, f(x2));
-        assert!(
-            from_bracket < from_golden,
-            "{from_bracket} vs {from_golden}"
-        );
         // A kink: the parabola is wrong, golden-section steps still get there.
         let kink = |x: f64| (x - 0.71).abs();
-        let (x, fx) = brent_minimum_bracketed(
+        let (x, fx) = brent_minimum(
             &mut |x| kink(x),
             (0.5, 0.21),
             (0.7, 0.01),

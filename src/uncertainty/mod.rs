@@ -435,12 +435,12 @@ pub fn search_grid(model: &CornerModel) -> Grid {
     }
     let grid = plain_grid(model, density::SAMPLES_PER_ROLL);
     let duration = motion.duration();
-    let times: Vec<f64> = grid.s.iter().map(|&s| duration * s * s).collect();
-    grid.thinned(
-        &motion.roll_angles(&times),
-        density::MAX_ROLL_STEP,
-        density::MAX_MERGED_STEPS,
-    )
+    let roll: Vec<f64> = grid
+        .s
+        .iter()
+        .map(|&s| motion.roll_angle(duration * s * s))
+        .collect();
+    grid.thinned(&roll, density::MAX_ROLL_STEP, density::MAX_MERGED_STEPS)
 }
 
 /// The solver's kind of search grid for `model` at `samples_per_roll`

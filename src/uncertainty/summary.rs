@@ -217,11 +217,6 @@ pub fn weighted_quantiles<const N: usize>(values: &mut [(f64, f64)], qs: [f64; N
     out
 }
 
-/// The quantile of [`weighted_quantiles`] for one q.
-pub fn weighted_quantile(values: &mut [(f64, f64)], q: f64) -> f64 {
-    weighted_quantiles(values, [q])[0]
-}
-
 /// Writes to `out[i]` the value at which the cumulative weight of `values`
 /// reaches `target`, for each (i, target) of `wanted` (increasing targets).
 fn select(values: &mut [(f64, f64)], wanted: &mut [(usize, f64)], out: &mut [f64], depth: u32) {
@@ -332,9 +327,10 @@ mod tests {
     #[test]
     fn weighted_quantiles_of_hand_values() {
         let mut v = [(3.0, 2.0), (1.0, 1.0), (2.0, 1.0)];
-        assert_eq!(weighted_quantile(&mut v, 0.25), 1.0);
-        assert_eq!(weighted_quantile(&mut v, 0.5), 2.0);
-        assert_eq!(weighted_quantile(&mut v, 0.51), 3.0);
+        assert_eq!(
+            weighted_quantiles(&mut v, [0.25, 0.5, 0.51]),
+            [1.0, 2.0, 3.0]
+        );
     }
 
     /// The scan of the sorted values that the selection must agree with.
@@ -377,7 +373,7 @@ mod tests {
                 for q in qs {
                     let mut work = input.clone();
                     assert_eq!(
-                        weighted_quantile(&mut work, q),
+                        weighted_quantiles(&mut work, [q])[0],
                         by_sorting(&input, q),
                         "n {n}, q {q}"
                     );

@@ -1,9 +1,11 @@
 //! The adaptive quadrature of a run's window (step 3 of [`super`]'s
 //! method): where Laplace's method is not used, the density is integrated
 //! over the window where |F| ≤ 7 σ_R by adaptive Gauss–Kronrod 7–15, cut at
-//! the root, the motion's knots and wherever the evidence's answer changes.
+//! the root, the motion's knots, the ground contacts and wherever the
+//! evidence's answer changes.
 
 use super::{Density, Node, Point, Run, S_TOLERANCE, ground_contacts, knots_within, quadrature};
+use crate::motion::time_reaching;
 use crate::solve::candidate::Flank;
 use crate::solve::roots;
 use crate::solve::search::Grid;
@@ -57,28 +59,20 @@ impl Density<'_> {
     }
 
     /// The s strictly between `lo` and `hi` at which the release angle θ + φ
-    /// passes 270° over flat ground ([`ground_contacts`]), each located by
-    /// bisection in s on the roll angle (monotone) to [`S_TOLERANCE`].
+    /// passes 270° over flat ground ([`ground_contacts`]), each the first
+    /// time the roll reaches it ([`time_reaching`]).
     fn ground_contacts_within(&self, lo: f64, hi: f64) -> Vec<f64> {
         if !self.model.terrain.is_flat() {
             return Vec::new();
         }
+        let motion = self.model.motion.as_ref();
+        let portal = self.model.occupant.portal_angle;
         ground_contacts(self.release_angle(lo), self.release_angle(hi))
-            .map(|target| {
-                let (mut a, mut b) = (lo, hi);
-                while b - a > S_TOLERANCE {
-                    let mid = 0.5 * (a + b);
-                    if mid <= a || mid >= b {
-                        break;
-                    }
-                    if self.release_angle(mid) < target {
-                        a = mid;
-                    } else {
-                        b = mid;
-                    }
-                }
-                b
+            .map(|angle| {
+                let t = time_reaching(motion, |t| motion.roll_angle(t) + portal, angle);
+                (t / self.duration).sqrt()
             })
+            .filter(|&s| s > lo && s < hi)
             .collect()
     }
 

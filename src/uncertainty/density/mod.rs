@@ -539,7 +539,7 @@ impl<'a> Density<'a> {
                 let (at, value) = if values[i].abs() - step <= band {
                     let sign = if rising[i - 1] { -1.0 } else { 1.0 };
                     let mut g = |x: f64| sign * self.f(x);
-                    let (x, gx) = roots::brent_minimum_bracketed(
+                    let (x, gx) = roots::brent_minimum(
                         &mut g,
                         (s[i - 1], sign * values[i - 1]),
                         (s[i], sign * values[i]),
