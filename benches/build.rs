@@ -3,10 +3,12 @@
 //! of that), and with its `uncertainty:` block (5 occupants × 20,000 draws)
 //! at most twice that (the target). That ratio is measured on
 //! `ejreport build` run as a user runs it, one fresh process per build
-//! ("CLI build ..."): in one process Typst memoizes the whole layout of a
-//! report it has typeset before, so the in-process builds below show the
-//! Monte Carlo against a build with almost no typesetting. Also what the
-//! reproduction record costs: checking a folder, packaging and verifying it.
+//! ("CLI build ..."), and in pairs ("... extra time (paired)": the target
+//! is an extra no longer than the build without): in one process Typst
+//! memoizes the whole layout of a report it has typeset before, so the
+//! in-process builds below show the Monte Carlo against a build with almost
+//! no typesetting. Also what the reproduction record costs: checking a
+//! folder, packaging and verifying it.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -71,6 +73,38 @@ fn bench(c: &mut Criterion) {
     group.bench_function("CLI build with PDF, without the Monte Carlo", |b| {
         b.iter(|| cli(&plain_path, cli_out.path()))
     });
+    // The two builds in pairs, seconds apart, so that the machine's drift
+    // from minute to minute (about 15 % here) falls on both alike. One
+    // iteration is one pair; the reported time is the build with the block
+    // less the build without (the target: no longer than the build
+    // without), and the ratio of the pairs' sums is printed after it.
+    let paired = std::cell::Cell::new((std::time::Duration::ZERO, std::time::Duration::ZERO));
+    group.bench_function("CLI build, the Monte Carlo's extra time (paired)", |b| {
+        b.iter_custom(|iterations| {
+            let mut extra = std::time::Duration::ZERO;
+            for _ in 0..iterations {
+                let start = std::time::Instant::now();
+                cli(&plain_path, cli_out.path());
+                let without = start.elapsed();
+                let start = std::time::Instant::now();
+                cli(&case_path, cli_out.path());
+                let with = start.elapsed();
+                extra += with.saturating_sub(without);
+                let (w, wo) = paired.get();
+                paired.set((w + with, wo + without));
+            }
+            extra
+        })
+    });
+    let (with, without) = paired.get();
+    if !without.is_zero() {
+        eprintln!(
+            "paired builds: {:.3} s with the Monte Carlo over {:.3} s without, ratio {:.2}",
+            with.as_secs_f64(),
+            without.as_secs_f64(),
+            with.as_secs_f64() / without.as_secs_f64()
+        );
+    }
     // What a reviewer's `verify` and an engineer's `package` add to a build.
     let dir = build(&case_path, &options).expect("builds").dir;
     group.bench_function("manifest check of the build folder", |b| {

@@ -126,19 +126,16 @@ pub fn summarise(
     // draws, collected in the order of `ids`, so the result does not
     // depend on the number of threads.
     let ids: Vec<ScenarioId> = ids.into_iter().collect();
+    let groups = group_by_scenario(draws, &ids);
     let scenarios = ids
         .par_iter()
-        .map(|&id| {
-            let masses: Vec<f64> = draws
-                .iter()
-                .map(|d| {
-                    d.scenarios
-                        .iter()
-                        .filter(|s| s.id == id)
-                        .map(|s| s.mass)
-                        .sum()
-                })
-                .collect();
+        .zip(groups)
+        .map(|(&id, group)| {
+            let ByScenario {
+                masses,
+                covered,
+                picks,
+            } = group;
             let probability = if total > 0.0 {
                 masses.iter().sum::<f64>() / total
             } else {
@@ -156,16 +153,6 @@ pub fn summarise(
             } else {
                 0.0
             };
-            let covered = draws
-                .iter()
-                .filter(|d| d.scenarios.iter().any(|s| s.id == id && s.kept_root))
-                .count();
-            let picks: Vec<([f64; 6], f64)> = draws
-                .iter()
-                .flat_map(|d| d.scenarios.iter())
-                .filter(|s| s.id == id)
-                .filter_map(|s| s.pick.map(|p| (p, s.mass)))
-                .collect();
             let intervals = (!picks.is_empty()).then(|| {
                 std::array::from_fn(|q| {
                     let mut weighted: Vec<(f64, f64)> =
@@ -200,6 +187,50 @@ pub fn summarise(
         mean_mass: mean_total,
         observed,
     }
+}
+
+/// One scenario's share of every draw.
+#[derive(Default)]
+struct ByScenario {
+    /// m_k(S) for each draw k, 1/m.
+    masses: Vec<f64>,
+    /// The draws in which it has a kept root.
+    covered: usize,
+    /// Its posterior pick in each draw that has one, with m_k(S), in draw order.
+    picks: Vec<([f64; 6], f64)>,
+}
+
+/// Each scenario of `ids` (sorted) gathered from the draws in one pass,
+/// in draw order.
+fn group_by_scenario(draws: &[DrawOutcome], ids: &[ScenarioId]) -> Vec<ByScenario> {
+    let mut groups: Vec<ByScenario> = ids
+        .iter()
+        .map(|_| ByScenario {
+            // An empty sum, as a draw without the scenario contributes.
+            masses: vec![std::iter::empty::<f64>().sum(); draws.len()],
+            ..ByScenario::default()
+        })
+        .collect();
+    // The last draw each scenario was counted as covered in, plus one: a
+    // draw counts once however many of its entries have a kept root.
+    let mut covered_in = vec![0; ids.len()];
+    for (k, d) in draws.iter().enumerate() {
+        for s in &d.scenarios {
+            let i = ids
+                .binary_search(&s.id)
+                .expect("every draw's scenarios are among the ids");
+            let group = &mut groups[i];
+            group.masses[k] += s.mass;
+            if s.kept_root && covered_in[i] != k + 1 {
+                covered_in[i] = k + 1;
+                group.covered += 1;
+            }
+            if let Some(p) = s.pick {
+                group.picks.push((p, s.mass));
+            }
+        }
+    }
+    groups
 }
 
 /// The `qs` quantiles (each in [0, 1]) of weighted values (value,

@@ -11,6 +11,7 @@
 //! display units.
 
 use std::f64::consts::{PI, TAU};
+use std::ops::ControlFlow;
 
 use crate::case::{
     ConstrainedQuantity, Evidence, Glazing, Launch, Obstacle, Occupant, OpenedAt, RestPosition,
@@ -238,42 +239,51 @@ impl Subject for Judged<'_> {
 }
 
 /// True when some rule excludes `subject`: [`assess`]'s `!kept()`, without
-/// collecting the reasons (the excluding rules run lazily, in the same
-/// order, and stop at the first exclusion; the flags cannot exclude).
+/// collecting the reasons (the excluding rules run in the same order and
+/// stop at the first exclusion; the flags cannot exclude).
 pub fn excludes(subject: &impl Subject, ctx: &Context) -> bool {
-    exclusions(subject, ctx).next().is_some()
+    exclusions(subject, ctx, &mut |reason| match reason {
+        Some(_) => ControlFlow::Break(()),
+        None => ControlFlow::Continue(()),
+    })
+    .is_break()
 }
 
 /// Applies every rule to a candidate.
 pub fn assess(candidate: &impl Subject, ctx: &Context) -> Verdict {
     let e = candidate.ejection();
-    let flags = run_over(e, candidate.launch_radius(), ctx)
-        .into_iter()
-        .chain(ground(e));
-    Verdict {
-        reasons: exclusions(candidate, ctx).chain(flags).collect(),
-    }
+    let mut reasons = Vec::new();
+    let _ = exclusions(candidate, ctx, &mut |reason| {
+        reasons.extend(reason);
+        ControlFlow::<()>::Continue(())
+    });
+    reasons.extend(run_over(e, candidate.launch_radius(), ctx));
+    reasons.extend(ground(e));
+    Verdict { reasons }
 }
 
-/// The reasons of the rules that exclude, in rule order, computed as the
-/// iterator is read: the one list [`assess`] and [`excludes`] share.
-fn exclusions<'a>(
-    candidate: &'a impl Subject,
-    ctx: &'a Context,
-) -> impl Iterator<Item = Reason> + 'a {
+/// The excluding rules in rule order, each one's answer handed to `visit`
+/// until it breaks: the one list [`assess`] and [`excludes`] share. A
+/// plain sequence rather than a chain of iterators, because the Monte
+/// Carlo asks it at every quadrature node and the iterator's state cost
+/// more than the rules themselves.
+fn exclusions<B>(
+    candidate: &impl Subject,
+    ctx: &Context,
+    visit: &mut impl FnMut(Option<Reason>) -> ControlFlow<B>,
+) -> ControlFlow<B> {
     let e = candidate.ejection();
-    let obstacles = ctx.evidence.obstacles.iter();
-    let constraints = ctx.occupant.constraints.iter();
-    std::iter::once_with(move || quarter_turn(e, ctx))
-        .chain(std::iter::once_with(move || glazing(e, ctx)))
-        .chain(obstacles.map(move |o| obstacle_hit(e, o, ctx)))
-        .chain(std::iter::once_with(move || forward_release(e, ctx)))
-        .chain(std::iter::once_with(move || {
-            launch_direction(candidate, ctx)
-        }))
-        .chain(constraints.map(move |c| constraint_check(candidate, c, ctx)))
-        .chain(std::iter::once_with(move || direction(candidate, ctx)))
-        .flatten()
+    visit(quarter_turn(e, ctx))?;
+    visit(glazing(e, ctx))?;
+    for obstacle in &ctx.evidence.obstacles {
+        visit(obstacle_hit(e, obstacle, ctx))?;
+    }
+    visit(forward_release(e, ctx))?;
+    visit(launch_direction(candidate, ctx))?;
+    for constraint in &ctx.occupant.constraints {
+        visit(constraint_check(candidate, constraint, ctx))?;
+    }
+    visit(direction(candidate, ctx))
 }
 
 /// Terrain flags (kept, with a warning): a launch point below the ground,

@@ -186,32 +186,31 @@ struct Point {
     prior: f64,
 }
 
-/// Room for a run's points: half a revolution at [`SAMPLES_PER_ROLL`].
-const RUN_CAPACITY: usize = SAMPLES_PER_ROLL / 2 + 4;
-
 /// A monotone run of F between sampled (or located) extrema.
-struct Run {
+struct Run<'p> {
     flank: Flank,
     /// (s, F) from its start to its end, increasing s.
-    points: Vec<(f64, f64)>,
+    points: &'p [(f64, f64)],
     /// Grid index of the sampled maximum it belongs to (its end when
     /// rising, its start when falling).
     peak_index: usize,
 }
 
-impl Run {
-    /// The run of `points` (taken, leaving it empty) from grid index
-    /// `start` to `end`: a rising run belongs to the peak at its end, a
-    /// falling one to the peak at its start.
-    fn closing(points: &mut Vec<(f64, f64)>, rising: bool, start: usize, end: usize) -> Run {
-        Run {
-            flank: if rising {
-                Flank::Rising
-            } else {
-                Flank::Falling
-            },
-            // The next run starts with room for a typical run's points.
-            points: std::mem::replace(points, Vec::with_capacity(RUN_CAPACITY)),
+/// Where a run's points lie in the buffer [`Density::runs`] fills.
+struct RunSpan {
+    rising: bool,
+    points: std::ops::Range<usize>,
+    peak_index: usize,
+}
+
+impl RunSpan {
+    /// The run of the points from `from` to the end of `buffer`, from grid
+    /// index `start` to `end`: a rising run belongs to the peak at its end,
+    /// a falling one to the peak at its start.
+    fn closing(buffer: &[(f64, f64)], from: usize, rising: bool, start: usize, end: usize) -> Self {
+        RunSpan {
+            rising,
+            points: from..buffer.len(),
             peak_index: if rising { end } else { start },
         }
     }
@@ -297,7 +296,8 @@ impl<'a> Density<'a> {
     /// (time), on the search `grid` of this draw's motion.
     pub fn masses(&self, grid: &Grid) -> Vec<ScenarioMass> {
         let band = WINDOW_SD * self.rest_sd;
-        let runs = self.runs(grid, band);
+        let mut buffer = Vec::with_capacity(2 * grid.s.len());
+        let runs = self.runs(grid, band, &mut buffer);
         // Crossings counted so far by name: a run's repeat number counts the
         // earlier runs of its name that cross zero, as the solver numbers
         // its roots; a run that does not cross shares the name of the
@@ -501,8 +501,9 @@ impl<'a> Density<'a> {
     }
 
     /// F's runs on the grid, cut at its extrema; the extrema that may come
-    /// within `band` of zero located.
-    fn runs(&self, grid: &Grid, band: f64) -> Vec<Run> {
+    /// within `band` of zero located. Their points are kept in `buffer`
+    /// (one allocation for all of them).
+    fn runs<'p>(&self, grid: &Grid, band: f64, buffer: &'p mut Vec<(f64, f64)>) -> Vec<Run<'p>> {
         let s = &grid.s;
         let values = self.residual.at_grid(s);
         let n = s.len() - 1;
@@ -519,10 +520,11 @@ impl<'a> Density<'a> {
                 previous.unwrap_or(true)
             });
         }
-        let mut runs = Vec::with_capacity(n / (SAMPLES_PER_ROLL / 4) + 2);
-        let mut points = Vec::with_capacity(RUN_CAPACITY);
+        let mut spans = Vec::with_capacity(n / (SAMPLES_PER_ROLL / 4) + 2);
+        let points = buffer;
+        points.clear();
         points.push((s[0], values[0]));
-        let mut start_index = 0;
+        let (mut start_index, mut from) = (0, 0);
         for i in 1..=n {
             let turns = i < n && rising[i] != rising[i - 1];
             if !turns && i < n {
@@ -561,7 +563,14 @@ impl<'a> Density<'a> {
                     points.push((s[i], values[i]));
                 }
                 points.push((at, value));
-                runs.push(Run::closing(&mut points, rising[i - 1], start_index, i));
+                spans.push(RunSpan::closing(
+                    points,
+                    from,
+                    rising[i - 1],
+                    start_index,
+                    i,
+                ));
+                from = points.len();
                 points.push((at, value));
                 if at < s[i] {
                     points.push((s[i], values[i]));
@@ -569,9 +578,27 @@ impl<'a> Density<'a> {
                 start_index = i;
                 continue;
             }
-            runs.push(Run::closing(&mut points, rising[n - 1], start_index, n));
+            spans.push(RunSpan::closing(
+                points,
+                from,
+                rising[n - 1],
+                start_index,
+                n,
+            ));
         }
-        runs
+        let points: &'p [(f64, f64)] = points;
+        spans
+            .into_iter()
+            .map(|span| Run {
+                flank: if span.rising {
+                    Flank::Rising
+                } else {
+                    Flank::Falling
+                },
+                points: &points[span.points],
+                peak_index: span.peak_index,
+            })
+            .collect()
     }
 
     /// The root of F on a run whose ends straddle zero.

@@ -469,3 +469,55 @@ fn assess_lists_every_reason_in_rule_order() {
     });
     assert_eq!(assess(&plain, &g.ctx()).reasons, []);
 }
+
+// ---------------------------------------------------------------------------
+// The Monte Carlo's question and the report's verdict
+// ---------------------------------------------------------------------------
+
+/// `excludes`, which the Monte Carlo asks at every quadrature node, is
+/// `!assess(..).kept()`, the report's verdict, for every candidate of every
+/// shipped case: both walk one list of rules, and an early exit that
+/// skipped or misread a rule would show here. The cases between them make
+/// every excluding rule exclude somewhere.
+#[test]
+fn excludes_is_the_negated_verdict_for_every_shipped_candidate() {
+    let mut fired = std::collections::BTreeSet::new();
+    let mut kept = 0;
+    for path in crate::common::shipped_cases() {
+        let case = crate::common::case(&path);
+        for occupant in &case.occupants {
+            let ctx = Context::for_occupant(&case, occupant);
+            let (_, candidates) = solve_occupant(&case, occupant);
+            for candidate in &candidates {
+                let verdict = assess(candidate, &ctx);
+                assert_eq!(
+                    ejreport::verdict::excludes(candidate, &ctx),
+                    !verdict.kept(),
+                    "{}: occupant {} at t = {} s",
+                    path.display(),
+                    occupant.id,
+                    candidate.ejection.time
+                );
+                for reason in &verdict.reasons {
+                    if reason.effect == Effect::Exclude {
+                        fired.insert(format!("{:?}", reason.rule));
+                    }
+                }
+                kept += usize::from(verdict.kept());
+            }
+        }
+    }
+    assert!(kept > 0);
+    let every = [
+        "QuarterTurn",
+        "Glazing",
+        "Obstacle",
+        "ForwardRelease",
+        "Constraint",
+        "LaunchDirection",
+        "Direction",
+    ];
+    for rule in every {
+        assert!(fired.contains(rule), "{rule} never excluded: {fired:?}");
+    }
+}
