@@ -21,7 +21,8 @@
 //! Shared by all: [`units`] (the one unit system and the kinds of
 //! quantity), [`format`](mod@format) (the one number-formatting layer), [`tool`] (the
 //! tool's identity and its output file names), [`error`] (the error
-//! classes and their exit codes).
+//! classes and their exit codes), [`interrupt`] (what an interrupted
+//! process removes).
 //!
 //! Everything above [`folder`] is pure: values in, values out. Only
 //! [`folder`] and the command line touch the file system.
@@ -34,6 +35,7 @@ pub mod error;
 pub mod export;
 pub mod folder;
 pub mod format;
+pub mod interrupt;
 pub mod motion;
 pub mod occupant;
 pub mod report;

@@ -47,7 +47,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     // An interrupted build leaves no staging folder behind. Without the
     // handler (it cannot be installed twice) a later build still removes them.
-    let _ = ejreport::folder::staging::remove_on_signal();
+    let _ = ejreport::interrupt::remove_on_signal();
     let result = match cli.command {
         Command::Solve(args) => cmd::solve::run(args),
         Command::Check(args) => cmd::check::run(args),

@@ -306,7 +306,7 @@ fn write_output(
         .prefix(&staging::building_prefix(&name))
         .tempdir_in(&options.out_dir)
         .map_err(io(&options.out_dir))?;
-    staging::register(staging.path());
+    crate::interrupt::register(staging.path());
     stage_and_swap(staging, &target, output, options, date)
 }
 
@@ -322,7 +322,7 @@ fn stage_and_swap(
     struct Release(PathBuf);
     impl Drop for Release {
         fn drop(&mut self) {
-            staging::release(&self.0);
+            crate::interrupt::release(&self.0);
         }
     }
     let _release = Release(staging.path().to_path_buf());

@@ -12,15 +12,12 @@
 //! build left (`.<stem>.building-*`), and puts back a previous result a
 //! build killed mid-swap left aside (`.<stem>.previous-*`). Staging folders
 //! are removed on error (they are temporary folders) and on SIGINT, SIGTERM
-//! or SIGHUP (see [`remove_on_signal`]).
+//! or SIGHUP (registered with [`crate::interrupt`]).
 
 use std::fs;
 use std::path::{Path, PathBuf};
-use std::sync::Mutex;
 
-/// The staging folders and lock files of builds still running in this
-/// process: what an interrupt must remove.
-static ACTIVE: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+use crate::interrupt::{register, release};
 
 /// The prefix of `stem`'s staging folders.
 pub fn building_prefix(stem: &str) -> String {
@@ -114,20 +111,6 @@ fn tidy(out_dir: &Path, stem: &str) {
     }
 }
 
-/// Records a staging folder or lock file as in use, until [`release`].
-pub fn register(dir: &Path) {
-    if let Ok(mut active) = ACTIVE.lock() {
-        active.push(dir.to_path_buf());
-    }
-}
-
-/// Forgets a staging folder or lock file (swapped in, or removed).
-pub fn release(dir: &Path) {
-    if let Ok(mut active) = ACTIVE.lock() {
-        active.retain(|d| d != dir);
-    }
-}
-
 /// A builder of temporary files that become ordinary outputs once
 /// persisted (a zip, a case file): created read-write as the user's umask
 /// allows, not with the owner-only mode of a temporary file.
@@ -140,22 +123,4 @@ pub fn ordinary_file(prefix: &str) -> tempfile::Builder<'_, 'static> {
         builder.permissions(fs::Permissions::from_mode(0o666));
     }
     builder
-}
-
-/// Installs the handler that removes every registered staging folder when
-/// the process is interrupted, then exits with 130 (the shell's code for an
-/// interrupted command). Called once by the command line.
-pub fn remove_on_signal() -> Result<(), ctrlc::Error> {
-    ctrlc::set_handler(|| {
-        if let Ok(active) = ACTIVE.lock() {
-            for path in active.iter() {
-                if path.is_dir() {
-                    let _ = fs::remove_dir_all(path);
-                } else {
-                    let _ = fs::remove_file(path);
-                }
-            }
-        }
-        std::process::exit(130);
-    })
 }

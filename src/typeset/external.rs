@@ -82,7 +82,8 @@ pub(super) fn compile(
     Ok(Compiled { pdf, warnings })
 }
 
-/// A fresh, private folder under the system temp dir, removed on drop.
+/// A fresh, private folder under the system temp dir, removed on drop and
+/// on an interrupt ([`crate::interrupt`]).
 ///
 /// The output goes here rather than into the root so a failed or
 /// concurrent build never leaves stray files in the report folder.
@@ -102,7 +103,11 @@ impl ScratchDir {
             // `create_dir` fails if the path exists, so we never reuse
             // (or follow a symlink planted at) someone else's folder.
             match fs::create_dir(&path) {
-                Ok(()) => return Ok(Self(path)),
+                Ok(()) => {
+                    // An interrupt (no destructor runs) removes it too.
+                    crate::interrupt::register(&path);
+                    return Ok(Self(path));
+                }
                 Err(err) if err.kind() == io::ErrorKind::AlreadyExists => {
                     last_error = Some(err);
                 }
@@ -121,5 +126,6 @@ impl Drop for ScratchDir {
     fn drop(&mut self) {
         // Best effort: a leftover temp folder is not worth failing for.
         let _ = fs::remove_dir_all(&self.0);
+        crate::interrupt::release(&self.0);
     }
 }

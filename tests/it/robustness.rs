@@ -438,7 +438,7 @@ fn a_later_build_tidies_what_a_killed_build_left() {
 
 #[cfg(unix)]
 #[test]
-fn an_interrupted_build_removes_its_staging_folder() {
+fn an_interrupted_build_removes_its_staging_and_scratch_folders() {
     use std::os::unix::fs::PermissionsExt;
     let work = work();
     // A Typst stand-in that takes its time, so the build is caught staging.
@@ -446,16 +446,21 @@ fn an_interrupted_build_removes_its_staging_folder() {
     fs::write(&slow, "#!/bin/sh\nsleep 5\nexit 1\n").unwrap();
     fs::set_permissions(&slow, fs::Permissions::from_mode(0o755)).unwrap();
     let out = work.path().join("out");
-    let staging = || {
-        fs::read_dir(&out)
+    // The build's own temp dir, where the external Typst's scratch folder goes.
+    let tmp = work.path().join("tmp");
+    fs::create_dir_all(&tmp).unwrap();
+    let has_entry_starting = |dir: &Path, prefix: &str| {
+        fs::read_dir(dir)
             .map(|entries| {
-                entries.flatten().any(|e| {
-                    e.file_name()
-                        .to_string_lossy()
-                        .starts_with(".smith.building-")
-                })
+                entries
+                    .flatten()
+                    .any(|e| e.file_name().to_string_lossy().starts_with(prefix))
             })
             .unwrap_or(false)
+    };
+    // Caught typesetting: staging, with the scratch folder made.
+    let staging = || {
+        has_entry_starting(&out, ".smith.building-") && has_entry_starting(&tmp, "ejreport-typst-")
     };
     let mut child = None;
     // A freshly written script can be "busy" for a moment (another test
@@ -465,6 +470,7 @@ fn an_interrupted_build_removes_its_staging_folder() {
             .args(["build", "cases/smith.yaml", "--typst"])
             .arg(&slow)
             .current_dir(work.path())
+            .env("TMPDIR", &tmp)
             .stdout(std::process::Stdio::null())
             .stderr(std::process::Stdio::null())
             .spawn()
@@ -494,6 +500,7 @@ fn an_interrupted_build_removes_its_staging_folder() {
     assert_eq!(status.code(), Some(130));
     assert!(!staging(), "{:?}", names(&out));
     assert_eq!(names(&out), Vec::<String>::new(), "no lock file either");
+    assert_eq!(names(&tmp), Vec::<String>::new(), "nor the scratch folder");
 }
 
 // ---- a verify that trusts nothing (item 5) ----
