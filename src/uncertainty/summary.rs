@@ -236,26 +236,26 @@ fn group_by_scenario(draws: &[DrawOutcome], ids: &[ScenarioId]) -> Vec<ByScenari
 /// The `qs` quantiles (each in [0, 1]) of weighted values (value,
 /// weight ≥ 0): for each q the smallest value at which the cumulative
 /// weight of the values up to it reaches q of the total, as a scan of the
-/// sorted values finds it. Found by selection (quickselect with three-way
-/// partitions, shared by all the quantiles: expected linear time), which
-/// reorders `values`; the values are finite.
+/// sorted values finds it. Found by selection (the standard library's
+/// `select_nth_unstable_by` about the middle, shared by all the quantiles:
+/// linear time), which reorders `values`; the values are finite.
 pub fn weighted_quantiles<const N: usize>(values: &mut [(f64, f64)], qs: [f64; N]) -> [f64; N] {
     let total: f64 = values.iter().map(|p| p.1).sum();
     let mut out = [f64::NAN; N];
     let mut wanted: Vec<(usize, f64)> = qs.iter().map(|&q| q * total).enumerate().collect();
     wanted.sort_by(|a, b| a.1.total_cmp(&b.1));
-    select(values, &mut wanted, &mut out, 0);
+    select(values, &mut wanted, &mut out);
     out
 }
 
 /// Writes to `out[i]` the value at which the cumulative weight of `values`
 /// reaches `target`, for each (i, target) of `wanted` (increasing targets).
-fn select(values: &mut [(f64, f64)], wanted: &mut [(usize, f64)], out: &mut [f64], depth: u32) {
+fn select(values: &mut [(f64, f64)], wanted: &mut [(usize, f64)], out: &mut [f64]) {
     if wanted.is_empty() {
         return;
     }
-    // Small or unlucky (a run of poor pivots): scan the sorted values.
-    if values.len() <= 16 || depth >= 64 {
+    // Small: scan the sorted values.
+    if values.len() <= 16 {
         values.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
         for &mut (i, target) in wanted {
             let mut cumulative = 0.0;
@@ -270,65 +270,30 @@ fn select(values: &mut [(f64, f64)], wanted: &mut [(usize, f64)], out: &mut [f64
         }
         return;
     }
-    let pivot = median_of_three(values);
-    let (below, equal, below_weight, equal_weight) = partition(values, pivot);
-    let (left, rest) = values.split_at_mut(below);
-    let right = &mut rest[equal..];
+    // The values in sorted order are those left of the middle one (none
+    // above it), the middle one, then those right of it (none below it).
+    let middle = values.len() / 2;
+    let (left, &mut (pivot, pivot_weight), right) =
+        values.select_nth_unstable_by(middle, |a, b| a.0.total_cmp(&b.0));
+    let below_weight: f64 = left.iter().map(|p| p.1).sum();
+    let through_pivot = below_weight + pivot_weight;
     // Targets reached before the pivot go left, at it are the pivot, past
     // it go right (less what lies before).
-    let to_left = wanted
-        .iter()
-        .take_while(|w| below > 0 && below_weight >= w.1)
-        .count();
+    let to_left = wanted.iter().take_while(|w| below_weight >= w.1).count();
     let (into_left, others) = wanted.split_at_mut(to_left);
     let at_pivot = others
         .iter()
-        .take_while(|w| below_weight + equal_weight >= w.1 || right.is_empty())
+        .take_while(|w| through_pivot >= w.1 || right.is_empty())
         .count();
     let (pivots, into_right) = others.split_at_mut(at_pivot);
     for &mut (i, _) in pivots {
         out[i] = pivot;
     }
     for w in into_right.iter_mut() {
-        w.1 -= below_weight + equal_weight;
+        w.1 -= through_pivot;
     }
-    select(left, into_left, out, depth + 1);
-    select(right, into_right, out, depth + 1);
-}
-
-/// The median of the first, middle and last values.
-fn median_of_three(values: &[(f64, f64)]) -> f64 {
-    let (a, b, c) = (
-        values[0].0,
-        values[values.len() / 2].0,
-        values[values.len() - 1].0,
-    );
-    a.max(b.min(c)).min(b.max(c))
-}
-
-/// Reorders `values` into those below `pivot`, those equal to it and those
-/// above it; returns how many are below and how many equal, and their
-/// weights.
-fn partition(values: &mut [(f64, f64)], pivot: f64) -> (usize, usize, f64, f64) {
-    // Dutch national flag: [0, lt) below, [lt, i) equal, [gt, end) above.
-    let (mut lt, mut i, mut gt) = (0, 0, values.len());
-    let (mut below_weight, mut equal_weight) = (0.0, 0.0);
-    while i < gt {
-        let (value, weight) = values[i];
-        if value < pivot {
-            below_weight += weight;
-            values.swap(lt, i);
-            lt += 1;
-            i += 1;
-        } else if value == pivot {
-            equal_weight += weight;
-            i += 1;
-        } else {
-            gt -= 1;
-            values.swap(i, gt);
-        }
-    }
-    (lt, gt - lt, below_weight, equal_weight)
+    select(left, into_left, out);
+    select(right, into_right, out);
 }
 
 /// The highest-density region of the binned roll density that contains `roll`.

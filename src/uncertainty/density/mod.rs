@@ -35,34 +35,32 @@
 //!    root, a quartic through five values of F about it (steps of about
 //!    δ = σ_R/|F′|) gives the root (kept where |F| ≤ 1 µm, as the solver
 //!    keeps its roots, after one Newton step on F itself if needed) and the
-//!    expansion's coefficients, and the mass is
-//!    the fourth-order series. It is used only when the stencil and the
-//!    window r ± 7δ lie inside the run with no knot in them and no ground
-//!    contact within r ± 3δ, the series'
-//!    terms are small, F at r ± 7δ is the quartic's to within 0.02 σ_R,
-//!    and the evidence gives one answer at all eight points; its mass is
-//!    then spread over ten nodes at the normal's decile midpoints for the
-//!    posterior intervals. On the validation case 90 % of crossing runs
-//!    take this path, at 9 evaluations of F each.
+//!    expansion's coefficients, and the mass is the fourth-order series.
+//!    It is used only when the stencil and the window r ± 7δ lie inside
+//!    the run with no knot in them and no ground contact within r ± 3δ,
+//!    the series' terms are small, F at r ± 7δ is the quartic's to within
+//!    0.02 σ_R, and the evidence gives one answer at all eight points; its
+//!    mass is then spread over ten nodes at the normal's decile midpoints
+//!    for the posterior intervals. On the validation case 90 % of crossing
+//!    runs take this path, at 9 evaluations of F each.
 //! 3. Every other run (near-tangent, clipped by the run's or the motion's
 //!    end, bent, across an evidence edge or a terrain) is integrated
-//!    ([`adaptive`]): on
-//!    a monotone run the window where |F| ≤ 7 σ_R is found by the Illinois
-//!    method, its edges to within 0.25 σ_R (beyond 6.75 σ_R lies less than
-//!    1.5e-11 of the normal's mass, which is left out); it is cut at its
-//!    root (Brent's method to 1e-13 in s, kept as a root only where
-//!    |F| ≤ 1 µm, as the solver's), at the motion's knots (where F's
-//!    slope jumps) and at the ground contacts (release angle 270°, where
-//!    it kinks: [`ground_contacts`]; uncut, one such window of the
-//!    validation case lost 2.7e-4 of its draw's total, cut 1.4e-5), and
-//!    each piece integrated by adaptive Gauss–Kronrod
-//!    7–15 ([`super::quadrature`]) until |K₁₅ − G₇| ≤ 1e-3 of the piece's
-//!    first estimate. |K₁₅ − G₇| is the error of the 7-point rule, far
-//!    above the 15-point rule's own (on a half-Gaussian piece 3.7e-5
-//!    against 3.4e-10). Every panel also asks the evidence at its 15 nodes
-//!    and both ends; where the answer changes between two of them the
-//!    switch is bisected and the panel split there, so an exclusion's edge
-//!    is integrated exactly.
+//!    ([`adaptive`]): on a monotone run the window where |F| ≤ 7 σ_R is
+//!    found by the Illinois method, its edges to within 0.25 σ_R (beyond
+//!    6.75 σ_R lies less than 1.5e-11 of the normal's mass, which is left
+//!    out); it is cut at its root (Brent's method to 1e-13 in s, kept as a
+//!    root only where |F| ≤ 1 µm, as the solver's), at the motion's knots
+//!    (where F's slope jumps) and at the ground contacts (release angle
+//!    270°, where it kinks: [`ground_contacts`]; uncut, one such window of
+//!    the validation case lost 2.7e-4 of its draw's total, cut 1.4e-5), and
+//!    each piece integrated by adaptive Gauss–Kronrod 7–15
+//!    ([`super::quadrature`]) until |K₁₅ − G₇| ≤ 1e-3 of the piece's first
+//!    estimate. |K₁₅ − G₇| is the error of the 7-point rule, far above the
+//!    15-point rule's own (on a half-Gaussian piece 3.7e-5 against
+//!    3.4e-10). Every panel also asks the evidence at its 15 nodes and both
+//!    ends; where the answer changes between two of them the switch is
+//!    bisected and the panel split there, so an exclusion's edge is
+//!    integrated exactly.
 //!
 //! Against the oracle the total masses agree to 5.3e-5 (120 randomized
 //! points, both paths).
@@ -204,13 +202,13 @@ struct RunSpan {
 }
 
 impl RunSpan {
-    /// The run of the points from `from` to the end of `buffer`, from grid
-    /// index `start` to `end`: a rising run belongs to the peak at its end,
-    /// a falling one to the peak at its start.
-    fn closing(buffer: &[(f64, f64)], from: usize, rising: bool, start: usize, end: usize) -> Self {
+    /// The run of the buffer's `points`, from grid index `start` to `end`:
+    /// a rising run belongs to the peak at its end, a falling one to the
+    /// peak at its start.
+    fn new(points: std::ops::Range<usize>, rising: bool, start: usize, end: usize) -> Self {
         RunSpan {
             rising,
-            points: from..buffer.len(),
+            points,
             peak_index: if rising { end } else { start },
         }
     }
@@ -563,9 +561,8 @@ impl<'a> Density<'a> {
                     points.push((s[i], values[i]));
                 }
                 points.push((at, value));
-                spans.push(RunSpan::closing(
-                    points,
-                    from,
+                spans.push(RunSpan::new(
+                    from..points.len(),
                     rising[i - 1],
                     start_index,
                     i,
@@ -578,9 +575,8 @@ impl<'a> Density<'a> {
                 start_index = i;
                 continue;
             }
-            spans.push(RunSpan::closing(
-                points,
-                from,
+            spans.push(RunSpan::new(
+                from..points.len(),
                 rising[n - 1],
                 start_index,
                 n,
