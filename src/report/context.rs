@@ -559,7 +559,7 @@ fn occupant(
                 release_angle_mod: release_angle_mod_360(&a.candidate.ejection),
                 values: CANDIDATE_FIELDS
                     .iter()
-                    .map(|f| (f.key, (f.get)(&a.candidate)))
+                    .map(|f| (f.key, f.get(&a.candidate)))
                     .collect(),
             }
         })

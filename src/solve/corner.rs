@@ -123,6 +123,14 @@ impl CornerModel {
         self.eject_from(&self.motion.state(t))
     }
 
+    /// The motion's states at every s = √(t / t_end) of an increasing
+    /// `grid`, taken in one pass ([`crate::motion::Motion::states`]).
+    pub fn states_on(&self, grid: &[f64]) -> Vec<crate::motion::State> {
+        let duration = self.motion.duration();
+        let times: Vec<f64> = grid.iter().map(|&s| duration * s * s).collect();
+        self.motion.states(&times)
+    }
+
     /// The ejection from a vehicle state of the corner's motion.
     pub fn eject_from(&self, state: &crate::motion::State) -> Ejection {
         eject_on(state, &self.occupant, self.gravity, &self.terrain)

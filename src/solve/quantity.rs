@@ -5,6 +5,7 @@
 //! tables all iterate this list, so a quantity is defined once; [`Quantity`]
 //! names each one in code.
 
+use crate::occupant::Ejection;
 use crate::solve::Candidate;
 use crate::units::{Kind, UnitSystem};
 
@@ -81,23 +82,53 @@ pub struct Field {
     pub unit: Kind,
     /// Decimals in tables and reports, overriding the unit kind's default.
     pub decimals: Option<usize>,
-    /// The SI value of this quantity for a candidate.
-    pub get: fn(&Candidate) -> f64,
+    /// How its SI value is read.
+    pub reading: Reading,
+}
+
+/// How a quantity's SI value is read: off the ejection alone (eqs. 1 to 21
+/// at one instant), or off the whole candidate (its path and rest in plan).
+#[derive(Clone, Copy)]
+pub enum Reading {
+    Ejection(fn(&Ejection) -> f64),
+    Candidate(fn(&Candidate) -> f64),
 }
 
 impl Field {
+    /// The SI value of this quantity for a candidate.
+    pub fn get(&self, candidate: &Candidate) -> f64 {
+        match self.reading {
+            Reading::Ejection(read) => read(&candidate.ejection),
+            Reading::Candidate(read) => read(candidate),
+        }
+    }
+    /// The SI value of this quantity for an ejection, when the ejection alone
+    /// gives it (the Monte Carlo reads its picks this way, without building
+    /// a candidate).
+    pub fn of_ejection(&self, ejection: &Ejection) -> Option<f64> {
+        match self.reading {
+            Reading::Ejection(read) => Some(read(ejection)),
+            Reading::Candidate(_) => None,
+        }
+    }
     /// Decimals shown in tables and reports.
     pub fn decimals(&self) -> usize {
         self.decimals.unwrap_or_else(|| self.unit.decimals())
     }
     /// The SI value converted to display units.
     pub fn display(&self, candidate: &Candidate, units: UnitSystem) -> f64 {
-        self.unit.display(units, (self.get)(candidate))
+        self.unit.display(units, self.get(candidate))
     }
 }
 
 macro_rules! field {
-    ($quantity:ident, $key:literal, $label:literal, $symbol:literal, $unit:ident, $decimals:expr, |$c:ident| $get:expr) => {
+    ($quantity:ident, $key:literal, $label:literal, $symbol:literal, $unit:ident, $decimals:expr, ejection |$e:ident| $get:expr) => {
+        field!(@ $quantity, $key, $label, $symbol, $unit, $decimals, Reading::Ejection(|$e: &Ejection| $get))
+    };
+    ($quantity:ident, $key:literal, $label:literal, $symbol:literal, $unit:ident, $decimals:expr, candidate |$c:ident| $get:expr) => {
+        field!(@ $quantity, $key, $label, $symbol, $unit, $decimals, Reading::Candidate(|$c: &Candidate| $get))
+    };
+    (@ $quantity:ident, $key:literal, $label:literal, $symbol:literal, $unit:ident, $decimals:expr, $reading:expr) => {
         Field {
             quantity: Quantity::$quantity,
             key: $key,
@@ -105,16 +136,22 @@ macro_rules! field {
             symbol: $symbol,
             unit: Kind::$unit,
             decimals: $decimals,
-            get: |$c: &Candidate| $get,
+            reading: $reading,
         }
     };
 }
 
 /// Every quantity of a candidate, in CSV column order.
 pub const CANDIDATE_FIELDS: &[Field] = &[
-    field!(Time, "time", "Time of ejection", "t", Time, Some(3), |c| c
-        .ejection
-        .time),
+    field!(
+        Time,
+        "time",
+        "Time of ejection",
+        "t",
+        Time,
+        Some(3),
+        ejection | e | e.time
+    ),
     field!(
         Roll,
         "roll",
@@ -122,7 +159,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "theta / 360 degree",
         Plain,
         Some(2),
-        |c| c.ejection.roll_number()
+        ejection | e | e.roll_number()
     ),
     field!(
         ReleaseAngle,
@@ -131,7 +168,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "theta + phi",
         Angle,
         None,
-        |c| c.ejection.release_angle
+        ejection | e | e.release_angle
     ),
     field!(
         VehicleX,
@@ -140,7 +177,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "x_\"cg\"",
         Length,
         None,
-        |c| c.ejection.vehicle_x
+        ejection | e | e.vehicle_x
     ),
     field!(
         VehicleSpeed,
@@ -149,7 +186,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "v_\"cg\"",
         Speed,
         None,
-        |c| c.ejection.vehicle_speed
+        ejection | e | e.vehicle_speed
     ),
     field!(
         RollRate,
@@ -158,7 +195,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "omega",
         RollRate,
         None,
-        |c| c.ejection.roll_rate
+        ejection | e | e.roll_rate
     ),
     field!(
         LaunchX,
@@ -167,7 +204,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "x_\"launch\"",
         Length,
         Some(1),
-        |c| c.ejection.launch_x
+        ejection | e | e.launch_x
     ),
     field!(
         LaunchZ,
@@ -176,7 +213,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "z_\"launch\"",
         Length,
         Some(1),
-        |c| c.ejection.launch_z
+        ejection | e | e.launch_z
     ),
     field!(
         LaunchSpeed,
@@ -185,7 +222,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "v_\"launch\"",
         Speed,
         None,
-        |c| c.ejection.launch_speed()
+        ejection | e | e.launch_speed()
     ),
     field!(
         LaunchAngle,
@@ -194,7 +231,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "alpha_\"launch\"",
         Angle,
         None,
-        |c| c.ejection.launch_angle()
+        ejection | e | e.launch_angle()
     ),
     field!(
         MaxHeight,
@@ -203,7 +240,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "h_\"max\"",
         Length,
         None,
-        |c| c.ejection.max_height
+        ejection | e | e.max_height
     ),
     field!(
         TimeInAir,
@@ -212,7 +249,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "t_\"air\"",
         Time,
         None,
-        |c| c.ejection.time_in_air
+        ejection | e | e.time_in_air
     ),
     field!(
         Throw,
@@ -221,7 +258,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "d_\"throw\"",
         Length,
         None,
-        |c| c.ejection.throw
+        ejection | e | e.throw
     ),
     field!(
         LandingX,
@@ -230,7 +267,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "x_\"land\"",
         Length,
         None,
-        |c| c.ejection.landing_x
+        ejection | e | e.landing_x
     ),
     field!(
         LandingSpeed,
@@ -239,7 +276,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "v_\"land\"",
         Speed,
         None,
-        |c| c.ejection.landing_speed()
+        ejection | e | e.landing_speed()
     ),
     field!(
         LandingAngle,
@@ -248,7 +285,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "alpha_\"land\"",
         Angle,
         None,
-        |c| c.ejection.landing_angle()
+        ejection | e | e.landing_angle()
     ),
     field!(
         Slide,
@@ -257,7 +294,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "d_\"slide\"",
         Length,
         None,
-        |c| c.ejection.slide
+        ejection | e | e.slide
     ),
     field!(
         RestX,
@@ -266,7 +303,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "x_\"rest\"",
         Length,
         None,
-        |c| c.ejection.rest_x
+        ejection | e | e.rest_x
     ),
     // Plan view (curving path). On a straight path the heading and direction
     // error are 0 and the plan rest position is (rest_x, 0).
@@ -277,7 +314,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "psi",
         Angle,
         Some(1),
-        |c| c.heading
+        candidate | c | c.heading
     ),
     field!(
         RestPlanX,
@@ -286,7 +323,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "x_\"rest\"",
         Length,
         Some(1),
-        |c| c.rest_plan.0
+        candidate | c | c.rest_plan.0
     ),
     field!(
         RestPlanY,
@@ -295,7 +332,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "y_\"rest\"",
         Length,
         Some(1),
-        |c| c.rest_plan.1
+        candidate | c | c.rest_plan.1
     ),
     field!(
         DirectionError,
@@ -304,7 +341,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "Delta psi",
         Angle,
         Some(1),
-        |c| c.direction_error
+        candidate | c | c.direction_error
     ),
 ];
 

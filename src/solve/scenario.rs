@@ -120,15 +120,18 @@ impl Span {
         field: &Field,
         candidates: impl IntoIterator<Item = &'a Candidate>,
     ) -> Option<Span> {
-        candidates.into_iter().map(field.get).fold(None, |acc, v| {
-            Some(match acc {
-                None => Span { min: v, max: v },
-                Some(s) => Span {
-                    min: s.min.min(v),
-                    max: s.max.max(v),
-                },
+        candidates
+            .into_iter()
+            .map(|c| field.get(c))
+            .fold(None, |acc, v| {
+                Some(match acc {
+                    None => Span { min: v, max: v },
+                    Some(s) => Span {
+                        min: s.min.min(v),
+                        max: s.max.max(v),
+                    },
+                })
             })
-        })
     }
 }
 

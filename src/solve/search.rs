@@ -81,13 +81,14 @@ impl Residual<'_> {
     /// F at every s of an increasing `grid`, as [`Residual::at`] gives it,
     /// with the motion's states taken in one pass.
     pub fn at_grid(&self, grid: &[f64]) -> Vec<f64> {
-        let model = self.model;
-        let times: Vec<f64> = grid.iter().map(|&s| self.time(s)).collect();
-        model
-            .motion
-            .states(&times)
+        self.at_states(&self.model.states_on(grid))
+    }
+
+    /// F at each of the motion's `states`.
+    pub fn at_states(&self, states: &[crate::motion::State]) -> Vec<f64> {
+        states
             .iter()
-            .map(|state| self.of(&model.eject_from(state)))
+            .map(|state| self.of(&self.model.eject_from(state)))
             .collect()
     }
 
@@ -237,6 +238,11 @@ impl Grid {
     /// the last one kept. The ends and the knots are always kept, and a
     /// step of the grid itself larger than `max_step` is kept as it is.
     pub fn thinned(&self, values: &[f64], max_step: f64, max_merged: usize) -> Grid {
+        self.select(&self.thinned_indices(values, max_step, max_merged))
+    }
+
+    /// The indices of the samples [`Grid::thinned`] keeps, increasing.
+    pub fn thinned_indices(&self, values: &[f64], max_step: f64, max_merged: usize) -> Vec<usize> {
         let n = self.s.len();
         let knot = |i: usize| self.at_knot.get(i).copied().unwrap_or(false);
         let mut kept = Vec::with_capacity(n);
@@ -252,6 +258,11 @@ impl Grid {
                 last = i;
             }
         }
+        kept
+    }
+
+    /// The samples at `indices` (increasing).
+    pub fn select(&self, kept: &[usize]) -> Grid {
         Grid {
             s: kept.iter().map(|&i| self.s[i]).collect(),
             at_knot: if self.at_knot.is_empty() {

@@ -39,6 +39,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use rayon::prelude::*;
 
 use crate::case::{Case, Draws, Occupant, Uncertainty};
+use crate::motion::State;
 use crate::solve::scenario::ScenarioId;
 use crate::solve::search::{Grid, Root};
 use crate::solve::{Corner, CornerModel, Residual};
@@ -128,8 +129,11 @@ impl RollDensity {
     /// The bin of `roll` over [0, `max_roll`], the ends clamped into the
     /// first and last bins.
     fn bin_of(max_roll: f64, roll: f64) -> usize {
-        let at = ((roll / max_roll) * ROLL_BINS as f64).floor();
-        (at.max(0.0) as usize).min(ROLL_BINS - 1)
+        // The cast truncates, which is the floor at or above zero, and
+        // saturates below zero (and NaN) to 0: no call to `floor`, which
+        // the baseline x86-64 target makes a library call.
+        let at = (roll / max_roll) * ROLL_BINS as f64;
+        (at as usize).min(ROLL_BINS - 1)
     }
 
     /// The bin of `roll`.
@@ -382,12 +386,7 @@ impl Job<'_> {
                 density.add(m.id, &m.nodes);
                 let pick = (m.mass > 0.0).then(|| {
                     let s = pick_s(&m.nodes, stream.uniform() * m.mass);
-                    let candidate = residual.candidate(Root {
-                        s,
-                        flank: m.id.flank,
-                        peak_s: s,
-                    });
-                    POSTERIOR_QUANTITIES.map(|q| (q.field().get)(&candidate))
+                    posterior_values(&residual, s, m.id.flank)
                 });
                 ScenarioDraw {
                     id: m.id,
@@ -414,7 +413,8 @@ pub fn masses_of(
     rest_sd: f64,
     prior: crate::case::Prior,
 ) -> Vec<density::ScenarioMass> {
-    masses_on(&search_grid(model), model, context, rest_sd, prior)
+    let (grid, states) = sampled_search_grid(model);
+    masses_on(&grid, &states, model, context, rest_sd, prior)
 }
 
 /// The Monte Carlo's search grid for `model`. Over flat ground with a
@@ -429,18 +429,27 @@ pub fn masses_of(
 /// translation, and on `cases/history.yaml` the coarse grid missed a near
 /// miss and put up to 1.4e-3 of a scenario's mass on another.
 pub fn search_grid(model: &CornerModel) -> Grid {
-    let motion = model.motion.as_ref();
-    if !model.terrain.is_flat() || motion.is_measured() {
-        return plain_grid(model, crate::solve::SAMPLES_PER_ROLL);
+    sampled_search_grid(model).0
+}
+
+/// [`search_grid`] and the motion's state at each of its samples. The
+/// thinning reads the roll angle off the states of the uniform grid, and
+/// the samples it keeps keep their states, so the motion is evaluated once
+/// per sample.
+fn sampled_search_grid(model: &CornerModel) -> (Grid, Vec<State>) {
+    if !model.terrain.is_flat() || model.motion.is_measured() {
+        let grid = plain_grid(model, crate::solve::SAMPLES_PER_ROLL);
+        let states = model.states_on(&grid.s);
+        return (grid, states);
     }
     let grid = plain_grid(model, density::SAMPLES_PER_ROLL);
-    let duration = motion.duration();
-    let roll: Vec<f64> = grid
-        .s
-        .iter()
-        .map(|&s| motion.roll_angle(duration * s * s))
-        .collect();
-    grid.thinned(&roll, density::MAX_ROLL_STEP, density::MAX_MERGED_STEPS)
+    let states = model.states_on(&grid.s);
+    let roll: Vec<f64> = states.iter().map(|state| state.roll_angle).collect();
+    let kept = grid.thinned_indices(&roll, density::MAX_ROLL_STEP, density::MAX_MERGED_STEPS);
+    (
+        grid.select(&kept),
+        kept.iter().map(|&i| states[i]).collect(),
+    )
 }
 
 /// The solver's kind of search grid for `model` at `samples_per_roll`
@@ -462,17 +471,15 @@ pub fn masses_on_grid(
     prior: crate::case::Prior,
     samples_per_roll: usize,
 ) -> Vec<density::ScenarioMass> {
-    masses_on(
-        &plain_grid(model, samples_per_roll),
-        model,
-        context,
-        rest_sd,
-        prior,
-    )
+    let grid = plain_grid(model, samples_per_roll);
+    let states = model.states_on(&grid.s);
+    masses_on(&grid, &states, model, context, rest_sd, prior)
 }
 
+/// The masses on `grid`, given the motion's `states` at its samples.
 fn masses_on(
     grid: &Grid,
+    states: &[State],
     model: &CornerModel,
     context: &verdict::Context,
     rest_sd: f64,
@@ -482,7 +489,37 @@ fn masses_on(
         model,
         target: &context.occupant.rest_position,
     };
-    density::Density::new(residual, rest_sd, prior, context).masses(grid)
+    density::Density::new(residual, rest_sd, prior, context).masses(grid, states)
+}
+
+/// The SI values of [`POSTERIOR_QUANTITIES`] for an ejection at `s` on
+/// `flank`: read off the ejection (eqs. 1 to 21 at that instant) when they
+/// all can be, which spares building a whole candidate for every pick.
+fn posterior_values(
+    residual: &Residual,
+    s: f64,
+    flank: crate::solve::candidate::Flank,
+) -> [f64; 6] {
+    let ejection = residual.model.eject(residual.time(s));
+    let mut values = [0.0; 6];
+    let read = values
+        .iter_mut()
+        .zip(POSTERIOR_QUANTITIES)
+        .all(|(value, q)| {
+            q.field()
+                .of_ejection(&ejection)
+                .map(|v| *value = v)
+                .is_some()
+        });
+    if read {
+        return values;
+    }
+    let candidate = residual.candidate(Root {
+        s,
+        flank,
+        peak_s: s,
+    });
+    POSTERIOR_QUANTITIES.map(|q| q.field().get(&candidate))
 }
 
 /// The node at which the nodes' cumulative mass reaches `target`: the
@@ -511,4 +548,43 @@ pub fn model_at(case: &Case, occupant: &Occupant, p: &Parameters) -> Option<Corn
         crate::case::vehicle::motion_at(&case.vehicle.motion, &corner.vehicle, case.gravity)
             .ok()?;
     Some(CornerModel::with_motion(case, occupant, &corner, motion))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::solve::quantity::Reading;
+
+    #[test]
+    fn every_posterior_quantity_is_read_off_the_ejection() {
+        // The picks are read off the ejection without building a candidate
+        // (`posterior_values`); a quantity of the whole candidate would
+        // take the slower path.
+        for q in POSTERIOR_QUANTITIES {
+            assert!(
+                matches!(q.field().reading, Reading::Ejection(_)),
+                "{q:?} is not read off the ejection"
+            );
+        }
+    }
+
+    #[test]
+    fn roll_bins_clamp_both_ends() {
+        let max_roll = 4.0;
+        assert_eq!(RollDensity::bin_of(max_roll, -0.5), 0);
+        assert_eq!(RollDensity::bin_of(max_roll, -1e-300), 0);
+        assert_eq!(RollDensity::bin_of(max_roll, 0.0), 0);
+        assert_eq!(RollDensity::bin_of(max_roll, 0.0199), 0);
+        assert_eq!(RollDensity::bin_of(max_roll, 0.02), 1);
+        assert_eq!(RollDensity::bin_of(max_roll, 3.999), ROLL_BINS - 1);
+        assert_eq!(RollDensity::bin_of(max_roll, 4.0), ROLL_BINS - 1);
+        assert_eq!(RollDensity::bin_of(max_roll, 9.0), ROLL_BINS - 1);
+        // Agrees with the floor everywhere on a fine scan.
+        for i in -1000..5000 {
+            let roll = i as f64 * 1e-3;
+            let floor = ((roll / max_roll) * ROLL_BINS as f64).floor();
+            let expected = (floor.max(0.0) as usize).min(ROLL_BINS - 1);
+            assert_eq!(RollDensity::bin_of(max_roll, roll), expected, "{roll}");
+        }
+    }
 }

@@ -118,7 +118,7 @@ fn random_valid_cases_give_finite_exact_and_complete_roots() {
                     for a in &o.candidates {
                         let c = &a.candidate;
                         for f in ejreport::solve::quantity::CANDIDATE_FIELDS {
-                            prop_assert!((f.get)(c).is_finite(), "{} of {:?}", f.key, c);
+                            prop_assert!(f.get(c).is_finite(), "{} of {:?}", f.key, c);
                         }
                     }
                     for solution in &o.solutions {

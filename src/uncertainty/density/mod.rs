@@ -72,6 +72,7 @@ use std::collections::BTreeMap;
 
 use super::{laplace, quadrature};
 use crate::case::{Prior, RestPosition};
+use crate::motion::State;
 use crate::solve::candidate::Flank;
 use crate::solve::scenario::{ScenarioId, revolution};
 use crate::solve::search::{Grid, REST_TOLERANCE};
@@ -291,11 +292,12 @@ impl<'a> Density<'a> {
     }
 
     /// The mass of every scenario that has any, in the order of their runs
-    /// (time), on the search `grid` of this draw's motion.
-    pub fn masses(&self, grid: &Grid) -> Vec<ScenarioMass> {
+    /// (time), on the search `grid` of this draw's motion, whose `states`
+    /// at the grid's samples are given.
+    pub fn masses(&self, grid: &Grid, states: &[State]) -> Vec<ScenarioMass> {
         let band = WINDOW_SD * self.rest_sd;
         let mut buffer = Vec::with_capacity(2 * grid.s.len());
-        let runs = self.runs(grid, band, &mut buffer);
+        let runs = self.runs(grid, states, band, &mut buffer);
         // Crossings counted so far by name: a run's repeat number counts the
         // earlier runs of its name that cross zero, as the solver numbers
         // its roots; a run that does not cross shares the name of the
@@ -501,9 +503,16 @@ impl<'a> Density<'a> {
     /// F's runs on the grid, cut at its extrema; the extrema that may come
     /// within `band` of zero located. Their points are kept in `buffer`
     /// (one allocation for all of them).
-    fn runs<'p>(&self, grid: &Grid, band: f64, buffer: &'p mut Vec<(f64, f64)>) -> Vec<Run<'p>> {
+    fn runs<'p>(
+        &self,
+        grid: &Grid,
+        states: &[State],
+        band: f64,
+        buffer: &'p mut Vec<(f64, f64)>,
+    ) -> Vec<Run<'p>> {
         let s = &grid.s;
-        let values = self.residual.at_grid(s);
+        debug_assert_eq!(states.len(), s.len(), "one state per grid sample");
+        let values = self.residual.at_states(states);
         let n = s.len() - 1;
         // The direction of each interval; a flat one continues the last.
         let mut rising: Vec<bool> = Vec::with_capacity(n);
