@@ -123,11 +123,15 @@ impl CornerModel {
         self.eject_from(&self.motion.state(t))
     }
 
-    /// The motion's states at every s = √(t / t_end) of an increasing
-    /// `grid`, taken in one pass ([`crate::motion::Motion::states`]).
+    /// The time at the solver's variable s = √(t / t_end), s.
+    pub fn time_at(&self, s: f64) -> f64 {
+        self.motion.duration() * s * s
+    }
+
+    /// The motion's states at every s of an increasing `grid`, taken in one
+    /// pass ([`crate::motion::Motion::states`]).
     pub fn states_on(&self, grid: &[f64]) -> Vec<crate::motion::State> {
-        let duration = self.motion.duration();
-        let times: Vec<f64> = grid.iter().map(|&s| duration * s * s).collect();
+        let times: Vec<f64> = grid.iter().map(|&s| self.time_at(s)).collect();
         self.motion.states(&times)
     }
 

@@ -133,23 +133,13 @@ pub fn with_ground_events(grid: search::Grid, model: &CornerModel) -> search::Gr
     if model.terrain.is_flat() {
         return grid;
     }
-    let duration = model.motion.duration();
-    let at = |s: f64| {
-        let state = model.motion.state(duration * s * s);
-        let clearance = crate::occupant::launch_clearance(&state, &model.occupant, &model.terrain);
-        (clearance, model.eject_from(&state).landing_x)
+    // What a ground event changes: the launch clearance and the landing x.
+    let sample = |state: &crate::motion::State| {
+        let clearance = crate::occupant::launch_clearance(state, &model.occupant, &model.terrain);
+        (clearance, model.eject_from(state).landing_x)
     };
-    let times: Vec<f64> = grid.s.iter().map(|&s| duration * s * s).collect();
-    let samples: Vec<(f64, f64)> = model
-        .motion
-        .states(&times)
-        .iter()
-        .map(|state| {
-            let clearance =
-                crate::occupant::launch_clearance(state, &model.occupant, &model.terrain);
-            (clearance, model.eject_from(state).landing_x)
-        })
-        .collect();
+    let at = |s: f64| sample(&model.motion.state(model.time_at(s)));
+    let samples: Vec<(f64, f64)> = model.states_on(&grid.s).iter().map(sample).collect();
     // Bisects a sign change of `g` between samples i and i + 1.
     let bisect = |i: usize, g: &dyn Fn((f64, f64)) -> f64| {
         let (mut lo, mut hi) = (grid.s[i], grid.s[i + 1]);

@@ -122,13 +122,7 @@ impl Field {
 }
 
 macro_rules! field {
-    ($quantity:ident, $key:literal, $label:literal, $symbol:literal, $unit:ident, $decimals:expr, ejection |$e:ident| $get:expr) => {
-        field!(@ $quantity, $key, $label, $symbol, $unit, $decimals, Reading::Ejection(|$e: &Ejection| $get))
-    };
-    ($quantity:ident, $key:literal, $label:literal, $symbol:literal, $unit:ident, $decimals:expr, candidate |$c:ident| $get:expr) => {
-        field!(@ $quantity, $key, $label, $symbol, $unit, $decimals, Reading::Candidate(|$c: &Candidate| $get))
-    };
-    (@ $quantity:ident, $key:literal, $label:literal, $symbol:literal, $unit:ident, $decimals:expr, $reading:expr) => {
+    ($quantity:ident, $key:literal, $label:literal, $symbol:literal, $unit:ident, $decimals:expr, $reading:expr) => {
         Field {
             quantity: Quantity::$quantity,
             key: $key,
@@ -150,7 +144,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "t",
         Time,
         Some(3),
-        ejection | e | e.time
+        Reading::Ejection(|e| e.time)
     ),
     field!(
         Roll,
@@ -159,7 +153,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "theta / 360 degree",
         Plain,
         Some(2),
-        ejection | e | e.roll_number()
+        Reading::Ejection(|e| e.roll_number())
     ),
     field!(
         ReleaseAngle,
@@ -168,7 +162,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "theta + phi",
         Angle,
         None,
-        ejection | e | e.release_angle
+        Reading::Ejection(|e| e.release_angle)
     ),
     field!(
         VehicleX,
@@ -177,7 +171,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "x_\"cg\"",
         Length,
         None,
-        ejection | e | e.vehicle_x
+        Reading::Ejection(|e| e.vehicle_x)
     ),
     field!(
         VehicleSpeed,
@@ -186,7 +180,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "v_\"cg\"",
         Speed,
         None,
-        ejection | e | e.vehicle_speed
+        Reading::Ejection(|e| e.vehicle_speed)
     ),
     field!(
         RollRate,
@@ -195,7 +189,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "omega",
         RollRate,
         None,
-        ejection | e | e.roll_rate
+        Reading::Ejection(|e| e.roll_rate)
     ),
     field!(
         LaunchX,
@@ -204,7 +198,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "x_\"launch\"",
         Length,
         Some(1),
-        ejection | e | e.launch_x
+        Reading::Ejection(|e| e.launch_x)
     ),
     field!(
         LaunchZ,
@@ -213,7 +207,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "z_\"launch\"",
         Length,
         Some(1),
-        ejection | e | e.launch_z
+        Reading::Ejection(|e| e.launch_z)
     ),
     field!(
         LaunchSpeed,
@@ -222,7 +216,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "v_\"launch\"",
         Speed,
         None,
-        ejection | e | e.launch_speed()
+        Reading::Ejection(|e| e.launch_speed())
     ),
     field!(
         LaunchAngle,
@@ -231,7 +225,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "alpha_\"launch\"",
         Angle,
         None,
-        ejection | e | e.launch_angle()
+        Reading::Ejection(|e| e.launch_angle())
     ),
     field!(
         MaxHeight,
@@ -240,7 +234,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "h_\"max\"",
         Length,
         None,
-        ejection | e | e.max_height
+        Reading::Ejection(|e| e.max_height)
     ),
     field!(
         TimeInAir,
@@ -249,7 +243,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "t_\"air\"",
         Time,
         None,
-        ejection | e | e.time_in_air
+        Reading::Ejection(|e| e.time_in_air)
     ),
     field!(
         Throw,
@@ -258,7 +252,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "d_\"throw\"",
         Length,
         None,
-        ejection | e | e.throw
+        Reading::Ejection(|e| e.throw)
     ),
     field!(
         LandingX,
@@ -267,7 +261,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "x_\"land\"",
         Length,
         None,
-        ejection | e | e.landing_x
+        Reading::Ejection(|e| e.landing_x)
     ),
     field!(
         LandingSpeed,
@@ -276,7 +270,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "v_\"land\"",
         Speed,
         None,
-        ejection | e | e.landing_speed()
+        Reading::Ejection(|e| e.landing_speed())
     ),
     field!(
         LandingAngle,
@@ -285,7 +279,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "alpha_\"land\"",
         Angle,
         None,
-        ejection | e | e.landing_angle()
+        Reading::Ejection(|e| e.landing_angle())
     ),
     field!(
         Slide,
@@ -294,7 +288,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "d_\"slide\"",
         Length,
         None,
-        ejection | e | e.slide
+        Reading::Ejection(|e| e.slide)
     ),
     field!(
         RestX,
@@ -303,7 +297,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "x_\"rest\"",
         Length,
         None,
-        ejection | e | e.rest_x
+        Reading::Ejection(|e| e.rest_x)
     ),
     // Plan view (curving path). On a straight path the heading and direction
     // error are 0 and the plan rest position is (rest_x, 0).
@@ -314,7 +308,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "psi",
         Angle,
         Some(1),
-        candidate | c | c.heading
+        Reading::Candidate(|c| c.heading)
     ),
     field!(
         RestPlanX,
@@ -323,7 +317,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "x_\"rest\"",
         Length,
         Some(1),
-        candidate | c | c.rest_plan.0
+        Reading::Candidate(|c| c.rest_plan.0)
     ),
     field!(
         RestPlanY,
@@ -332,7 +326,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "y_\"rest\"",
         Length,
         Some(1),
-        candidate | c | c.rest_plan.1
+        Reading::Candidate(|c| c.rest_plan.1)
     ),
     field!(
         DirectionError,
@@ -341,7 +335,7 @@ pub const CANDIDATE_FIELDS: &[Field] = &[
         "Delta psi",
         Angle,
         Some(1),
-        candidate | c | c.direction_error
+        Reading::Candidate(|c| c.direction_error)
     ),
 ];
 

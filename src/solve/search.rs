@@ -51,7 +51,7 @@ pub struct Residual<'a> {
 impl Residual<'_> {
     /// Time at s = √(t / t_end).
     pub fn time(&self, s: f64) -> f64 {
-        self.model.motion.duration() * s * s
+        self.model.time_at(s)
     }
 
     /// F at time t: predicted minus documented rest distance along the heading.

@@ -493,33 +493,27 @@ fn masses_on(
 }
 
 /// The SI values of [`POSTERIOR_QUANTITIES`] for an ejection at `s` on
-/// `flank`: read off the ejection (eqs. 1 to 21 at that instant) when they
-/// all can be, which spares building a whole candidate for every pick.
+/// `flank`, read off the ejection (eqs. 1 to 21 at that instant); a whole
+/// candidate is built only for a quantity the ejection alone does not give.
 fn posterior_values(
     residual: &Residual,
     s: f64,
     flank: crate::solve::candidate::Flank,
 ) -> [f64; 6] {
     let ejection = residual.model.eject(residual.time(s));
-    let mut values = [0.0; 6];
-    let read = values
-        .iter_mut()
-        .zip(POSTERIOR_QUANTITIES)
-        .all(|(value, q)| {
-            q.field()
-                .of_ejection(&ejection)
-                .map(|v| *value = v)
-                .is_some()
-        });
-    if read {
-        return values;
-    }
-    let candidate = residual.candidate(Root {
-        s,
-        flank,
-        peak_s: s,
-    });
-    POSTERIOR_QUANTITIES.map(|q| q.field().get(&candidate))
+    let candidate = std::cell::OnceCell::new();
+    POSTERIOR_QUANTITIES.map(|q| {
+        let field = q.field();
+        field.of_ejection(&ejection).unwrap_or_else(|| {
+            field.get(candidate.get_or_init(|| {
+                residual.candidate(Root {
+                    s,
+                    flank,
+                    peak_s: s,
+                })
+            }))
+        })
+    })
 }
 
 /// The node at which the nodes' cumulative mass reaches `target`: the
