@@ -63,7 +63,7 @@ fn vehicle_chart(
             .map(|k| {
                 // Uniform in s = √(t/t_roll), which spreads points evenly in roll angle.
                 let s = k as f64 / CURVE_POINTS as f64;
-                let t = motion.duration() * s * s;
+                let t = crate::solve::corner::time_at_s(motion.duration(), s);
                 (x(motion, t), y(motion, t))
             })
             .collect();
@@ -160,7 +160,7 @@ pub fn rest_position(units: UnitSystem, o: &OccupantAnalysis) -> Chart {
             .zip(&solution.samples.values)
             .map(|(s, f)| {
                 // The solver's grid in s = √(t / t_end).
-                let t = motion.duration() * s * s;
+                let t = crate::solve::corner::time_at_s(motion.duration(), *s);
                 (motion.roll_angle(t) / TAU, unit.from_si(f + offset))
             })
             .collect();

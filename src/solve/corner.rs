@@ -87,6 +87,12 @@ pub struct CornerModel {
     pub terrain: std::sync::Arc<crate::terrain::Terrain>,
 }
 
+/// The time t = t_end s² at the solver's variable s = √(t / t_end)
+/// ([`super::search`]), for a motion that lasts `duration` (s).
+pub fn time_at_s(duration: f64, s: f64) -> f64 {
+    duration * s * s
+}
+
 impl CornerModel {
     /// The model of `occupant` at `corner`.
     pub fn new(case: &Case, occupant: &Occupant, corner: &Corner) -> CornerModel {
@@ -125,7 +131,7 @@ impl CornerModel {
 
     /// The time at the solver's variable s = √(t / t_end), s.
     pub fn time_at(&self, s: f64) -> f64 {
-        self.motion.duration() * s * s
+        time_at_s(self.motion.duration(), s)
     }
 
     /// The motion's states at every s of an increasing `grid`, taken in one

@@ -438,12 +438,9 @@ pub fn search_grid(model: &CornerModel) -> Grid {
 /// per sample.
 fn sampled_search_grid(model: &CornerModel) -> (Grid, Vec<State>) {
     if !model.terrain.is_flat() || model.motion.is_measured() {
-        let grid = plain_grid(model, crate::solve::SAMPLES_PER_ROLL);
-        let states = model.states_on(&grid.s);
-        return (grid, states);
+        return sampled_plain_grid(model, crate::solve::SAMPLES_PER_ROLL);
     }
-    let grid = plain_grid(model, density::SAMPLES_PER_ROLL);
-    let states = model.states_on(&grid.s);
+    let (grid, states) = sampled_plain_grid(model, density::SAMPLES_PER_ROLL);
     let roll: Vec<f64> = states.iter().map(|state| state.roll_angle).collect();
     let kept = grid.thinned_indices(&roll, density::MAX_ROLL_STEP, density::MAX_MERGED_STEPS);
     (
@@ -453,12 +450,15 @@ fn sampled_search_grid(model: &CornerModel) -> (Grid, Vec<State>) {
 }
 
 /// The solver's kind of search grid for `model` at `samples_per_roll`
-/// samples per revolution, uniform in s, with its knots and ground events.
-fn plain_grid(model: &CornerModel, samples_per_roll: usize) -> Grid {
-    crate::solve::with_ground_events(
+/// samples per revolution, uniform in s, with its knots and ground events,
+/// and the motion's state at each of its samples.
+fn sampled_plain_grid(model: &CornerModel, samples_per_roll: usize) -> (Grid, Vec<State>) {
+    let grid = crate::solve::with_ground_events(
         crate::solve::search_grid_with(model.motion.as_ref(), &model.terrain, samples_per_roll),
         model,
-    )
+    );
+    let states = model.states_on(&grid.s);
+    (grid, states)
 }
 
 /// [`masses_of`] on the solver's kind of grid at `samples_per_roll`
@@ -471,8 +471,7 @@ pub fn masses_on_grid(
     prior: crate::case::Prior,
     samples_per_roll: usize,
 ) -> Vec<density::ScenarioMass> {
-    let grid = plain_grid(model, samples_per_roll);
-    let states = model.states_on(&grid.s);
+    let (grid, states) = sampled_plain_grid(model, samples_per_roll);
     masses_on(&grid, &states, model, context, rest_sd, prior)
 }
 

@@ -242,7 +242,7 @@ impl<'a> Density<'a> {
     }
 
     fn time(&self, s: f64) -> f64 {
-        self.duration * s * s
+        crate::solve::corner::time_at_s(self.duration, s)
     }
 
     /// The release angle θ + φ at `s`, rad.
@@ -258,7 +258,7 @@ impl<'a> Density<'a> {
     fn point(&self, s: f64) -> Point {
         let model = self.model;
         let duration = self.duration;
-        let state = model.motion.state(duration * s * s);
+        let state = model.motion.state(self.time(s));
         let ejection = model.eject_from(&state);
         let residual = self.residual.of(&ejection);
         let prior = match self.prior {
