@@ -247,12 +247,14 @@ impl Motion for Reconstruction {
     /// rather than through the trait object (the Monte Carlo asks this
     /// millions of times).
     fn state(&self, t: f64) -> State {
+        let (position, speed) = self.translation.position_and_speed(t);
+        let (roll_angle, roll_rate) = self.roll.angle_and_rate(t);
         State {
             time: t,
-            position: self.translation.position(t),
-            speed: self.translation.speed(t),
-            roll_angle: self.roll.angle(t),
-            roll_rate: self.roll.rate(t),
+            position,
+            speed,
+            roll_angle,
+            roll_rate,
         }
     }
     fn position(&self, t: f64) -> f64 {
@@ -316,6 +318,41 @@ mod tests {
         let v = paper(0.3);
         let ftps = v.initial_speed() / FOOT;
         assert!((ftps - (2.0f64 * 0.3 * 32.2 * 106.0).sqrt()).abs() < 1e-9);
+    }
+
+    /// The fused `state` (one segment lookup, one roll piece, one square
+    /// root) gives exactly what the separate accessors give, at every
+    /// sampled time, on the pieces' boundaries and at both ends.
+    #[test]
+    fn state_is_the_separate_accessors_bit_for_bit() {
+        let translation = DragSegments::new(&[10.0, 25.0, 40.0], &[0.6, 0.3, 0.8], 9.81).unwrap();
+        let end = translation.duration();
+        let boundaries: Vec<f64> = translation
+            .segments()
+            .iter()
+            .map(|s| s.start_time)
+            .collect();
+        let marks = [(0.3 * end, 2.0), (0.6 * end, 10.0)];
+        let motions = [
+            Reconstruction::prescribed(translation.clone(), 0.4, 3.0 * TAU),
+            Reconstruction::through_marks(translation, 0.5, 4.0 * TAU, &marks).unwrap(),
+        ];
+        let times = (0..=200)
+            .map(|i| end * i as f64 / 200.0)
+            .chain(boundaries)
+            .chain(marks.iter().map(|m| m.0));
+        for t in times {
+            for m in &motions {
+                let separate = State {
+                    time: t,
+                    position: m.position(t),
+                    speed: m.speed(t),
+                    roll_angle: m.roll_angle(t),
+                    roll_rate: m.roll_rate(t),
+                };
+                assert_eq!(m.state(t), separate, "t = {t}");
+            }
+        }
     }
 
     #[test]

@@ -29,6 +29,18 @@ impl Roll {
         }
     }
 
+    /// (θ(t), ω(t)) at once, the same values as [`Roll::angle`] and
+    /// [`Roll::rate`]: one piece lookup, one square root.
+    pub fn angle_and_rate(&self, t: f64) -> (f64, f64) {
+        match self {
+            Roll::Prescribed(p) => p.angle_and_rate(t),
+            Roll::Marks(p) => {
+                let k = p.piece(t);
+                (p.value_on(k, t), p.slope_on(k, t))
+            }
+        }
+    }
+
     /// The largest roll rate, rad/s.
     pub fn peak_rate(&self) -> f64 {
         match self {
@@ -72,18 +84,21 @@ impl Prescribed {
 
     /// Eq. 5: ω(t) = 4 ω_max (√(t/t_roll) − t/t_roll).
     pub fn rate(&self, t: f64) -> f64 {
-        let u = t / self.roll_duration;
-        4.0 * self.peak_roll_rate * (u.sqrt() - u)
+        self.angle_and_rate(t).1
     }
 
     /// Eq. 6 from θ_0: θ(t) = θ_0 + 4 ω_max (2 t^{3/2} / (3 √t_roll) − t² / (2 t_roll)).
     pub fn angle(&self, t: f64) -> f64 {
+        self.angle_and_rate(t).0
+    }
+
+    /// Eqs. 6 and 5 at once, (θ(t), ω(t)), sharing u = t/t_roll and √u.
+    pub fn angle_and_rate(&self, t: f64) -> (f64, f64) {
         let u = t / self.roll_duration;
-        self.initial_roll
-            + 4.0
-                * self.peak_roll_rate
-                * self.roll_duration
-                * (2.0 * u * u.sqrt() / 3.0 - u * u / 2.0)
+        let root = u.sqrt();
+        let angle = self.initial_roll
+            + 4.0 * self.peak_roll_rate * self.roll_duration * (2.0 * u * root / 3.0 - u * u / 2.0);
+        (angle, 4.0 * self.peak_roll_rate * (root - u))
     }
 }
 

@@ -115,16 +115,23 @@ impl DragSegments {
 
     /// CG speed at t: v_{i−1} − a_i (t − t_{i−1}) (eq. 3 for one segment).
     pub fn speed(&self, t: f64) -> f64 {
-        let s = self.at(t);
-        s.entry_speed - s.deceleration * (t - s.start_time)
+        self.position_and_speed(t).1
     }
 
     /// CG position at t: x_{i−1} + v_{i−1} τ − a_i τ²/2 with τ = t − t_{i−1}
     /// (eq. 4 for one segment).
     pub fn position(&self, t: f64) -> f64 {
+        self.position_and_speed(t).0
+    }
+
+    /// Eqs. 4 and 3 at once, (x_cg(t), v_cg(t)), from one segment lookup.
+    pub fn position_and_speed(&self, t: f64) -> (f64, f64) {
         let s = self.at(t);
         let tau = t - s.start_time;
-        s.from + (s.entry_speed * tau - s.deceleration * tau * tau / 2.0)
+        (
+            s.from + (s.entry_speed * tau - s.deceleration * tau * tau / 2.0),
+            s.entry_speed - s.deceleration * tau,
+        )
     }
 
     /// The time at which the CG reaches `x` (0 ≤ x ≤ roll distance): the root

@@ -142,6 +142,7 @@ pub fn eject(motion: &dyn Motion, occupant: &OccupantParams, gravity: f64, t: f6
 }
 
 /// Predicts the ejection of an occupant from a vehicle in `state`.
+#[inline]
 pub fn eject_from(state: &State, occupant: &OccupantParams, gravity: f64) -> Ejection {
     let g = gravity;
     let r = occupant.launch_radius;

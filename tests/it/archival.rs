@@ -66,6 +66,21 @@ fn report_pdf_is_pdf_a_3b_and_carries_its_inputs_and_results() {
                 && metadata.contains("<pdfaid:conformance>B</pdfaid:conformance>"),
             "{case}: {metadata}"
         );
+        // pdfinfo (poppler 22.12 here) prints "Syntax Error: Suspects
+        // object is wrong type (boolean)" on these PDFs: poppler's reading
+        // of a legal `false`. The catalog's MarkInfo is two booleans, as
+        // ISO 32000-1 (14.7.1) asks; the README says so.
+        let doc = lopdf::Document::load_mem(&pdf).unwrap();
+        let mark_info = doc.catalog().unwrap().get(b"MarkInfo").unwrap();
+        let mark_info = doc.dereference(mark_info).unwrap().1.as_dict().unwrap();
+        assert!(
+            mark_info.get(b"Marked").unwrap().as_bool().unwrap(),
+            "{case}"
+        );
+        assert!(
+            !mark_info.get(b"Suspects").unwrap().as_bool().unwrap(),
+            "{case}"
+        );
         let mut files = attached::read(&pdf).unwrap();
         files.sort_by(|a, b| a.name.cmp(&b.name));
         let names: Vec<(&str, &str)> = files
