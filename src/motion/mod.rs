@@ -244,8 +244,8 @@ impl Motion for Reconstruction {
         self.translation.duration()
     }
     /// The same values as the default, with the pieces called directly
-    /// rather than through the trait object (the Monte Carlo asks this
-    /// millions of times).
+    /// rather than through the trait object, each in one pass (one segment
+    /// lookup, one roll piece): the Monte Carlo asks this millions of times.
     fn state(&self, t: f64) -> State {
         let (position, speed) = self.translation.position_and_speed(t);
         let (roll_angle, roll_rate) = self.roll.angle_and_rate(t);
