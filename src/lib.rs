@@ -19,7 +19,8 @@
 //! | the output folder: build, manifest, batch, package, verify, watch | [`folder`] |
 //!
 //! Shared by all: [`units`] (the one unit system and the kinds of
-//! quantity), [`format`](mod@format) (the one number-formatting layer), [`tool`] (the
+//! quantity), [`math`] (the elementary functions, the same bits on every
+//! platform), [`format`](mod@format) (the one number-formatting layer), [`tool`] (the
 //! tool's identity and its output file names), [`error`] (the error
 //! classes and their exit codes), [`interrupt`] (what an interrupted
 //! process removes).
@@ -36,6 +37,7 @@ pub mod export;
 pub mod folder;
 pub mod format;
 pub mod interrupt;
+pub mod math;
 pub mod motion;
 pub mod occupant;
 pub mod report;

@@ -7,6 +7,8 @@
 //! (m): the occupant model ([`crate::occupant`]) uses it for the launch
 //! height and vertical velocity, the landing and the slide.
 
+use crate::math;
+
 /// The ground profile: points (x, z), x strictly increasing.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Terrain {
@@ -191,17 +193,17 @@ impl Terrain {
         loop {
             pieces += 1;
             let (_, _, slope) = self.line(k);
-            let beta = (sign * slope).atan();
+            let beta = math::atan(sign * slope);
             let (lo, hi) = self.span(k);
             let end = if sign > 0.0 { hi } else { lo };
             let horizontal = (end - x).abs();
-            let decel = gravity * (mu * beta.cos() + beta.sin());
+            let decel = gravity * (mu * math::cos(beta) + math::sin(beta));
             if energy <= 0.0 {
                 break;
             }
             if decel > 0.0 {
                 let along = energy / decel;
-                let reach = along * beta.cos();
+                let reach = along * math::cos(beta);
                 if reach <= horizontal {
                     x += sign * reach;
                     break;
@@ -213,7 +215,7 @@ impl Terrain {
                 // An extension is flat and μ > 0: it always stops there.
                 break;
             }
-            energy -= decel * horizontal / beta.cos();
+            energy -= decel * horizontal / math::cos(beta);
             x = end;
             if sign > 0.0 {
                 k += 1;

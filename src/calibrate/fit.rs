@@ -262,7 +262,7 @@ pub fn fit(m: &Measured, gravity: f64, units: UnitSystem) -> Fit {
             "no positive launch radius: the launch velocity relative to the vehicle ({} at a \
              release angle of {}) points against the perimeter's motion at the nominal \
              release angle θ+φ = {}: check roll, side or portal_angle, vehicle_speed and launch",
-            speed(relative_vx.hypot(vz)),
+            speed(crate::math::hypot(relative_vx, vz)),
             angle(implied),
             angle(fit.release_angle)
         ));

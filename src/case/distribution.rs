@@ -9,7 +9,6 @@
 //! mean ∓ 1.959964 sd (the normal has no ends; these bracket 95 % of it).
 
 use libm::erfc;
-use statrs::function::erf::erfc_inv;
 
 use super::Bracket;
 
@@ -43,9 +42,95 @@ pub fn normal_cdf(z: f64) -> f64 {
     0.5 * erfc(-z / std::f64::consts::SQRT_2)
 }
 
-/// The standard normal quantile Φ⁻¹(p), for p in (0, 1).
+/// The standard normal quantile Φ⁻¹(p), for p in (0, 1): Wichura's
+/// algorithm AS 241 (PPND16, Applied Statistics 37, 1988, 477–484; the one R's
+/// `qnorm` uses), relative error about 1e-16, through [`crate::math::ln`] so
+/// that a normal parameter's draws are the same bits on every platform
+/// (statrs's `erfc_inv` takes the platform's logarithm).
+/// `tests/oracle/normal_quantile.py` checks it against mpmath at 50 digits.
+// The coefficients are quoted as AS 241 publishes them, to be checked
+// digit for digit against the paper.
+#[allow(clippy::excessive_precision)]
 pub fn normal_quantile(p: f64) -> f64 {
-    -std::f64::consts::SQRT_2 * erfc_inv(2.0 * p)
+    /// Σ c_k x^k, coefficients from the constant term up.
+    fn poly(c: &[f64; 8], x: f64) -> f64 {
+        c.iter().rev().fold(0.0, |sum, &ck| sum * x + ck)
+    }
+    const A: [f64; 8] = [
+        3.387_132_872_796_366_608,
+        133.141_667_891_784_377_45,
+        1_971.590_950_306_551_442_7,
+        13_731.693_765_509_461_125,
+        45_921.953_931_549_871_457,
+        67_265.770_927_008_700_853,
+        33_430.575_583_588_128_105,
+        2_509.080_928_730_122_672_7,
+    ];
+    const B: [f64; 8] = [
+        1.0,
+        42.313_330_701_600_911_252,
+        687.187_007_492_057_908_3,
+        5_394.196_021_424_751_107_7,
+        21_213.794_301_586_595_867,
+        39_307.895_800_092_710_61,
+        28_729.085_735_721_942_674,
+        5_226.495_278_852_545_925,
+    ];
+    const C: [f64; 8] = [
+        1.423_437_110_749_683_577_34,
+        4.630_337_846_156_545_295_9,
+        5.769_497_221_460_691_405_5,
+        3.647_848_324_763_204_605_04,
+        1.270_458_252_452_368_382_58,
+        0.241_780_725_177_450_611_77,
+        0.022_723_844_989_269_184_583_3,
+        7.745_450_142_783_414_076_4e-4,
+    ];
+    const D: [f64; 8] = [
+        1.0,
+        2.053_191_626_637_758_821_87,
+        1.676_384_830_183_803_849_4,
+        0.689_767_334_985_100_004_55,
+        0.148_103_976_427_480_074_59,
+        0.015_198_666_563_616_457_196_6,
+        5.475_938_084_995_344_946e-4,
+        1.050_750_071_644_416_843_24e-9,
+    ];
+    const E: [f64; 8] = [
+        6.657_904_643_501_103_777_2,
+        5.463_784_911_164_114_369_9,
+        1.784_826_539_917_291_335_8,
+        0.296_560_571_828_504_891_23,
+        0.026_532_189_526_576_123_093,
+        0.001_242_660_947_388_078_438_6,
+        2.711_555_568_743_487_578_15e-5,
+        2.010_334_399_292_288_132_65e-7,
+    ];
+    const F: [f64; 8] = [
+        1.0,
+        0.599_832_206_555_887_937_69,
+        0.136_929_880_922_735_805_31,
+        0.014_875_361_290_850_614_852_5,
+        7.868_691_311_456_132_591e-4,
+        1.846_318_317_510_054_681_8e-5,
+        1.421_511_758_316_445_888_7e-7,
+        2.044_263_103_389_939_785_64e-15,
+    ];
+    let q = p - 0.5;
+    if q.abs() <= 0.425 {
+        let r = 0.180_625 - q * q;
+        return q * poly(&A, r) / poly(&B, r);
+    }
+    let tail = if q < 0.0 { p } else { 1.0 - p };
+    let r = (-crate::math::ln(tail)).sqrt();
+    let z = if r <= 5.0 {
+        let r = r - 1.6;
+        poly(&C, r) / poly(&D, r)
+    } else {
+        let r = r - 5.0;
+        poly(&E, r) / poly(&F, r)
+    };
+    if q < 0.0 { -z } else { z }
 }
 
 impl Bracket {
@@ -166,6 +251,58 @@ mod tests {
         assert!((normal_quantile(0.975) - NORMAL_CORNER_Z).abs() < 1e-14);
         assert!((normal_cdf(1.0) - 0.841_344_746_068_542_9).abs() < 1e-15);
         assert_eq!(normal_quantile(0.5), 0.0);
+    }
+
+    /// Φ⁻¹ by mpmath at 60 digits (`tests/oracle/normal_quantile.py`
+    /// prints this table and checks it).
+    #[allow(clippy::excessive_precision)] // mpmath's 20 digits, as printed
+    const NORMAL_QUANTILE_ORACLE: &[(f64, f64)] = &[
+        (1e-300, -37.047096299361199237),
+        (1e-100, -21.273453560965324294),
+        (1e-20, -9.2623400897984075796),
+        (1e-10, -6.3613409024040561991),
+        (1e-5, -4.2648907939228246102),
+        (0.001, -3.0902323061678135354),
+        (0.01, -2.3263478740408410931),
+        (0.025, -1.9599639845400542118),
+        (0.05, -1.644853626951472688),
+        (0.074, -1.4466320671589785099),
+        (0.075, -1.4395314709384559349),
+        (0.076, -1.4325027208258116188),
+        (0.1, -1.2815515655446004353),
+        (0.2, -0.84162123357291416552),
+        (0.3, -0.52440051270804081597),
+        (0.4, -0.25334710313579974132),
+        (0.5, 0.0),
+        (0.6, 0.25334710313579974132),
+        (0.7, 0.52440051270804065631),
+        (0.8, 0.8416212335729143638),
+        (0.9, 1.2815515655446005935),
+        (0.924, 1.43250272082581191),
+        (0.925, 1.4395314709384562291),
+        (0.926, 1.446632067158978807),
+        (0.95, 1.6448536269514722843),
+        (0.975, 1.9599639845400538556),
+        (0.99, 2.3263478740408407676),
+        (0.999, 3.0902323061678132778),
+        (0.99999, 4.2648907939238407699),
+        (0.9999999999, 6.3613408896974218642),
+    ];
+
+    /// AS 241 against the oracle across both tails, the central region and
+    /// its edges at |p − ½| = 0.425: within 2 ulps of the exact quantile
+    /// (AS 241's own error, about 1e-16, plus the rounding of its last
+    /// division).
+    #[test]
+    fn normal_quantile_matches_mpmath() {
+        for &(p, exact) in NORMAL_QUANTILE_ORACLE {
+            let z = normal_quantile(p);
+            let ulp = f64::EPSILON * exact.abs().max(f64::MIN_POSITIVE);
+            assert!(
+                (z - exact).abs() <= 2.0 * ulp,
+                "Φ⁻¹({p:e}) = {z}, exactly {exact}"
+            );
+        }
     }
 
     #[test]

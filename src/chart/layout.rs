@@ -670,7 +670,9 @@ pub(super) fn sample_polyline(line: &[Point], layout: &Layout, out: &mut Vec<(i3
     for pair in px.windows(2) {
         let ((x0, y0), (x1, y1)) = (pair[0], pair[1]);
         let (dx, dy) = (f64::from(x1 - x0), f64::from(y1 - y0));
-        let n = (dx.hypot(dy) / step).ceil().clamp(1.0, 4096.0) as i32;
+        let n = (crate::math::hypot(dx, dy) / step)
+            .ceil()
+            .clamp(1.0, 4096.0) as i32;
         for k in 1..=n {
             let t = f64::from(k) / f64::from(n);
             out.push((x0 + (dx * t).round() as i32, y0 + (dy * t).round() as i32));

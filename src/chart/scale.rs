@@ -5,6 +5,7 @@ use plotters::coord::types::RangedCoordf64;
 
 use super::style::*;
 use super::*;
+use crate::math;
 
 /// How the tick labels of one axis are written.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -27,8 +28,8 @@ impl TickFormat {
             _ => 1.0,
         };
         if max_abs >= 1e7 || (max_abs > 0.0 && max_abs < 1e-4) {
-            let exponent = max_abs.log10().floor();
-            Self::Scientific(decimals_for_step(step / 10f64.powf(exponent)))
+            let exponent = math::log10(max_abs).floor();
+            Self::Scientific(decimals_for_step(step / math::powf(10.0, exponent)))
         } else {
             Self::Fixed(decimals_for_step(step))
         }
@@ -53,7 +54,7 @@ pub(super) fn decimals_for_step(step: f64) -> usize {
     if !(step.is_finite() && step > 0.0) {
         return 1;
     }
-    let digits = -(step.log10() + 1e-6).floor();
+    let digits = -(math::log10(step) + 1e-6).floor();
     // In 0..=12 by the clamp, so the cast is exact.
     digits.clamp(0.0, 12.0) as usize
 }

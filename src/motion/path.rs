@@ -8,6 +8,8 @@
 //! P + D(t) u with D(t) = x_rest(t) − x_cg(t) from eqs. 9 to 21. With zero
 //! heading change this is exactly the straight-line model.
 
+use crate::math;
+
 /// A constant-curvature plan path.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PlanPath {
@@ -38,13 +40,16 @@ impl PlanPath {
         }
         let half = 0.5 * k * s;
         // 1 − cos(2h) = 2 sin² h avoids the cancellation of 1 − cos near 0.
-        ((k * s).sin() / k, 2.0 * half.sin() * half.sin() / k)
+        (
+            math::sin(k * s) / k,
+            2.0 * math::sin(half) * math::sin(half) / k,
+        )
     }
 
     /// Unit heading vector u = (cos ψ, sin ψ) at arc length `s`.
     pub fn direction(&self, s: f64) -> (f64, f64) {
         let psi = self.heading(s);
-        (psi.cos(), psi.sin())
+        (math::cos(psi), math::sin(psi))
     }
 }
 
@@ -77,7 +82,7 @@ mod tests {
         let mut prev = p.position(0.0);
         for i in 1..=n {
             let q = p.position(40.0 * i as f64 / n as f64);
-            length += (q.0 - prev.0).hypot(q.1 - prev.1);
+            length += math::hypot(q.0 - prev.0, q.1 - prev.1);
             prev = q;
         }
         assert!((length - 40.0).abs() < 1e-6);

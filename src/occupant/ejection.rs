@@ -7,6 +7,7 @@
 //! at x being z_g(x) ([`crate::terrain`]); a flat terrain is the paper's
 //! model, heights from the ground.
 
+use crate::math;
 use crate::motion::{Motion, State};
 use crate::terrain::Terrain;
 
@@ -84,19 +85,19 @@ pub struct GroundContact {
 
 /// The speed of a velocity (v_x, v_z), m/s.
 pub fn speed(vx: f64, vz: f64) -> f64 {
-    vx.hypot(vz)
+    math::hypot(vx, vz)
 }
 
 /// Launch angle above the horizontal of a launch velocity (v_x, v_z), rad,
 /// in (−π, π]: positive upward, beyond ±π/2 when thrown backwards.
 pub fn launch_angle(vx: f64, vz: f64) -> f64 {
-    vz.atan2(vx)
+    math::atan2(vz, vx)
 }
 
 /// Landing angle below the horizontal of a landing velocity (v_x, v_z
 /// downward), rad, in [0, π/2].
 pub fn landing_angle(vx: f64, vz_down: f64) -> f64 {
-    vz_down.atan2(vx.abs())
+    math::atan2(vz_down, vx.abs())
 }
 
 impl Ejection {
@@ -155,8 +156,9 @@ pub fn eject_from(state: &State, occupant: &OccupantParams, gravity: f64) -> Eje
     let vehicle_x = state.position;
     let vehicle_speed = state.speed;
     let roll_rate = state.roll_rate;
-    let (launch_x, launch_z) = launch_position(vehicle_x, r, release_angle);
-    let (launch_vx, launch_vz) = launch_velocity(vehicle_speed, roll_rate, r, release_angle);
+    let release = ReleaseDirection::of(release_angle);
+    let (launch_x, launch_z) = launch_position(vehicle_x, r, release);
+    let (launch_vx, launch_vz) = launch_velocity(vehicle_speed, roll_rate, r, release);
     let max_height = max_height(launch_z, launch_vz, g);
     let landing_vz = landing_vertical_speed(max_height, g);
     let landing_vx = launch_vx; // eq. 15: no air resistance
@@ -203,7 +205,11 @@ pub fn eject_from(state: &State, occupant: &OccupantParams, gravity: f64) -> Eje
 /// and the flight begins (or ends) abruptly: the solver samples there.
 pub fn launch_clearance(state: &State, occupant: &OccupantParams, terrain: &Terrain) -> f64 {
     let release_angle = state.roll_angle + occupant.portal_angle;
-    let (launch_x, height) = launch_position(state.position, occupant.launch_radius, release_angle);
+    let (launch_x, height) = launch_position(
+        state.position,
+        occupant.launch_radius,
+        ReleaseDirection::of(release_angle),
+    );
     terrain.height(state.position) + height - terrain.height(launch_x)
 }
 
@@ -236,10 +242,10 @@ pub fn eject_on(
     let mu = occupant.slide_friction;
     let release_angle = state.roll_angle + occupant.portal_angle;
     let vehicle_x = state.position;
-    let (launch_x, height_on_cg_ground) = launch_position(vehicle_x, r, release_angle);
+    let release = ReleaseDirection::of(release_angle);
+    let (launch_x, height_on_cg_ground) = launch_position(vehicle_x, r, release);
     let launch_z = terrain.height(vehicle_x) + height_on_cg_ground;
-    let (launch_vx, tangential_vz) =
-        launch_velocity(state.speed, state.roll_rate, r, release_angle);
+    let (launch_vx, tangential_vz) = launch_velocity(state.speed, state.roll_rate, r, release);
     let launch_vz = tangential_vz + state.speed * terrain.slope_ahead(vehicle_x);
     let above = launch_clearance(state, occupant, terrain);
     let launched_below = above <= 0.0;
@@ -267,8 +273,8 @@ pub fn eject_on(
     };
     // The landing in the ground's frame: tangent (cos α, sin α), normal
     // (−sin α, cos α).
-    let alpha = terrain.slope_towards(landing_x, landing_vx).atan();
-    let (sin, cos) = alpha.sin_cos();
+    let alpha = math::atan(terrain.slope_towards(landing_x, landing_vx));
+    let (sin, cos) = math::sin_cos(alpha);
     let along = landing_vx * cos + landing_vz_up * sin;
     let into = -landing_vx * sin + landing_vz_up * cos;
     let slide_speed = (along.abs() - mu * into.abs()).max(0.0);
@@ -313,12 +319,32 @@ pub fn eject_on(
     }
 }
 
+/// The sine and cosine of a release angle θ + φ, taken once for eqs. 9
+/// to 12 (one reduction of the angle instead of four).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ReleaseDirection {
+    pub sin: f64,
+    pub cos: f64,
+}
+
+impl ReleaseDirection {
+    /// The direction of the release angle `release_angle`, rad.
+    pub fn of(release_angle: f64) -> ReleaseDirection {
+        let (sin, cos) = math::sin_cos(release_angle);
+        ReleaseDirection { sin, cos }
+    }
+}
+
 /// Eqs. 9 and 10: launch position on the vehicle perimeter,
 /// x = x_cg − r cos(θ+φ), z = r (1 + sin(θ+φ)).
-pub fn launch_position(vehicle_x: f64, launch_radius: f64, release_angle: f64) -> (f64, f64) {
+pub fn launch_position(
+    vehicle_x: f64,
+    launch_radius: f64,
+    release: ReleaseDirection,
+) -> (f64, f64) {
     (
-        vehicle_x - launch_radius * release_angle.cos(),
-        launch_radius * (1.0 + release_angle.sin()),
+        vehicle_x - launch_radius * release.cos,
+        launch_radius * (1.0 + release.sin),
     )
 }
 
@@ -328,12 +354,12 @@ pub fn launch_velocity(
     vehicle_speed: f64,
     roll_rate: f64,
     launch_radius: f64,
-    release_angle: f64,
+    release: ReleaseDirection,
 ) -> (f64, f64) {
     let tangential = roll_rate * launch_radius;
     (
-        vehicle_speed + tangential * release_angle.sin(),
-        tangential * release_angle.cos(),
+        vehicle_speed + tangential * release.sin,
+        tangential * release.cos,
     )
 }
 
@@ -427,8 +453,8 @@ mod tests {
     fn launch_is_tangent_to_the_perimeter() {
         // The tangential velocity (v − v_cg) is perpendicular to the radius vector.
         let (x_cg, r, a) = (10.0, 1.2, 2.0);
-        let (x, z) = launch_position(x_cg, r, a);
-        let (vx, vz) = launch_velocity(5.0, 8.0, r, a);
+        let (x, z) = launch_position(x_cg, r, ReleaseDirection::of(a));
+        let (vx, vz) = launch_velocity(5.0, 8.0, r, ReleaseDirection::of(a));
         let (rx, rz) = (x - x_cg, z - r);
         assert!((rx * (vx - 5.0) + rz * vz).abs() < 1e-12);
     }

@@ -9,8 +9,9 @@
 use std::f64::consts::TAU;
 use std::fmt;
 
-use super::ejection::launch_position;
+use super::ejection::{ReleaseDirection, launch_position};
 use crate::case::Launch;
+use crate::math;
 
 /// Eq. 22: the equivalent maximum height of a trajectory that starts at
 /// `launch_height` z and reaches the ground after `time_in_air` t,
@@ -170,21 +171,21 @@ pub fn fit_launch_radius(
     roll_rate: f64,
     release_angle: f64,
 ) -> f64 {
-    (relative_vx * release_angle.sin() + launch_vz * release_angle.cos()) / roll_rate
+    (relative_vx * math::sin(release_angle) + launch_vz * math::cos(release_angle)) / roll_rate
 }
 
 /// The release angle the measured relative velocity implies: from eqs. 11
 /// and 12, (v_x − v_cg, v_z) = ω r (sin α, cos α), so α = atan2(v_x − v_cg,
 /// v_z), reduced to [0, 2π).
 pub fn implied_release_angle(relative_vx: f64, launch_vz: f64) -> f64 {
-    reduce_angle(relative_vx.atan2(launch_vz))
+    reduce_angle(math::atan2(relative_vx, launch_vz))
 }
 
 /// The residual speed of the least-squares fit of [`fit_launch_radius`]: the
 /// magnitude of the relative launch velocity across the perimeter's direction
 /// of motion at α, |(v_x − v_cg) cos α − v_z sin α|. Zero for an exact fit.
 pub fn velocity_misfit(relative_vx: f64, launch_vz: f64, release_angle: f64) -> f64 {
-    (relative_vx * release_angle.cos() - launch_vz * release_angle.sin()).abs()
+    (relative_vx * math::cos(release_angle) - launch_vz * math::sin(release_angle)).abs()
 }
 
 /// The rest position the fitted radius implies: launch position x_cg − r
@@ -196,7 +197,11 @@ pub fn rest_position(
     throw: f64,
     slide: f64,
 ) -> f64 {
-    let (launch_x, _) = launch_position(vehicle_x, launch_radius, release_angle);
+    let (launch_x, _) = launch_position(
+        vehicle_x,
+        launch_radius,
+        ReleaseDirection::of(release_angle),
+    );
     launch_x + throw + slide
 }
 
@@ -256,7 +261,7 @@ mod tests {
     #[test]
     fn radius_fit_is_exact_along_the_tangent() {
         let (omega, r, alpha): (f64, f64, f64) = (8.0, 1.2, 0.7);
-        let (rvx, vz) = (omega * r * alpha.sin(), omega * r * alpha.cos());
+        let (rvx, vz) = (omega * r * math::sin(alpha), omega * r * math::cos(alpha));
         assert!((fit_launch_radius(rvx, vz, omega, alpha) - r).abs() < 1e-12);
         assert!((implied_release_angle(rvx, vz) - alpha).abs() < 1e-12);
         assert!(velocity_misfit(rvx, vz, alpha) < 1e-12);

@@ -9,6 +9,7 @@ use crate::analysis::Analysis;
 use crate::case::RestPosition;
 use crate::chart::{Chart, Marker, MarkerName, Series, Shape};
 use crate::format::fixed;
+use crate::math;
 use crate::motion::{Motion, PlanPath};
 use crate::units::DEGREE;
 
@@ -250,7 +251,7 @@ fn round_length(span: f64) -> f64 {
     if span.is_nan() || span < 1.0 {
         return 1.0;
     }
-    let power = 10f64.powf(span.log10().floor());
+    let power = math::powf(10.0, math::log10(span).floor());
     [5.0, 2.0, 1.0]
         .into_iter()
         .map(|m| m * power)

@@ -152,7 +152,7 @@ pub fn context(analysis: &Analysis, alt: &AltTexts) -> Option<UncertaintyInfo> {
 pub fn probability_text(probability: f64, std_error: f64) -> String {
     let error = 100.0 * std_error;
     let decimals = if error > 0.0 {
-        (1.0 - error.log10().floor()).clamp(1.0, 3.0) as usize
+        (1.0 - crate::math::log10(error).floor()).clamp(1.0, 3.0) as usize
     } else {
         1
     };

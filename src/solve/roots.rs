@@ -313,11 +313,14 @@ mod tests {
             (x * x * x - 2.0, calls)
         };
         let r = illinois(&mut g, (0.0, -2.0), (2.0, 6.0), 1e-12, 100).unwrap();
-        assert!((r.s - 2f64.cbrt()).abs() < 1e-12);
+        assert!((r.s - libm::cbrt(2.0)).abs() < 1e-12);
         assert_eq!(r.payload, calls);
         // The secant through the last two points is g's slope near the root.
         let slope = (r.value - r.previous.1) / (r.s - r.previous.0);
-        assert!((slope - 3.0 * 2f64.cbrt().powi(2)).abs() < 1e-3, "{slope}");
+        assert!(
+            (slope - 3.0 * libm::cbrt(2.0).powi(2)).abs() < 1e-3,
+            "{slope}"
+        );
         // Too few steps: the last bracket, still around the root.
         let Err((a, b)) = illinois(
             &mut |x: f64| (x * x * x - 2.0, ()),
@@ -328,7 +331,7 @@ mod tests {
         ) else {
             panic!("two steps reached 1e-12");
         };
-        assert!(a.0.min(b.0) < 2f64.cbrt() && 2f64.cbrt() < a.0.max(b.0));
+        assert!(a.0.min(b.0) < libm::cbrt(2.0) && libm::cbrt(2.0) < a.0.max(b.0));
     }
 
     #[test]

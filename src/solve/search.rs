@@ -143,7 +143,7 @@ impl Residual<'_> {
         } else {
             // Angle between the direction of travel and R − P, via atan2 of
             // the cross and dot products.
-            (tx * dy - ty * dx).atan2(tx * dx + ty * dy).abs()
+            crate::math::atan2(tx * dy - ty * dx, tx * dx + ty * dy).abs()
         };
         ((px + travelled * ux, py + travelled * uy), direction_error)
     }

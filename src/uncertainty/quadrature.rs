@@ -87,7 +87,7 @@ mod tests {
         let (_, g) = kronrod(|x| x.powi(13), 0.0, 1.0);
         assert!((g - 1.0 / 14.0).abs() < 1e-15);
         // A Gaussian over ±3 σ: erf(3/√2)·√(2π) = 2.500_283_9... (A&S 7.1).
-        let (k, _) = kronrod(|x| (-0.5 * x * x).exp(), -3.0, 3.0);
+        let (k, _) = kronrod(|x| crate::math::exp(-0.5 * x * x), -3.0, 3.0);
         let exact = statrs::function::erf::erf(3.0 / std::f64::consts::SQRT_2)
             * (2.0 * std::f64::consts::PI).sqrt();
         assert!((k - exact).abs() < 1e-7, "{k} vs {exact}");

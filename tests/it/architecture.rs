@@ -1,6 +1,7 @@
 //! The shape of the source tree (issue 10): no source file over 800 lines,
-//! and no module cycle, neither between the crate's top-level stages nor
-//! between sibling modules inside one of them.
+//! no module cycle, neither between the crate's top-level stages nor
+//! between sibling modules inside one of them, and no elementary function
+//! taken from the platform's C library outside `src/math.rs`.
 //!
 //! The dependency graph is read off the source text: every `crate::a::b`
 //! path names module `a::b` (or the longest prefix of it that is a module),
@@ -208,6 +209,56 @@ fn no_source_file_is_over_800_lines() {
         .map(|(p, n)| format!("{} ({n} lines)", p.display()))
         .collect();
     assert!(long.is_empty(), "over {MAX_LINES} lines: {long:?}");
+}
+
+/// The `f64` methods that call the platform's C library, whose last bits
+/// differ between platforms (`src/math.rs` says why that matters).
+const PLATFORM_FUNCTIONS: &[&str] = &[
+    "sin", "cos", "sin_cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh",
+    "asinh", "acosh", "atanh", "exp", "exp2", "exp_m1", "ln", "ln_1p", "log", "log2", "log10",
+    "powf", "hypot", "cbrt",
+];
+
+/// Calls of [`PLATFORM_FUNCTIONS`] as methods (`x.sin()`) in `text`, by
+/// line number, comments left out.
+fn platform_calls(text: &str) -> Vec<(usize, String)> {
+    let mut found = Vec::new();
+    for (number, line) in text.lines().enumerate() {
+        let code = line.split("//").next().unwrap_or("");
+        for name in PLATFORM_FUNCTIONS {
+            let call = format!(".{name}(");
+            if code.contains(&call) {
+                found.push((number + 1, call));
+            }
+        }
+    }
+    found
+}
+
+#[test]
+fn elementary_functions_go_through_the_math_module() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let calls: Vec<String> = source_files()
+        .iter()
+        .filter(|p| p.strip_prefix(&root).unwrap() != Path::new("math.rs"))
+        .flat_map(|p| {
+            let text = std::fs::read_to_string(p).unwrap();
+            platform_calls(&text)
+                .into_iter()
+                .map(move |(line, call)| format!("{}:{line} {call}", p.display()))
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    assert!(calls.is_empty(), "use crate::math instead: {calls:#?}");
+}
+
+#[test]
+fn the_platform_call_check_sees_a_call() {
+    let text = "let a = x.sin();\n// y.cos() in a comment\nlet b = math::exp(z);\nlet c = (p - q).atan2(r);";
+    assert_eq!(
+        platform_calls(text),
+        vec![(1, ".sin(".to_string()), (4, ".atan2(".to_string())]
+    );
 }
 
 #[test]

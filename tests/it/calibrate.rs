@@ -22,8 +22,8 @@ use ejreport::calibrate::{
 };
 use ejreport::case::{CaseErrors, Launch};
 use ejreport::occupant::ejection::{
-    landing_vertical_speed, launch_position, launch_velocity, max_height, slide_distance,
-    throw_distance, time_in_air,
+    ReleaseDirection, landing_vertical_speed, launch_position, launch_velocity, max_height,
+    slide_distance, throw_distance, time_in_air,
 };
 use ejreport::units::{DEGREE, FOOT, INCH, MPH, PAPER_GRAVITY, UnitSystem};
 
@@ -251,8 +251,9 @@ fn eq_25_root_choice_reproduces_the_slide() {
 fn synthetic(r: f64, mu: f64, roll: f64, phi: f64) -> Measured {
     let (x_cg, v_cg, omega) = (30.0 * FOOT, 25.0 * MPH, 500.0 * DEGREE);
     let alpha = roll * std::f64::consts::TAU + phi;
-    let (x, z) = launch_position(x_cg, r, alpha);
-    let (vx, vz) = launch_velocity(v_cg, omega, r, alpha);
+    let release = ReleaseDirection::of(alpha);
+    let (x, z) = launch_position(x_cg, r, release);
+    let (vx, vz) = launch_velocity(v_cg, omega, r, release);
     let h = max_height(z, vz, G);
     let t = time_in_air(vz, h, G);
     let throw = throw_distance(vx, t);

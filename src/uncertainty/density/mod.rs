@@ -288,7 +288,7 @@ impl<'a> Density<'a> {
     /// g(t) dt/ds at `p`, 1/m: its prior times the normal density of its F.
     fn density(&self, p: &Point) -> f64 {
         let z = p.residual / self.rest_sd;
-        p.prior * (-0.5 * z * z).exp() * self.normal_scale
+        p.prior * crate::math::exp(-0.5 * z * z) * self.normal_scale
     }
 
     /// The mass of every scenario that has any, in the order of their runs
