@@ -47,9 +47,9 @@ pub fn normal_cdf(z: f64) -> f64 {
 /// `qnorm` uses), relative error about 1e-16, through [`crate::math::ln`] so
 /// that a normal parameter's draws are the same bits on every platform
 /// (statrs's `erfc_inv` takes the platform's logarithm).
-/// `tests/oracle/normal_quantile.py` checks it against mpmath at 50 digits.
-// The coefficients are quoted as AS 241 publishes them, to be checked
-// digit for digit against the paper.
+/// `tests/oracle/normal_quantile.py` checks it against mpmath at 60 digits.
+// The coefficients carry AS 241's 20 digits, more than a double holds;
+// `normal_quantile_matches_mpmath` confirms the quantile to 2 ε.
 #[allow(clippy::excessive_precision)]
 pub fn normal_quantile(p: f64) -> f64 {
     /// Σ c_k x^k, coefficients from the constant term up.
