@@ -80,9 +80,16 @@ pub fn emit(text: &str) -> Result<(), Failure> {
 /// moves it to `path` in one step, so that `path` is never seen half
 /// written and a failed run leaves nothing behind; without `replace`, the
 /// move fails (`AlreadyExists`) rather than replace a file that appeared
-/// meanwhile.
+/// meanwhile. A `path` that is (or links to) a device, a pipe or a socket,
+/// such as `/dev/stdout`, is written in place: the move would replace the
+/// node itself (as root, `/dev/stdout` or `/dev/null` with a plain file).
 pub fn write_atomically(dir: &Path, path: &Path, text: &str, replace: bool) -> std::io::Result<()> {
     use std::io::Write;
+    let special = std::fs::metadata(path).is_ok_and(|m| !m.is_file() && !m.is_dir());
+    if replace && special {
+        let mut target = std::fs::OpenOptions::new().write(true).open(path)?;
+        return target.write_all(text.as_bytes());
+    }
     let mut staging =
         ejreport::folder::staging::ordinary_file(".ejreport-write-").tempfile_in(dir)?;
     staging.write_all(text.as_bytes())?;

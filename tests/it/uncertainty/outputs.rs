@@ -65,6 +65,31 @@ fn the_command_prints_every_format_and_writes_the_samples() {
     assert!((sum - 1.0).abs() < 1e-12, "probabilities sum to {sum}");
 }
 
+/// `--samples /dev/stdout` (or any device or pipe) is written through,
+/// not replaced: the atomic rename once turned a symlink to a device into
+/// a plain file (and, run as root, `/dev/stdout` itself).
+#[cfg(unix)]
+#[test]
+fn a_samples_path_that_is_a_device_is_written_through_not_replaced() {
+    let (dir, _) = small_case(10);
+    let link = dir.path().join("to-null.csv");
+    std::os::unix::fs::symlink("/dev/null", &link).unwrap();
+    let out = ejreport_in(
+        dir.path(),
+        &["uncertainty", "case.yaml", "--samples", "to-null.csv"],
+    );
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let kind = fs::symlink_metadata(&link).unwrap().file_type();
+    assert!(kind.is_symlink(), "the link was replaced: {kind:?}");
+    // Nothing was left behind in the folder beside it.
+    let mut names: Vec<String> = fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(names, ["case.yaml", "to-null.csv"]);
+}
+
 #[test]
 fn a_samples_file_that_cannot_be_written_fails_and_leaves_nothing() {
     let (dir, _) = small_case(20);
