@@ -57,7 +57,7 @@ pub fn run(args: Args) -> Result<(), Failure> {
 /// [`super::write_atomically`] into `dir`, created first if missing.
 fn create_dir_and_write(dir: &Path, path: &Path, text: &str, replace: bool) -> std::io::Result<()> {
     std::fs::create_dir_all(dir)?;
-    super::write_atomically(dir, path, text, replace)
+    super::write_atomically(path, text, replace)
 }
 
 /// `word` as one shell word: as it is when it holds only safe characters,

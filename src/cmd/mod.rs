@@ -76,28 +76,27 @@ pub fn emit(text: &str) -> Result<(), Failure> {
     }
 }
 
-/// Writes `text` to a temporary file in `dir` (the folder of `path`) and
-/// moves it to `path` in one step, so that `path` is never seen half
-/// written and a failed run leaves nothing behind; without `replace`, the
-/// move fails (`AlreadyExists`) rather than replace a file that appeared
-/// meanwhile. A `path` that is (or links to) a device, a pipe or a socket,
-/// such as `/dev/stdout`, is written in place: the move would replace the
-/// node itself (as root, `/dev/stdout` or `/dev/null` with a plain file).
-pub fn write_atomically(dir: &Path, path: &Path, text: &str, replace: bool) -> std::io::Result<()> {
+/// Writes `text` to a temporary file beside `path` and moves it to `path`
+/// in one step, so that `path` is never seen half written and a failed run
+/// leaves nothing behind; without `replace`, the move fails
+/// (`AlreadyExists`) rather than replace a file that appeared meanwhile. A
+/// symbolic link is followed to its file; a device or pipe is refused
+/// ([`ejreport::folder::staging::output_target`]).
+pub fn write_atomically(path: &Path, text: &str, replace: bool) -> std::io::Result<()> {
     use std::io::Write;
-    let special = std::fs::metadata(path).is_ok_and(|m| !m.is_file() && !m.is_dir());
-    if replace && special {
-        let mut target = std::fs::OpenOptions::new().write(true).open(path)?;
-        return target.write_all(text.as_bytes());
-    }
+    let path = ejreport::folder::staging::output_target(path)?;
+    let dir = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => std::path::PathBuf::from("."),
+    };
     let mut staging =
-        ejreport::folder::staging::ordinary_file(".ejreport-write-").tempfile_in(dir)?;
+        ejreport::folder::staging::ordinary_file(".ejreport-write-").tempfile_in(&dir)?;
     staging.write_all(text.as_bytes())?;
     staging.as_file().sync_all()?;
     if replace {
-        staging.persist(path).map_err(|e| e.error)?;
+        staging.persist(&path).map_err(|e| e.error)?;
     } else {
-        staging.persist_noclobber(path).map_err(|e| e.error)?;
+        staging.persist_noclobber(&path).map_err(|e| e.error)?;
     }
     Ok(())
 }

@@ -64,11 +64,7 @@ pub fn run(args: Args) -> Result<(), Failure> {
     if let Some(path) = &args.samples {
         let text = export::uncertainty::samples_csv(&case, &result)
             .map_err(|e| Failure::other(format!("writing CSV: {e}")))?;
-        let dir = match path.parent() {
-            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-            _ => PathBuf::from("."),
-        };
-        super::write_atomically(&dir, path, &text, true)
+        super::write_atomically(path, &text, true)
             .map_err(|e| Failure::other(format!("writing {}: {e}", path.display())))?;
     }
     let text = match args.format {

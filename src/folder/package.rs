@@ -129,6 +129,10 @@ pub fn package(dir: &Path, zip_path: &Path) -> Result<Packaged, PackageError> {
         _ => Path::new("."),
     };
     fs::create_dir_all(parent).map_err(io_at(parent))?;
+    // A link is followed to its file (`-o /dev/stdout` redirected to one);
+    // a device or pipe is refused.
+    let target = super::staging::output_target(zip_path).map_err(io_at(zip_path))?;
+    let target_dir = target.parent().unwrap_or(parent);
     let canonical_dir = dir.canonicalize().map_err(io_at(dir))?;
     if parent
         .canonicalize()
@@ -142,8 +146,8 @@ pub fn package(dir: &Path, zip_path: &Path) -> Result<Packaged, PackageError> {
     }
     // The zip is an ordinary file of the user's, not an owner-only temporary.
     let staging = super::staging::ordinary_file(".ejreport-package-")
-        .tempfile_in(parent)
-        .map_err(io_at(parent))?;
+        .tempfile_in(target_dir)
+        .map_err(io_at(target_dir))?;
     let names = manifest::list_files(dir).map_err(io_at(dir))?;
     let zip_error = |e: zip::result::ZipError| PackageError::Zip {
         path: zip_path.to_path_buf(),
@@ -162,7 +166,7 @@ pub fn package(dir: &Path, zip_path: &Path) -> Result<Packaged, PackageError> {
         .map_err(zip_error)?
         .flush()
         .map_err(io_at(zip_path))?;
-    staging.persist(zip_path).map_err(|e| PackageError::Io {
+    staging.persist(&target).map_err(|e| PackageError::Io {
         path: zip_path.to_path_buf(),
         source: e.error,
     })?;

@@ -124,3 +124,31 @@ pub fn ordinary_file(prefix: &str) -> tempfile::Builder<'_, 'static> {
     }
     builder
 }
+
+/// Where an output named `path` is moved into place: `path` itself, or,
+/// when `path` is a symbolic link, the regular file it points to, so that
+/// the link stays a link (`/dev/stdout` redirected to a file is one). A
+/// device, a pipe, a socket or a folder is refused (`InvalidInput`): moving
+/// a staged file over it would replace the node itself (as root,
+/// `/dev/stdout` with a plain file), and writing into it in place would
+/// not be atomic.
+pub fn output_target(path: &Path) -> std::io::Result<std::path::PathBuf> {
+    let refused = || {
+        std::io::Error::new(
+            std::io::ErrorKind::InvalidInput,
+            "not a regular file (a device, a pipe or a folder); give a file path",
+        )
+    };
+    match fs::symlink_metadata(path) {
+        Ok(m) if m.file_type().is_symlink() => {
+            let target = fs::canonicalize(path).map_err(|_| refused())?;
+            if fs::metadata(&target).is_ok_and(|m| m.is_file()) {
+                Ok(target)
+            } else {
+                Err(refused())
+            }
+        }
+        Ok(m) if !m.is_file() => Err(refused()),
+        _ => Ok(path.to_path_buf()),
+    }
+}

@@ -65,29 +65,62 @@ fn the_command_prints_every_format_and_writes_the_samples() {
     assert!((sum - 1.0).abs() < 1e-12, "probabilities sum to {sum}");
 }
 
-/// `--samples /dev/stdout` (or any device or pipe) is written through,
-/// not replaced: the atomic rename once turned a symlink to a device into
-/// a plain file (and, run as root, `/dev/stdout` itself).
+/// A samples path that is a symbolic link is followed to its file, and the
+/// link stays a link (`--samples /dev/stdout > draws.csv` is one); a device
+/// or pipe is refused with the path named. The atomic rename once replaced
+/// the link itself with a plain file (and, run as root, `/dev/stdout`).
 #[cfg(unix)]
 #[test]
-fn a_samples_path_that_is_a_device_is_written_through_not_replaced() {
+fn a_samples_path_that_is_a_link_is_followed_and_a_device_refused() {
     let (dir, _) = small_case(10);
-    let link = dir.path().join("to-null.csv");
-    std::os::unix::fs::symlink("/dev/null", &link).unwrap();
+    let names = |dir: &std::path::Path| {
+        let mut names: Vec<String> = fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        names
+    };
+    // A link to a file: the file gets the samples.
+    fs::write(dir.path().join("target.csv"), "old").unwrap();
+    let link = dir.path().join("link.csv");
+    std::os::unix::fs::symlink("target.csv", &link).unwrap();
+    let out = ejreport_in(
+        dir.path(),
+        &["uncertainty", "case.yaml", "--samples", "link.csv"],
+    );
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert!(
+        fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
+    let samples = fs::read_to_string(dir.path().join("target.csv")).unwrap();
+    assert!(samples.starts_with("occupant,draw,"), "{samples}");
+    // A link to a device: refused, the link kept, nothing left beside it.
+    let device = dir.path().join("to-null.csv");
+    std::os::unix::fs::symlink("/dev/null", &device).unwrap();
     let out = ejreport_in(
         dir.path(),
         &["uncertainty", "case.yaml", "--samples", "to-null.csv"],
     );
-    assert!(out.status.success(), "{}", text(&out.stderr));
-    let kind = fs::symlink_metadata(&link).unwrap().file_type();
-    assert!(kind.is_symlink(), "the link was replaced: {kind:?}");
-    // Nothing was left behind in the folder beside it.
-    let mut names: Vec<String> = fs::read_dir(dir.path())
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    names.sort();
-    assert_eq!(names, ["case.yaml", "to-null.csv"]);
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = text(&out.stderr);
+    assert!(
+        stderr.contains("to-null.csv") && stderr.contains("not a regular file"),
+        "{stderr}"
+    );
+    assert!(
+        fs::symlink_metadata(&device)
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
+    assert_eq!(
+        names(dir.path()),
+        ["case.yaml", "link.csv", "target.csv", "to-null.csv"]
+    );
 }
 
 #[test]
