@@ -6,7 +6,7 @@
 use std::fs;
 use std::path::Path;
 
-use crate::common::{ejreport_in, repo, text};
+use crate::common::{ejreport_in, names, repo, text};
 
 /// A work folder with the Smith case in `cases/`.
 fn work() -> tempfile::TempDir {
@@ -383,16 +383,6 @@ fn every_output_of_every_case_and_of_the_plausible_extremes_is_finite() {
 }
 
 // ---- concurrent and interrupted builds (item 2) ----
-
-/// The names in `dir`, sorted.
-fn names(dir: &Path) -> Vec<String> {
-    let mut names: Vec<String> = fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    names.sort();
-    names
-}
 
 #[test]
 fn two_builds_of_one_case_at_once_both_end_cleanly() {

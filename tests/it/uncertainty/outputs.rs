@@ -7,7 +7,7 @@ use std::fs;
 use ejreport::analysis::with_uncertainty;
 use ejreport::chart::{LegendPlacement, legend_placement};
 
-use crate::common::{ejreport_in, repo, text};
+use crate::common::{ejreport_in, names, repo, text};
 
 /// The validation case with `draws` draws, in a temporary folder.
 fn small_case(draws: usize) -> (tempfile::TempDir, String) {
@@ -73,14 +73,6 @@ fn the_command_prints_every_format_and_writes_the_samples() {
 #[test]
 fn a_samples_path_that_is_a_link_is_followed_and_a_device_refused() {
     let (dir, _) = small_case(10);
-    let names = |dir: &std::path::Path| {
-        let mut names: Vec<String> = fs::read_dir(dir)
-            .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-            .collect();
-        names.sort();
-        names
-    };
     // A link to a file: the file gets the samples.
     fs::write(dir.path().join("target.csv"), "old").unwrap();
     let link = dir.path().join("link.csv");
