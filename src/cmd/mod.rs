@@ -83,14 +83,11 @@ pub fn emit(text: &str) -> Result<(), Failure> {
 /// symbolic link is followed to its file; a device or pipe is refused
 /// ([`ejreport::folder::staging::output_target`]).
 pub fn write_atomically(path: &Path, text: &str, replace: bool) -> std::io::Result<()> {
+    use ejreport::folder::staging;
     use std::io::Write;
-    let path = ejreport::folder::staging::output_target(path)?;
-    let dir = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-        _ => std::path::PathBuf::from("."),
-    };
+    let path = staging::output_target(path)?;
     let mut staging =
-        ejreport::folder::staging::ordinary_file(".ejreport-write-").tempfile_in(&dir)?;
+        staging::ordinary_file(".ejreport-write-").tempfile_in(staging::folder_of(&path))?;
     staging.write_all(text.as_bytes())?;
     staging.as_file().sync_all()?;
     if replace {

@@ -124,15 +124,12 @@ pub fn package(dir: &Path, zip_path: &Path) -> Result<Packaged, PackageError> {
         .map_err(io_at(dir))?
         .file_name()
         .map_or_else(|| "build".to_string(), |n| n.to_string_lossy().into_owned());
-    let parent = match zip_path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => Path::new("."),
-    };
+    let parent = super::staging::folder_of(zip_path);
     fs::create_dir_all(parent).map_err(io_at(parent))?;
     // A link is followed to its file (`-o /dev/stdout` redirected to one);
     // a device or pipe is refused.
     let target = super::staging::output_target(zip_path).map_err(io_at(zip_path))?;
-    let target_dir = target.parent().unwrap_or(parent);
+    let target_dir = super::staging::folder_of(&target);
     let canonical_dir = dir.canonicalize().map_err(io_at(dir))?;
     if parent
         .canonicalize()

@@ -125,6 +125,14 @@ pub fn ordinary_file(prefix: &str) -> tempfile::Builder<'_, 'static> {
     builder
 }
 
+/// The folder `path` is in: its parent, or `.` for a bare file name.
+pub fn folder_of(path: &Path) -> &Path {
+    match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    }
+}
+
 /// Where an output named `path` is moved into place: `path` itself, or,
 /// when `path` is a symbolic link, the regular file it points to, so that
 /// the link stays a link (`/dev/stdout` redirected to a file is one). A

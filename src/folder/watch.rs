@@ -105,11 +105,7 @@ impl Targets {
                 source: std::io::Error::new(std::io::ErrorKind::InvalidInput, "not a file name"),
             })?
             .to_os_string();
-        let parent = match case.parent() {
-            Some(p) if !p.as_os_str().is_empty() => p,
-            _ => Path::new("."),
-        };
-        let case_dir = folder(parent, "the case file's folder")?;
+        let case_dir = folder(super::staging::folder_of(case), "the case file's folder")?;
         let templates = templates
             .map(|dir| folder(dir, "template folder"))
             .transpose()?;
