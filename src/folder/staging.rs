@@ -139,24 +139,26 @@ pub fn folder_of(path: &Path) -> &Path {
 /// device, a pipe, a socket or a folder is refused (`InvalidInput`): moving
 /// a staged file over it would replace the node itself (as root,
 /// `/dev/stdout` with a plain file), and writing into it in place would
-/// not be atomic.
+/// not be atomic. A link to nothing is refused too, as GNU `cp` refuses to
+/// write through one: creating the file it names, perhaps in another
+/// folder, is seldom what was meant.
 pub fn output_target(path: &Path) -> std::io::Result<std::path::PathBuf> {
-    let refused = || {
-        std::io::Error::new(
-            std::io::ErrorKind::InvalidInput,
-            "not a regular file (a device, a pipe or a folder); give a file path",
-        )
-    };
+    let refused = |why: String| std::io::Error::new(std::io::ErrorKind::InvalidInput, why);
+    let not_a_file =
+        || refused("not a regular file (a device, a pipe or a folder); give a file path".into());
     match fs::symlink_metadata(path) {
-        Ok(m) if m.file_type().is_symlink() => {
-            let target = fs::canonicalize(path).map_err(|_| refused())?;
-            if fs::metadata(&target).is_ok_and(|m| m.is_file()) {
-                Ok(target)
-            } else {
-                Err(refused())
+        Ok(m) if m.file_type().is_symlink() => match fs::canonicalize(path) {
+            Ok(target) if fs::metadata(&target).is_ok_and(|m| m.is_file()) => Ok(target),
+            Ok(_) => Err(not_a_file()),
+            Err(_) => {
+                let named =
+                    fs::read_link(path).map_or_else(|_| "?".into(), |t| t.display().to_string());
+                Err(refused(format!(
+                    "a symbolic link to `{named}`, which does not exist; give a file path"
+                )))
             }
-        }
-        Ok(m) if !m.is_file() => Err(refused()),
+        },
+        Ok(m) if !m.is_file() => Err(not_a_file()),
         _ => Ok(path.to_path_buf()),
     }
 }

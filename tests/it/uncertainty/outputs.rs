@@ -71,7 +71,7 @@ fn the_command_prints_every_format_and_writes_the_samples() {
 /// the link itself with a plain file (and, run as root, `/dev/stdout`).
 #[cfg(unix)]
 #[test]
-fn a_samples_path_that_is_a_link_is_followed_and_a_device_refused() {
+fn a_samples_path_that_is_a_link_is_followed_and_a_device_or_dangling_link_refused() {
     let (dir, _) = small_case(10);
     // A link to a file: the file gets the samples.
     fs::write(dir.path().join("target.csv"), "old").unwrap();
@@ -109,9 +109,28 @@ fn a_samples_path_that_is_a_link_is_followed_and_a_device_refused() {
             .file_type()
             .is_symlink()
     );
+    // A link to nothing: refused with what it names, not created.
+    std::os::unix::fs::symlink("gone/draws.csv", dir.path().join("dangling.csv")).unwrap();
+    let out = ejreport_in(
+        dir.path(),
+        &["uncertainty", "case.yaml", "--samples", "dangling.csv"],
+    );
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = text(&out.stderr);
+    assert!(
+        stderr.contains("dangling.csv")
+            && stderr.contains("a symbolic link to `gone/draws.csv`, which does not exist"),
+        "{stderr}"
+    );
     assert_eq!(
         names(dir.path()),
-        ["case.yaml", "link.csv", "target.csv", "to-null.csv"]
+        [
+            "case.yaml",
+            "dangling.csv",
+            "link.csv",
+            "target.csv",
+            "to-null.csv"
+        ]
     );
 }
 
