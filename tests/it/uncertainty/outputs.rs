@@ -3,6 +3,7 @@
 //! figures.
 
 use std::fs;
+use std::path::Path;
 
 use ejreport::analysis::with_uncertainty;
 use ejreport::chart::{LegendPlacement, legend_placement};
@@ -90,37 +91,22 @@ fn a_samples_path_that_is_a_link_is_followed_and_a_device_or_dangling_link_refus
     );
     let samples = fs::read_to_string(dir.path().join("target.csv")).unwrap();
     assert!(samples.starts_with("occupant,draw,"), "{samples}");
-    // A link to a device: refused, the link kept, nothing left beside it.
-    let device = dir.path().join("to-null.csv");
-    std::os::unix::fs::symlink("/dev/null", &device).unwrap();
-    let out = ejreport_in(
-        dir.path(),
-        &["uncertainty", "case.yaml", "--samples", "to-null.csv"],
-    );
-    assert_eq!(out.status.code(), Some(1));
-    let stderr = text(&out.stderr);
-    assert!(
-        stderr.contains("to-null.csv") && stderr.contains("not a regular file"),
-        "{stderr}"
-    );
-    assert!(
-        fs::symlink_metadata(&device)
-            .unwrap()
-            .file_type()
-            .is_symlink()
-    );
-    // A link to nothing: refused with what it names, not created.
-    std::os::unix::fs::symlink("gone/draws.csv", dir.path().join("dangling.csv")).unwrap();
-    let out = ejreport_in(
-        dir.path(),
-        &["uncertainty", "case.yaml", "--samples", "dangling.csv"],
-    );
-    assert_eq!(out.status.code(), Some(1));
-    let stderr = text(&out.stderr);
-    assert!(
-        stderr.contains("dangling.csv")
-            && stderr.contains("a symbolic link to `gone/draws.csv`, which does not exist"),
-        "{stderr}"
+    // A link to a device, or to nothing: refused with the path and why,
+    // the link kept as it was, nothing created.
+    let refused = |name: &str, points_to: &str, why: &str| {
+        let at = dir.path().join(name);
+        std::os::unix::fs::symlink(points_to, &at).unwrap();
+        let out = ejreport_in(dir.path(), &["uncertainty", "case.yaml", "--samples", name]);
+        assert_eq!(out.status.code(), Some(1));
+        let stderr = text(&out.stderr);
+        assert!(stderr.contains(name) && stderr.contains(why), "{stderr}");
+        assert_eq!(fs::read_link(&at).unwrap(), Path::new(points_to));
+    };
+    refused("to-null.csv", "/dev/null", "not a regular file");
+    refused(
+        "dangling.csv",
+        "gone/draws.csv",
+        "a symbolic link to `gone/draws.csv`, which does not exist",
     );
     assert_eq!(
         names(dir.path()),
