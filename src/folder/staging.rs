@@ -141,7 +141,8 @@ pub fn folder_of(path: &Path) -> &Path {
 /// `/dev/stdout` with a plain file), and writing into it in place would
 /// not be atomic. A link to nothing is refused too, as GNU `cp` refuses to
 /// write through one: creating the file it names, perhaps in another
-/// folder, is seldom what was meant.
+/// folder, is seldom what was meant; and so is a link that cannot be
+/// followed (a loop), with the system's reason.
 pub fn output_target(path: &Path) -> std::io::Result<std::path::PathBuf> {
     let refused = |why: String| std::io::Error::new(std::io::ErrorKind::InvalidInput, why);
     let not_a_file =
@@ -150,12 +151,15 @@ pub fn output_target(path: &Path) -> std::io::Result<std::path::PathBuf> {
         Ok(m) if m.file_type().is_symlink() => match fs::canonicalize(path) {
             Ok(target) if fs::metadata(&target).is_ok_and(|m| m.is_file()) => Ok(target),
             Ok(_) => Err(not_a_file()),
-            Err(_) => {
+            Err(e) => {
                 let named =
                     fs::read_link(path).map_or_else(|_| "?".into(), |t| t.display().to_string());
-                Err(refused(format!(
-                    "a symbolic link to `{named}`, which does not exist; give a file path"
-                )))
+                Err(refused(if e.kind() == std::io::ErrorKind::NotFound {
+                    format!("a symbolic link to `{named}`, which does not exist; give a file path")
+                } else {
+                    // A loop of links, or a folder on the way that cannot be read.
+                    format!("cannot follow the symbolic link to `{named}`: {e}; give a file path")
+                }))
             }
         },
         Ok(m) if !m.is_file() => Err(not_a_file()),

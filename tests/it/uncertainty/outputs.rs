@@ -68,7 +68,8 @@ fn the_command_prints_every_format_and_writes_the_samples() {
 
 /// A samples path that is a symbolic link is followed to its file, and the
 /// link stays a link (`--samples /dev/stdout > draws.csv` is one); a device
-/// or pipe is refused with the path named. The atomic rename once replaced
+/// or pipe, a link to nothing and a loop of links are refused with the path
+/// named and why. The atomic rename once replaced
 /// the link itself with a plain file (and, run as root, `/dev/stdout`).
 #[cfg(unix)]
 #[test]
@@ -108,12 +109,18 @@ fn a_samples_path_that_is_a_link_is_followed_and_a_device_or_dangling_link_refus
         "gone/draws.csv",
         "a symbolic link to `gone/draws.csv`, which does not exist",
     );
+    refused(
+        "loop.csv",
+        "loop.csv",
+        "cannot follow the symbolic link to `loop.csv`",
+    );
     assert_eq!(
         names(dir.path()),
         [
             "case.yaml",
             "dangling.csv",
             "link.csv",
+            "loop.csv",
             "target.csv",
             "to-null.csv"
         ]
