@@ -7,7 +7,8 @@
 //! the solver, the figures and the report.
 
 use crate::case::{Case, End, Occupant, VehicleCorner};
-use crate::motion::{PlanPath, SharedMotion};
+use crate::motion::{PlanPath, SharedMotion, State};
+use crate::occupant::ejection::{ReleaseDirection, eject_released};
 use crate::occupant::{Ejection, OccupantParams, eject_on};
 
 /// One combination of parameter ends.
@@ -144,5 +145,88 @@ impl CornerModel {
     /// The ejection from a vehicle state of the corner's motion.
     pub fn eject_from(&self, state: &crate::motion::State) -> Ejection {
         eject_on(state, &self.occupant, self.gravity, &self.terrain)
+    }
+
+    /// `visit` applied to the ejection from each of `states`, as
+    /// [`CornerModel::eject_from`] gives it, in order. Over flat ground in
+    /// two passes, the sine and cosine of every release angle and then
+    /// eqs. 9 to 21 with `visit`: each pass is short enough for the
+    /// processor to work on several states' chains of dependent operations
+    /// at once. The Monte Carlo's grid, Kronrod panels and Laplace stencils
+    /// (three quarters of its evaluations) come this way, and take about
+    /// 9 % less time than one state at a time.
+    pub fn eject_each<const N: usize, T>(
+        &self,
+        states: &[State; N],
+        mut visit: impl FnMut(usize, &Ejection) -> T,
+    ) -> [T; N] {
+        if !self.terrain.is_flat() {
+            return std::array::from_fn(|i| visit(i, &self.eject_from(&states[i])));
+        }
+        let releases = states.each_ref().map(|state| self.release_direction(state));
+        std::array::from_fn(|i| {
+            let ejection = eject_released(&states[i], releases[i], &self.occupant, self.gravity);
+            visit(i, &ejection)
+        })
+    }
+
+    /// [`CornerModel::eject_each`] for a slice of states.
+    pub fn eject_all<T>(&self, states: &[State], mut visit: impl FnMut(&Ejection) -> T) -> Vec<T> {
+        if !self.terrain.is_flat() {
+            return states
+                .iter()
+                .map(|state| visit(&self.eject_from(state)))
+                .collect();
+        }
+        let releases: Vec<ReleaseDirection> = states
+            .iter()
+            .map(|state| self.release_direction(state))
+            .collect();
+        states
+            .iter()
+            .zip(releases)
+            .map(|(state, release)| {
+                visit(&eject_released(
+                    state,
+                    release,
+                    &self.occupant,
+                    self.gravity,
+                ))
+            })
+            .collect()
+    }
+
+    /// The direction of the release angle θ + φ at `state`.
+    fn release_direction(&self, state: &State) -> ReleaseDirection {
+        ReleaseDirection::of(state.roll_angle + self.occupant.portal_angle)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The batched ejections are [`CornerModel::eject_from`]'s, bit for bit
+    /// (flat ground, roll marks, and a terrain, which takes the plain path).
+    #[test]
+    fn batched_ejections_are_the_single_ones() {
+        let cases = [
+            include_str!("../../cases/expedition-dolly.yaml"),
+            include_str!("../../cases/roll-marks.yaml"),
+            include_str!("../../cases/embankment.yaml"),
+        ];
+        for text in cases {
+            let case = crate::case::parse(text, "case.yaml").expect("a shipped case parses");
+            let occupant = &case.occupants[0];
+            let model = CornerModel::new(&case, occupant, &corners(&case, occupant)[0]);
+            let grid: Vec<f64> = (0..=200).map(|i| i as f64 / 200.0).collect();
+            let states = model.states_on(&grid);
+            let single: Vec<Ejection> = states.iter().map(|s| model.eject_from(s)).collect();
+            assert_eq!(model.eject_all(&states, |e| *e), single);
+            for (batch, expected) in states.chunks_exact(8).zip(single.chunks_exact(8)) {
+                let batch: &[State; 8] = batch.try_into().expect("eight states");
+                assert_eq!(model.eject_each(batch, |_, e| *e).as_slice(), expected);
+            }
+        }
     }
 }

@@ -86,10 +86,7 @@ impl Residual<'_> {
 
     /// F at each of the motion's `states`.
     pub fn at_states(&self, states: &[crate::motion::State]) -> Vec<f64> {
-        states
-            .iter()
-            .map(|state| self.of(&self.model.eject_from(state)))
-            .collect()
+        self.model.eject_all(states, |ejection| self.of(ejection))
     }
 
     /// Builds the candidate for a root at s.

@@ -89,7 +89,7 @@ impl Density<'_> {
     /// The 15 Kronrod points of [a.s, b.s].
     fn panel(&self, a: Point, b: Point) -> Panel {
         let abscissae = quadrature::abscissae(a.s, b.s);
-        let points = abscissae.map(|(s, _)| self.point(s));
+        let points = self.points(abscissae.map(|(s, _)| s));
         Panel {
             a,
             b,

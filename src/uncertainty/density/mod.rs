@@ -256,22 +256,35 @@ impl<'a> Density<'a> {
 
     /// The density in s, and the evidence's answer, at `s`.
     fn point(&self, s: f64) -> Point {
+        let state = self.model.motion.state(self.time(s));
+        self.point_at(s, &state, &self.model.eject_from(&state))
+    }
+
+    /// [`Density::point`] at each of `s`, in passes (the motion's states,
+    /// the ejections, the rest: [`CornerModel::eject_each`]).
+    fn points<const N: usize>(&self, s: [f64; N]) -> [Point; N] {
+        let states = s.map(|s| self.model.motion.state(self.time(s)));
+        self.model.eject_each(&states, |i, ejection| {
+            self.point_at(s[i], &states[i], ejection)
+        })
+    }
+
+    /// [`Density::point`] given the motion's `state` at `s` and its `ejection`.
+    fn point_at(&self, s: f64, state: &State, ejection: &crate::occupant::Ejection) -> Point {
         let model = self.model;
         let duration = self.duration;
-        let state = model.motion.state(self.time(s));
-        let ejection = model.eject_from(&state);
-        let residual = self.residual.of(&ejection);
+        let residual = self.residual.of(ejection);
         let prior = match self.prior {
             Prior::Time => self.prior_scale,
             Prior::Roll => state.roll_rate * self.prior_scale,
         };
         // The direction rule reads the direction error only for a plan rest position.
         let direction_error = match self.evidence.occupant.rest_position {
-            RestPosition::Plan { .. } => self.residual.direction_error(&ejection),
+            RestPosition::Plan { .. } => self.residual.direction_error(ejection),
             RestPosition::Along(_) => 0.0,
         };
         let judged = Judged {
-            ejection: &ejection,
+            ejection,
             launch_radius: model.occupant.launch_radius,
             direction_error,
         };
@@ -287,7 +300,7 @@ impl<'a> Density<'a> {
 
     /// g(t) dt/ds at `p`, 1/m: its prior times the normal density of its F.
     fn density(&self, p: &Point) -> f64 {
-        let z = p.residual / self.rest_sd;
+        let z = p.residual * (1.0 / self.rest_sd);
         p.prior * crate::math::exp(-0.5 * z * z) * self.normal_scale
     }
 
@@ -328,8 +341,9 @@ impl<'a> Density<'a> {
                     .filter(|&r| self.f(r).abs() <= REST_TOLERANCE),
             };
             let crosses = root.is_some();
-            let peak_t = self.time(grid.s[run.peak_index]);
-            let revolution = revolution(self.model.motion.roll_angle(peak_t) + portal, portal);
+            // The roll at the peak's grid sample, read off its state.
+            let peak_roll = states[run.peak_index].roll_angle;
+            let revolution = revolution(peak_roll + portal, portal);
             let before = crossings.entry((revolution, run.flank)).or_insert(0);
             let repeat = *before + 1;
             if crosses {
@@ -398,13 +412,9 @@ impl<'a> Density<'a> {
         if !(step.is_finite() && inside(centre - 2.0 * step) && inside(centre + 2.0 * step)) {
             return Err(None);
         }
-        let stencil = [-2.0, -1.0, 0.0, 1.0, 2.0].map(|k| {
-            if k == 0.0 {
-                centre_point
-            } else {
-                self.point(centre + k * step)
-            }
-        });
+        let [far_left, left, right, far_right] =
+            self.points([-2.0, -1.0, 1.0, 2.0].map(|k| centre + k * step));
+        let stencil = [far_left, left, centre_point, right, far_right];
         let g = laplace::quartic(stencil.map(|p| p.residual / sd));
         let u1 = laplace::root(&g, 2.0).ok_or(None)?;
         // The quartic's root, or one Newton step on F itself from it.
@@ -450,7 +460,7 @@ impl<'a> Density<'a> {
         {
             return found;
         }
-        let ends = [lo, hi].map(|s| self.point(s));
+        let ends = self.points([lo, hi]);
         let matches = ends.iter().all(|p| {
             let modelled = laplace::value(&g, (p.s - centre) / step);
             (p.residual / sd - modelled).abs() <= LAPLACE_END_TOLERANCE_SD
