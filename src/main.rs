@@ -5,14 +5,14 @@ mod cmd;
 
 use std::process::ExitCode;
 
+use clap::{Parser, Subcommand};
+
 // mimalloc rather than the system's allocator: Typst and the Monte Carlo
 // allocate heavily, and the validation report builds 13 % faster with it
 // (15 % with its `uncertainty:` block) on this project's Linux machine,
 // with byte-identical outputs.
 #[global_allocator]
 static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
-
-use clap::{Parser, Subcommand};
 
 /// Occupant-ejection trajectory analysis for rollover crashes (Funk's model)
 /// and literate engineering reports.

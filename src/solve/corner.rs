@@ -164,10 +164,7 @@ impl CornerModel {
             return std::array::from_fn(|i| visit(i, &self.eject_from(&states[i])));
         }
         let releases = states.each_ref().map(|state| self.release_direction(state));
-        std::array::from_fn(|i| {
-            let ejection = eject_released(&states[i], releases[i], &self.occupant, self.gravity);
-            visit(i, &ejection)
-        })
+        std::array::from_fn(|i| visit(i, &self.released(&states[i], releases[i])))
     }
 
     /// [`CornerModel::eject_each`] for a slice of states.
@@ -185,20 +182,18 @@ impl CornerModel {
         states
             .iter()
             .zip(releases)
-            .map(|(state, release)| {
-                visit(&eject_released(
-                    state,
-                    release,
-                    &self.occupant,
-                    self.gravity,
-                ))
-            })
+            .map(|(state, release)| visit(&self.released(state, release)))
             .collect()
     }
 
     /// The direction of the release angle θ + φ at `state`.
     fn release_direction(&self, state: &State) -> ReleaseDirection {
         ReleaseDirection::of(state.roll_angle + self.occupant.portal_angle)
+    }
+
+    /// The flat-ground ejection from `state`, its `release` direction given.
+    fn released(&self, state: &State, release: ReleaseDirection) -> Ejection {
+        eject_released(state, release, &self.occupant, self.gravity)
     }
 }
 
