@@ -10,7 +10,7 @@ fn uncertainty(c: &mut Criterion) {
     let text = include_str!("../cases/expedition-dolly.yaml");
     let case =
         ejreport::case::parse(text, "expedition-dolly.yaml").expect("validation case parses");
-    let mut settings = ejreport::case::Uncertainty::defaults(case.units);
+    let mut settings = ejreport::case::Uncertainty::defaults();
     settings.draws = ejreport::case::Draws::Fixed(2000);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(1)

@@ -17,6 +17,33 @@ pub fn percent(share: f64) -> String {
     format!("{}%", fixed(100.0 * share, 1))
 }
 
+/// A probability in percent with at most three significant digits, e.g.
+/// `43.5%`, `7.12%`, `0.312%`, `100%`; below 0.001 % `<0.001%` (a Monte
+/// Carlo probability is not known to more digits than that).
+pub fn probability(share: f64) -> String {
+    let value = 100.0 * share;
+    if value == 0.0 {
+        return "0%".to_string();
+    }
+    if value < 0.001 {
+        return "<0.001%".to_string();
+    }
+    let magnitude = crate::math::log10(value).floor();
+    let decimals = (2.0 - magnitude).clamp(0.0, 3.0) as usize;
+    // A value that rounds up to the next power of ten (99.96 → 100.0)
+    // takes one decimal fewer.
+    let text = fixed(value, decimals);
+    let significant = text
+        .chars()
+        .filter(char::is_ascii_digit)
+        .skip_while(|c| *c == '0')
+        .count();
+    if decimals > 0 && significant > 3 {
+        return format!("{}%", fixed(value, decimals - 1));
+    }
+    format!("{text}%")
+}
+
 /// A count with thousands separators, e.g. `20,000`.
 pub fn thousands(n: usize) -> String {
     let digits = n.to_string();
@@ -205,6 +232,23 @@ pub fn aligned_columns(rows: &[Vec<String>]) -> String {
 mod tests {
     use super::*;
     use crate::units::FOOT;
+
+    #[test]
+    fn probabilities_print_with_at_most_three_significant_digits() {
+        for (share, text) in [
+            (0.434_90, "43.5%"),
+            (0.071_234, "7.12%"),
+            (0.003_123, "0.312%"),
+            (0.000_312_3, "0.031%"),
+            (1.0, "100%"),
+            (0.999_6, "100%"),
+            (0.099_96, "10.0%"),
+            (0.0, "0%"),
+            (1e-9, "<0.001%"),
+        ] {
+            assert_eq!(probability(share), text, "{share}");
+        }
+    }
 
     #[test]
     fn exact_ties_round_away_from_zero_and_nothing_else_moves() {

@@ -12,6 +12,7 @@
 //! | corners, every root, candidates and scenarios | [`solve`] |
 //! | evidence → verdicts; validation against Table 3 | [`verdict`] |
 //! | the whole pure pipeline of a case | [`analysis`] |
+//! | the posterior's record on the validation test | [`record`] |
 //! | calibration of friction and launch radius (Table 2) | [`calibrate`] |
 //! | tables, CSV and JSON of `solve` and `calibrate` | [`export`] |
 //! | report context, figures and templates | [`report`] (charts in [`chart`]) |
@@ -40,6 +41,7 @@ pub mod interrupt;
 pub mod math;
 pub mod motion;
 pub mod occupant;
+pub mod record;
 pub mod report;
 pub mod solve;
 pub mod terrain;

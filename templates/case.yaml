@@ -211,8 +211,13 @@ vehicle:
 #   prior: time
   ## rest_sd (optional): the uncertainty (standard deviation) of the
   ## documented rest positions, a length from 1 mm to 100 m.
-  ## Default: 1 ft in a us case, 0.3 m in an si case.
+  ## Default: 1 ft, in a us and an si case alike.
 #   rest_sd: 1 ft
+  ## model_sd (optional): the model's own error in a predicted rest
+  ## position (standard deviation), a length from 1 mm to 100 m, or 0 for
+  ## none; combined with rest_sd as sqrt(rest_sd^2 + model_sd^2).
+  ## Default: 7.4 m, from the validation test (see the README).
+#   model_sd: 7.4 m
 
 ## ----------------------------------------------------------- the occupants
 ## occupants (required): a list of the ejected occupants, at least one.
@@ -260,6 +265,29 @@ occupants:
     ## occupant's documented rest position for the Monte Carlo, a length
     ## from 1 mm to 100 m. Default: the case's uncertainty.rest_sd.
 #     rest_sd: 2 ft
+    ## model_sd (optional): the model error of this occupant's predicted
+    ## rest position; default: the case's uncertainty.model_sd.
+#     model_sd: 0
+    ## measured (optional): observations of model quantities, which the
+    ## Monte Carlo's likelihood multiplies in (the corner analysis shows
+    ## them beside its candidates but does not exclude by them). Each entry:
+    ##   quantity (required): landing_position (where the body first struck
+    ##     the ground, along the path as the rest position is), throw,
+    ##   max_height, launch_speed, landing_speed, roll (the roll number at
+    ##     ejection) or time (of ejection, from the start of the roll).
+    ##   value (optional): the measured value, in the quantity's unit; with sd.
+    ##   sd (optional): its standard deviation, greater than zero: the factor
+    ##     is the normal density N(quantity - value; 0, sd).
+    ##   range (optional, in place of value and sd): [low, high], the factor
+    ##     is 1 inside and 0 outside.
+    ##   because (optional): where the measurement comes from.
+#     measured:
+#       - quantity: landing_position
+#         value: 147 ft
+#         sd: 3 ft
+#         because: a gouge in the turf
+#       - quantity: roll
+#         range: [1.5, 2.2]
     ## rest_position (required): where the occupant came to rest. Either a
     ## length of any sign (ft, in, m, cm, mm) along the vehicle's path from
     ## roll initiation, as here, or a plan position {x, y} (the next line):

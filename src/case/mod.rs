@@ -16,6 +16,7 @@ pub mod limits;
 mod locate;
 pub mod raw;
 mod read;
+mod read_measured;
 mod read_vehicle;
 pub mod schema;
 pub mod template;
@@ -222,10 +223,31 @@ pub struct Uncertainty {
     pub seed: u64,
     /// The prior of the ejection time given the parameters.
     pub prior: Prior,
-    /// σ_R: the standard deviation of a documented rest position, m (an
-    /// occupant's own `rest_sd` overrides it).
+    /// The standard deviation of a documented rest position (its
+    /// measurement), m; an occupant's own `rest_sd` overrides it.
     pub rest_sd: f64,
+    /// The model's own error in a predicted rest position, m (0: none); an
+    /// occupant's own `model_sd` overrides it. It combines with `rest_sd`
+    /// in quadrature into σ_R ([`Occupant::rest_sigma`]).
+    pub model_sd: f64,
 }
+
+/// The default standard deviation of a documented rest position, m: one
+/// foot exactly, whatever the case's display units (a default must not
+/// change with them).
+pub const DEFAULT_REST_SD: f64 = crate::units::FOOT;
+
+/// The default model error of a predicted rest position, m, derived from
+/// the validation test (`cases/expedition-dolly.yaml`): the root mean
+/// square, over the ATDs whose observed ejection the run-over flag does not
+/// mark (1L, 1R, 2R; 3L and 3R were rolled over, and a flagged ejection's
+/// sd is widened by its slide instead), of the miss of the rest position
+/// predicted at the observed ejection (the observed roll number, every
+/// parameter at its median), rounded up to 0.1 m: 7.33 m → 7.4 m
+/// ([`crate::record::model_error_from_test`] recomputes it; a test fails
+/// when the constant no longer follows from the test). It holds the
+/// parameters' own spread as well as the model's, so it errs wide.
+pub const DEFAULT_MODEL_SD: f64 = 7.4;
 
 /// How many draws the Monte Carlo makes per occupant.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -240,17 +262,16 @@ pub enum Draws {
 
 impl Uncertainty {
     /// The settings of a case that gives none: 20,000 draws, seed 1, the
-    /// time prior, σ_R = 1 ft in a `us` case and 0.3 m in an `si` case.
-    pub fn defaults(units: UnitSystem) -> Uncertainty {
+    /// time prior, [`DEFAULT_REST_SD`] and [`DEFAULT_MODEL_SD`] (the same in
+    /// either unit system).
+    pub fn defaults() -> Uncertainty {
         Uncertainty {
             draws: Draws::Fixed(DEFAULT_DRAWS),
             tolerance: None,
             seed: 1,
             prior: Prior::Time,
-            rest_sd: match units {
-                UnitSystem::Us => crate::units::FOOT,
-                UnitSystem::Si => 0.3,
-            },
+            rest_sd: DEFAULT_REST_SD,
+            model_sd: DEFAULT_MODEL_SD,
         }
     }
 }
@@ -444,6 +465,86 @@ pub struct Constraint {
     pub because: Option<String>,
 }
 
+/// A model quantity that an observation measures (`measured:`), as the
+/// Monte Carlo's likelihood reads it off an ejection
+/// ([`crate::uncertainty::measured`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MeasuredQuantity {
+    /// Where the body first touched the ground, along the path as the rest
+    /// position is (a ground disturbance): the rest position less the slide.
+    LandingPosition,
+    Throw,
+    MaxHeight,
+    LaunchSpeed,
+    LandingSpeed,
+    /// The roll number at ejection.
+    Roll,
+    /// The time of ejection, from the start of the roll (from video).
+    Time,
+}
+
+impl MeasuredQuantity {
+    const ALL: [(&'static str, MeasuredQuantity); 7] = [
+        ("landing_position", MeasuredQuantity::LandingPosition),
+        ("throw", MeasuredQuantity::Throw),
+        ("max_height", MeasuredQuantity::MaxHeight),
+        ("launch_speed", MeasuredQuantity::LaunchSpeed),
+        ("landing_speed", MeasuredQuantity::LandingSpeed),
+        ("roll", MeasuredQuantity::Roll),
+        ("time", MeasuredQuantity::Time),
+    ];
+
+    /// Every name a case file may use, in order.
+    pub fn names() -> Vec<&'static str> {
+        Self::ALL.iter().map(|(name, _)| *name).collect()
+    }
+
+    /// The quantity a case file names `name`.
+    pub fn named(name: &str) -> Option<MeasuredQuantity> {
+        Self::ALL.iter().find(|(n, _)| *n == name).map(|(_, q)| *q)
+    }
+
+    /// The name used in the case file.
+    pub fn name(self) -> &'static str {
+        Self::ALL
+            .iter()
+            .find(|(_, q)| *q == self)
+            .map_or("?", |(name, _)| name)
+    }
+
+    /// The kind of its values.
+    pub fn kind(self) -> Kind {
+        match self {
+            MeasuredQuantity::LandingPosition
+            | MeasuredQuantity::Throw
+            | MeasuredQuantity::MaxHeight => Kind::Length,
+            MeasuredQuantity::LaunchSpeed | MeasuredQuantity::LandingSpeed => Kind::Speed,
+            MeasuredQuantity::Roll => Kind::Rolls,
+            MeasuredQuantity::Time => Kind::Time,
+        }
+    }
+}
+
+/// What a measurement says of its quantity, in SI.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Observation {
+    /// `{value, sd}`: the likelihood factor N(q − value; 0, sd).
+    Normal { value: f64, sd: f64 },
+    /// `{range: [low, high]}`: the indicator of low ≤ q ≤ high.
+    Range { low: f64, high: f64 },
+}
+
+/// One measurement of a model quantity (`measured:`), which multiplies the
+/// Monte Carlo's likelihood; the corner analysis shows it beside the
+/// candidates but does not exclude by it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Measurement {
+    pub quantity: MeasuredQuantity,
+    pub observation: Observation,
+    pub because: Option<String>,
+}
+
 /// One ejected occupant and the model parameters that belong to them.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Occupant {
@@ -462,14 +563,35 @@ pub struct Occupant {
     /// Required launch direction, if the evidence fixes it.
     pub launch: Option<Launch>,
     pub constraints: Vec<Constraint>,
-    /// σ_R of this occupant's documented rest position, m, when it has its own.
+    /// The standard deviation of this occupant's documented rest position,
+    /// m, when it has its own.
     pub rest_sd: Option<f64>,
+    /// The model error of this occupant's predicted rest position, m, when
+    /// it has its own.
+    pub model_sd: Option<f64>,
+    /// Measurements of model quantities, for the Monte Carlo's likelihood.
+    pub measured: Vec<Measurement>,
 }
 
 impl Occupant {
-    /// σ_R of this occupant's rest position under `settings`, m.
+    /// The standard deviation of this occupant's documented rest position
+    /// under `settings`, m.
     pub fn rest_sd(&self, settings: &Uncertainty) -> f64 {
         self.rest_sd.unwrap_or(settings.rest_sd)
+    }
+
+    /// The model error of this occupant's predicted rest position under
+    /// `settings`, m.
+    pub fn model_sd(&self, settings: &Uncertainty) -> f64 {
+        self.model_sd.unwrap_or(settings.model_sd)
+    }
+
+    /// σ_R, the rest-position likelihood's standard deviation under
+    /// `settings`: the measurement's and the model's in quadrature,
+    /// √(rest_sd² + model_sd²), m.
+    pub fn rest_sigma(&self, settings: &Uncertainty) -> f64 {
+        let (rest, model) = (self.rest_sd(settings), self.model_sd(settings));
+        (rest * rest + model * model).sqrt()
     }
 }
 

@@ -238,6 +238,11 @@ pub struct Uncertainty {
     #[serde(default)]
     #[schemars(schema_with = "super::schema::field::length")]
     pub rest_sd: Option<Scalar>,
+    /// The model's own error in a predicted rest position (standard
+    /// deviation; `0` for none), combined with `rest_sd` in quadrature.
+    #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::model_sd")]
+    pub model_sd: Option<Scalar>,
 }
 
 /// The prior of the ejection time given the parameters.
@@ -474,6 +479,35 @@ pub struct Occupant {
     #[serde(default)]
     #[schemars(schema_with = "super::schema::field::length")]
     pub rest_sd: Option<Scalar>,
+    /// The model error of this occupant's predicted rest position; the
+    /// case's `model_sd` when absent.
+    #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::model_sd")]
+    pub model_sd: Option<Scalar>,
+    /// Measurements of model quantities, which the Monte Carlo's likelihood
+    /// multiplies in.
+    #[serde(default)]
+    pub measured: Vec<Measurement>,
+}
+
+/// One measurement of a model quantity: `{quantity, value, sd}` (a normal
+/// likelihood factor) or `{quantity, range: [low, high]}` (an indicator).
+#[derive(Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Measurement {
+    #[schemars(schema_with = "super::schema::field::measured_quantity")]
+    pub quantity: String,
+    #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::bound")]
+    pub value: Option<Scalar>,
+    #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::bound")]
+    pub sd: Option<Scalar>,
+    #[serde(default)]
+    #[schemars(schema_with = "super::schema::field::bound_range")]
+    pub range: Option<Vec<Scalar>>,
+    #[serde(default)]
+    pub because: Option<String>,
 }
 
 #[derive(Debug, Deserialize, JsonSchema)]

@@ -82,7 +82,7 @@ impl Checker<'_> {
             self.cross_check_rolls(vehicle, evidence, min_roll_given, roll_path);
         }
         let uncertainty = match &raw.uncertainty {
-            Some(u) => self.uncertainty(u, raw.units).map(Some),
+            Some(u) => self.uncertainty(u).map(Some),
             None => Some(None),
         };
         Some(Case {
@@ -445,6 +445,18 @@ impl Checker<'_> {
             Some(sd) => self.rest_sd(&format!("{path}.rest_sd"), sd).map(Some),
             None => Some(None),
         };
+        let model_sd = match &raw.model_sd {
+            Some(sd) => self.model_sd(&format!("{path}.model_sd"), sd).map(Some),
+            None => Some(None),
+        };
+        let (mut measured, mut measured_read) = (Vec::new(), true);
+        for (i, m) in raw.measured.iter().enumerate() {
+            match self.measurement(&format!("{path}.measured[{i}]"), m) {
+                Some(m) => measured.push(m),
+                None => measured_read = false,
+            }
+        }
+        let measured = measured_read.then_some(measured);
         let rest_path = format!("{path}.rest_position");
         let length = Kind::Length;
         let rest_position = match &raw.rest_position {
@@ -494,16 +506,14 @@ impl Checker<'_> {
             launch: raw.launch,
             constraints,
             rest_sd: rest_sd?,
+            model_sd: model_sd?,
+            measured: measured?,
         })
     }
 
     /// `uncertainty:`, with its defaults for what it leaves out.
-    fn uncertainty(
-        &mut self,
-        raw: &raw::Uncertainty,
-        units: crate::units::UnitSystem,
-    ) -> Option<Uncertainty> {
-        let defaults = Uncertainty::defaults(units);
+    fn uncertainty(&mut self, raw: &raw::Uncertainty) -> Option<Uncertainty> {
+        let defaults = Uncertainty::defaults();
         let tolerance = match &raw.tolerance {
             Some(t) => {
                 let t = self.value("uncertainty.tolerance", t, Kind::Plain, Sign::Positive)?;
@@ -548,15 +558,20 @@ impl Checker<'_> {
             None => defaults.seed,
         };
         let rest_sd = match &raw.rest_sd {
-            Some(sd) => self.rest_sd("uncertainty.rest_sd", sd)?,
-            None => defaults.rest_sd,
+            Some(sd) => self.rest_sd("uncertainty.rest_sd", sd),
+            None => Some(defaults.rest_sd),
+        };
+        let model_sd = match &raw.model_sd {
+            Some(sd) => self.model_sd("uncertainty.model_sd", sd),
+            None => Some(defaults.model_sd),
         };
         Some(Uncertainty {
             draws,
             tolerance,
             seed,
             prior: raw.prior.unwrap_or(defaults.prior),
-            rest_sd,
+            rest_sd: rest_sd?,
+            model_sd: model_sd?,
         })
     }
 
@@ -564,6 +579,23 @@ impl Checker<'_> {
     fn rest_sd(&mut self, path: &str, raw: &Scalar) -> Option<f64> {
         let sd = self.value(path, raw, Kind::Length, Sign::Positive);
         self.plausible(path, sd, &plausible::REST_SD)
+    }
+
+    /// A model error: a length on the scene, or 0 for none.
+    fn model_sd(&mut self, path: &str, raw: &Scalar) -> Option<f64> {
+        // A bare 0 needs no unit: none is none in any unit.
+        let bare_zero = match raw {
+            Scalar::Number(n) => *n == 0.0,
+            Scalar::Text(t) => t.trim() == "0",
+        };
+        if bare_zero {
+            return Some(0.0);
+        }
+        let sd = self.value(path, raw, Kind::Length, Sign::NonNegative)?;
+        if sd == 0.0 {
+            return Some(0.0);
+        }
+        self.plausible(path, Some(sd), &plausible::REST_SD)
     }
 
     /// A whole number in `[min, max]` at `path`.

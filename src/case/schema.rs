@@ -191,6 +191,34 @@ pub mod field {
             "description": "a bound in the unit of its quantity: a length, a speed, a time or a roll number",
         })
     }
+    /// A model error: a length, or a bare 0 for none.
+    pub fn model_sd(_: &mut SchemaGenerator) -> Schema {
+        json_schema!({
+            "anyOf": [
+                {"const": 0},
+                with_unit(Kind::Length),
+            ],
+            "description": "the model's own error in a predicted rest position (a length), or 0 for none",
+        })
+    }
+    /// A `[low, high]` range of a measured quantity.
+    pub fn bound_range(generator: &mut SchemaGenerator) -> Schema {
+        json_schema!({
+            "type": "array",
+            "items": bound(generator),
+            "minItems": 2,
+            "maxItems": 2,
+            "description": "`[low, high]` in the unit of its quantity",
+        })
+    }
+    /// The quantity a measurement observes.
+    pub fn measured_quantity(_: &mut SchemaGenerator) -> Schema {
+        json_schema!({
+            "type": "string",
+            "enum": crate::case::MeasuredQuantity::names(),
+            "description": "the model quantity the measurement observes",
+        })
+    }
     /// The quantity a constraint bounds.
     pub fn quantity(_: &mut SchemaGenerator) -> Schema {
         json_schema!({

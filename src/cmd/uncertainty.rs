@@ -12,13 +12,19 @@ use ejreport::{export, uncertainty};
 pub const METHOD_HELP: &str = "\
 For every draw of the parameters from their distributions (a `[low, high]`
 range is uniform), the posterior density over the ejection time t is
-  prior(t) · Normal(predicted − documented rest position; 0, sigma_R) · 1[evidence keeps t]
-with prior 1/t_roll (`prior: time`) or omega(t)/theta_roll (`prior: roll`).
-Its integral over the times of a scenario is the scenario's mass in that draw;
-the probability of a scenario is its mass summed over draws, over the total.
-Coverage is the share of draws in which the scenario has a kept root. Settings
-come from the case's `uncertainty:` block (defaults: 20000 draws, seed 1,
-prior time, sigma_R 1 ft or 0.3 m).";
+  prior(t) · Normal(predicted − documented rest position; 0, sigma_R)
+           · Π measurement factors · 1[evidence keeps t]
+with prior 1/t_roll (`prior: time`) or omega(t)/(theta_roll − theta_0)
+(`prior: roll`), sigma_R = sqrt(rest_sd² + model_sd²), and for each
+`measured:` entry Normal(quantity − value; 0, sd) or the indicator of its
+range. Its integral over the times of a scenario is the scenario's mass in
+that draw; the probability of a scenario is its mass summed over draws, over
+the total. Coverage is the share of draws in which the scenario has a kept
+root. Each probability's range is over four reruns with one modelling choice
+changed (the other prior, rest_sd halved and doubled, the model error off),
+each with an eighth of the draws. Settings come from the case's
+`uncertainty:` block (defaults: 20000 draws, seed 1, prior time, rest_sd 1 ft,
+model_sd the validation test's, in every unit system).";
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -34,9 +40,7 @@ pub struct Args {
 
 pub fn run(args: Args) -> Result<(), Failure> {
     let case = read_case(&args.case)?;
-    let settings = case
-        .uncertainty
-        .unwrap_or_else(|| Uncertainty::defaults(case.units));
+    let settings = case.uncertainty.unwrap_or_else(Uncertainty::defaults);
     if case.uncertainty.is_none() {
         eprintln!(
             "note: the case has no `uncertainty:` block; using the defaults (20000 draws, seed 1, prior time)"

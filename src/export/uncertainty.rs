@@ -7,11 +7,12 @@
 
 use serde_json::{Value, json};
 
-use crate::case::{Case, Prior};
-use crate::format::{Formatter, aligned_columns, percent};
+use crate::case::{Case, Observation, Prior};
+use crate::format::{Formatter, aligned_columns, percent, probability};
+use crate::record::{self, ValidationRecord};
 use crate::solve::quantity::Field;
 use crate::uncertainty::summary::{Interval, ScenarioSummary};
-use crate::uncertainty::{CaseUncertainty, OccupantUncertainty, POSTERIOR_QUANTITIES};
+use crate::uncertainty::{CaseUncertainty, OccupantUncertainty, POSTERIOR_QUANTITIES, measured};
 use crate::units::{Kind, UnitSystem};
 
 fn fields() -> [&'static Field; 6] {
@@ -33,6 +34,8 @@ pub fn csv_header(units: UnitSystem) -> Vec<String> {
         "scenario",
         "probability",
         "std_error",
+        "probability_low",
+        "probability_high",
         "coverage",
     ]
     .map(String::from)
@@ -51,11 +54,14 @@ pub fn to_csv(case: &Case, result: &CaseUncertainty) -> Result<String, csv::Erro
     let mut rows = Vec::new();
     for o in &result.occupants {
         for s in &o.summary.scenarios {
+            let (low, high) = o.sensitivity_range(s.id);
             let mut row = vec![
                 o.occupant.id.clone(),
                 s.id.to_string(),
                 s.probability.to_string(),
                 s.std_error.to_string(),
+                low.to_string(),
+                high.to_string(),
                 s.coverage.to_string(),
             ];
             for (q, f) in fields().iter().enumerate() {
@@ -77,7 +83,9 @@ pub fn to_csv(case: &Case, result: &CaseUncertainty) -> Result<String, csv::Erro
 
 /// The `--samples` header: `occupant, draw`, the drawn parameters
 /// (`drag_factor` or `drag_factor_1`…, `launch_radius_in`/`_cm`,
-/// `slide_friction`), `scenario, mass` (1/ft or 1/m) and `kept_root`.
+/// `slide_friction`), `scenario, mass` (1/ft or 1/m, times 1/unit for each
+/// normal measurement: [`crate::uncertainty::measured::mass_unit`]) and
+/// `kept_root`.
 pub fn samples_header(case: &Case) -> Vec<String> {
     let mut header = vec!["occupant".to_string(), "draw".to_string()];
     header.extend(super::solve::drag_columns(case));
@@ -97,6 +105,7 @@ pub fn samples_csv(case: &Case, result: &CaseUncertainty) -> Result<String, csv:
     let units = case.units;
     let mut rows = Vec::new();
     for o in &result.occupants {
+        let mass_scale = measured::mass_unit_scale(&o.occupant.measured, units);
         for (k, d) in o.draws.iter().enumerate() {
             let mut lead = vec![o.occupant.id.clone(), k.to_string()];
             lead.extend(d.parameters.drag_factors.iter().map(f64::to_string));
@@ -115,7 +124,7 @@ pub fn samples_csv(case: &Case, result: &CaseUncertainty) -> Result<String, csv:
                 let mut row = lead.clone();
                 row.extend([
                     s.id.to_string(),
-                    units.per_length(s.mass).to_string(),
+                    (s.mass * mass_scale).to_string(),
                     s.kept_root.to_string(),
                 ]);
                 rows.push(row);
@@ -133,17 +142,27 @@ fn interval_json(i: &Interval, f: &Field, units: UnitSystem) -> Value {
     })
 }
 
-fn scenario_json(s: &ScenarioSummary, units: UnitSystem) -> Value {
+fn scenario_json(o: &OccupantUncertainty, s: &ScenarioSummary, units: UnitSystem) -> Value {
     let mut intervals = serde_json::Map::new();
     if let Some(all) = &s.intervals {
         for (f, i) in fields().iter().zip(all) {
             intervals.insert(f.unit.column(f.key, units), interval_json(i, f, units));
         }
     }
+    let (low, high) = o.sensitivity_range(s.id);
+    let alternatives: Vec<Value> = o
+        .sensitivity
+        .iter()
+        .map(|a| {
+            let (probability, std_error) = a.probabilities.get(&s.id).copied().unwrap_or_default();
+            json!({"name": a.name, "probability": probability, "std_error": std_error, "draws": a.draws})
+        })
+        .collect();
     json!({
         "scenario": s.id.to_string(),
         "probability": s.probability,
         "std_error": s.std_error,
+        "sensitivity": {"low": low, "high": high, "alternatives": alternatives},
         "coverage": s.coverage,
         "posterior": intervals,
     })
@@ -161,7 +180,10 @@ fn occupant_json(o: &OccupantUncertainty, units: UnitSystem) -> Value {
     let tornado = o.tornado.as_ref().map(|t| {
         json!({
             "scenario": t.scenario.to_string(),
+            "baseline": t.baseline_kind.describe(),
+            "baseline_parameters_si": t.baseline_values,
             "baseline_roll": t.baseline,
+            "removes": t.bars.iter().filter(|b| b.removes()).map(|b| b.parameter.clone()).collect::<Vec<_>>(),
             "bars": t.bars.iter().map(|b| json!({
                 "parameter": b.parameter,
                 "low": b.low,
@@ -171,19 +193,41 @@ fn occupant_json(o: &OccupantUncertainty, units: UnitSystem) -> Value {
             })).collect::<Vec<_>>(),
         })
     });
+    let measured: Vec<Value> = o
+        .occupant
+        .measured
+        .iter()
+        .map(|m| {
+            let kind = m.quantity.kind();
+            let observation = match m.observation {
+                Observation::Normal { value, sd } => json!({
+                    "value": kind.display(units, value),
+                    "sd": kind.display(units, sd),
+                }),
+                Observation::Range { low, high } => json!({
+                    "range": [kind.display(units, low), kind.display(units, high)],
+                }),
+            };
+            json!({"quantity": m.quantity.name(), "unit": kind.unit(units).map(|u| u.symbol), "observation": observation})
+        })
+        .collect();
     json!({
         "occupant": o.occupant.id,
         "rest_sd": Kind::Length.display(units, o.rest_sd),
+        "model_sd": Kind::Length.display(units, o.model_sd),
+        "rest_sigma": Kind::Length.display(units, o.rest_sigma),
+        "measured": measured,
+        "mass_unit": measured::mass_unit(&o.occupant.measured, units),
         "draws": s.draws,
         "batches": o.batches,
         "stabilised": o.stabilised,
         "parameters_si": parameters,
-        "most_probable": s.most_probable().map(|m| m.id.to_string()),
-        "scenarios": s.scenarios.iter().map(|x| scenario_json(x, units)).collect::<Vec<_>>(),
+        "largest": s.most_probable().map(|m| m.id.to_string()),
+        "scenarios": s.scenarios.iter().map(|x| scenario_json(o, x, units)).collect::<Vec<_>>(),
         "nowhere": s.nowhere,
         "massless": s.massless,
         "impossible_motion": s.impossible,
-        "mean_mass": units.per_length(s.mean_mass),
+        "mean_mass": s.mean_mass * measured::mass_unit_scale(&o.occupant.measured, units),
         "observed_roll": s.observed.map(|h| json!({"roll": h.roll, "hdr": h.hdr, "outside": h.outside})),
         "tornado": tornado,
     })
@@ -204,13 +248,41 @@ pub fn to_json(case: &Case, result: &CaseUncertainty) -> String {
             },
             "seed": settings.seed,
             "prior": prior_name(settings.prior),
+            "rest_sd": Kind::Length.display(units, settings.rest_sd),
+            "model_sd": Kind::Length.display(units, settings.model_sd),
             "mass_unit": format!("1/{}", units.length().symbol),
         },
         "occupants": result.occupants.iter().map(|o| occupant_json(o, units)).collect::<Vec<_>>(),
+        "validation_record": record_json(&crate::record::shipped()),
     });
     let mut text = serde_json::to_string_pretty(&value).unwrap_or_default();
     text.push('\n');
     text
+}
+
+/// The shipped validation record: the row of the validation case as
+/// shipped at the top level (`log_score`, `uniform_log_score`, `top_hits`,
+/// `atds`, `interval_hits`, `intervals`, `per_atd`), the row with the
+/// test's landing positions measured under `with_landing_positions`.
+pub fn record_json(record: &ValidationRecord) -> Value {
+    let row = |name: &str| {
+        record
+            .row(name)
+            .and_then(|r| serde_json::to_value(r).ok())
+            .unwrap_or(Value::Null)
+    };
+    let mut top = match row(record::AS_SHIPPED) {
+        Value::Object(map) => map,
+        _ => serde_json::Map::new(),
+    };
+    top.insert("computed_by".into(), json!(record.tool));
+    top.insert("case".into(), json!(record.case));
+    top.insert("landing_sd_ft".into(), json!(record.landing_sd_ft));
+    top.insert(
+        "with_landing_positions".into(),
+        row(record::WITH_LANDING_POSITIONS),
+    );
+    Value::Object(top)
 }
 
 /// A table for the terminal: per occupant, each scenario's probability,
@@ -227,10 +299,12 @@ pub fn to_table(case: &Case, result: &CaseUncertainty) -> String {
     for o in &result.occupants {
         let s = &o.summary;
         out.push_str(&format!(
-            "\n{}: {} draws, sigma_R = {}; no kept ejection reaches the rest position in {} of the draws\n",
+            "\n{}: {} draws, sigma_R = {} (rest_sd {}, model_sd {}); no kept ejection reaches the rest position in {} of the draws\n",
             o.occupant.id,
             s.draws,
+            f.length(o.rest_sigma),
             f.length(o.rest_sd),
+            f.length(o.model_sd),
             percent(s.nowhere),
         ));
         if !o.stabilised {
@@ -241,16 +315,19 @@ pub fn to_table(case: &Case, result: &CaseUncertainty) -> String {
             "scenario".to_string(),
             "probability".to_string(),
             "std error".to_string(),
+            "range over choices".to_string(),
             "coverage".to_string(),
             "roll (95%)".to_string(),
             "time (s, 95%)".to_string(),
             format!("throw ({}, 95%)", f.units.length()),
         ]];
         for x in &s.scenarios {
+            let (low, high) = o.sensitivity_range(x.id);
             let mut row = vec![
                 x.id.to_string(),
-                f.plain(x.probability, 3),
-                f.plain(x.std_error, 3),
+                probability(x.probability),
+                probability(x.std_error),
+                format!("{}–{}", probability(low), probability(high)),
                 percent(x.coverage),
             ];
             for (q, field) in [(0, roll), (1, time), (2, throw)] {

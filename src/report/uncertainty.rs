@@ -31,23 +31,129 @@ pub struct UncertaintyInfo {
     pub max_roll_step: f64,
     pub bins: usize,
     pub occupants: Vec<OccupantPosterior>,
+    /// The posterior's record on the validation test, shipped with this
+    /// version ([`crate::record`]).
+    pub record: RecordInfo,
+    /// The draws of each sensitivity run, as a share of the base run's (`1/8`).
+    pub sensitivity_share: &'static str,
+    /// The default model error, m, and how it was derived.
+    pub default_model_sd: f64,
+}
+
+/// The validation record as the report states it.
+#[derive(Debug, Serialize)]
+pub struct RecordInfo {
+    pub rows: Vec<RecordRowInfo>,
+    /// The sd given to a measured landing position, m.
+    pub landing_sd: f64,
+    /// The tool version that computed it.
+    pub computed_by: String,
+}
+
+/// One row of the validation record.
+#[derive(Debug, Serialize)]
+pub struct RecordRowInfo {
+    pub name: String,
+    /// Σ ln P(observed scenario), two decimals; `–` when one has no mass.
+    pub log_score: String,
+    pub uniform_log_score: String,
+    pub no_better_than_uniform: bool,
+    pub top_hits: usize,
+    pub atds: usize,
+    pub interval_hits: usize,
+    pub intervals: usize,
+    pub atd: Vec<AtdInfo>,
+}
+
+/// One ATD of a record row.
+#[derive(Debug, Serialize)]
+pub struct AtdInfo {
+    pub occupant: String,
+    pub observed_scenario: String,
+    pub probability: String,
+    pub rank: String,
+    pub hdr_level: String,
+    /// `roll, throw` and so on: the observed values inside their 95 % intervals.
+    pub inside: String,
+}
+
+fn record_info(record: &crate::record::ValidationRecord) -> RecordInfo {
+    let rows = record
+        .rows
+        .iter()
+        .map(|r| RecordRowInfo {
+            name: r.name.clone(),
+            log_score: r.log_score.map_or("–".to_string(), |x| fixed(x, 2)),
+            uniform_log_score: fixed(r.uniform_log_score, 2),
+            no_better_than_uniform: r.no_better_than_uniform(),
+            top_hits: r.top_hits,
+            atds: r.atds,
+            interval_hits: r.interval_hits,
+            intervals: r.intervals,
+            atd: r
+                .per_atd
+                .iter()
+                .map(|a| {
+                    let inside: Vec<&str> = [
+                        (a.roll_inside, "roll"),
+                        (a.throw_inside, "throw"),
+                        (a.max_height_inside, "max height"),
+                    ]
+                    .iter()
+                    .filter(|(inside, _)| *inside == Some(true))
+                    .map(|(_, name)| *name)
+                    .collect();
+                    AtdInfo {
+                        occupant: a.occupant.clone(),
+                        observed_scenario: a.observed_scenario.clone().unwrap_or("–".into()),
+                        probability: crate::format::probability(a.probability),
+                        rank: a
+                            .rank
+                            .map_or("–".to_string(), |k| format!("{k} of {}", a.scenarios)),
+                        hdr_level: a.hdr_level.map_or("outside".to_string(), percent),
+                        inside: if inside.is_empty() {
+                            "none".to_string()
+                        } else {
+                            inside.join(", ")
+                        },
+                    }
+                })
+                .collect(),
+        })
+        .collect();
+    RecordInfo {
+        rows,
+        landing_sd: record.landing_sd_ft * crate::units::FOOT,
+        computed_by: record.tool.clone(),
+    }
 }
 
 /// One occupant's posterior.
 #[derive(Debug, Serialize)]
 pub struct OccupantPosterior {
     pub id: String,
-    /// σ_R, m.
+    /// The documented rest position's sd, the model error and σ_R, m.
     pub rest_sd: f64,
+    pub model_sd: f64,
+    pub rest_sigma: f64,
+    /// The measurements in the likelihood, as sentences.
+    pub measured: Vec<String>,
+    /// Per measurement, how far the corner analysis's kept candidates of
+    /// each scenario lie from it (in sd, or outside a range by so much).
+    pub measured_distances: Vec<String>,
     /// The number of draws, e.g. `20,000`.
     pub draws: String,
     /// The parameters, their distributions and corners.
     pub parameters: Vec<ParameterInfo>,
     pub scenarios: Vec<PosteriorRow>,
-    pub most_probable: Option<PosteriorRow>,
+    /// The scenario with the largest share of the posterior.
+    pub largest: Option<PosteriorRow>,
+    /// Whether that share is above one half (only then is it called the
+    /// most probable).
+    pub largest_is_majority: bool,
     /// The scenarios whose probability is within two combined standard
-    /// errors of the most probable one's: not distinguishable from it by
-    /// these draws.
+    /// errors of the largest one's: not distinguishable from it by these
+    /// draws.
     pub rivals: Vec<PosteriorRow>,
     /// The share of draws no kept ejection explains, e.g. `7.1%`.
     pub nowhere: String,
@@ -56,9 +162,12 @@ pub struct OccupantPosterior {
     pub observed: Option<String>,
     pub density: FigureRef,
     pub tornado: Option<FigureRef>,
-    /// The most probable scenario has no root with every parameter at the
-    /// middle of its corners (a near-tangent peak).
+    /// The scenario has no root at its tornado's baseline.
     pub tornado_without_baseline: bool,
+    /// What the tornado's baseline is, e.g. `every parameter at its posterior median`.
+    pub tornado_baseline: &'static str,
+    /// The scenario the tornado charts.
+    pub tornado_scenario: String,
 }
 
 /// A parameter's distribution as the report states it.
@@ -82,8 +191,14 @@ pub struct PosteriorRow {
     pub scenario: String,
     pub probability: f64,
     pub std_error: f64,
-    /// Probability and standard error as percentages, e.g. `17.0 ± 0.1%`.
+    /// The probability in percent, three significant digits at most, e.g. `17.0%`.
     pub probability_text: String,
+    /// Its Monte Carlo standard error, e.g. `0.112%`.
+    pub std_error_text: String,
+    /// Its range over the modelling choices, e.g. `12.1–31.0%`.
+    pub range_text: String,
+    /// Each modelling choice and the probability under it, e.g. `prior roll: 20.3%`.
+    pub alternatives: Vec<String>,
     pub coverage: String,
     /// Posterior median and 95 % interval, SI: roll, time, throw, max height, slide, landing speed.
     pub roll: Option<Interval>,
@@ -129,6 +244,7 @@ pub fn context(analysis: &Analysis, alt: &AltTexts) -> Option<UncertaintyInfo> {
             occupant(
                 u,
                 o,
+                analysis.case.units,
                 figure(density),
                 u.tornado.as_ref().map(|_| figure(tornado)),
             )
@@ -143,29 +259,98 @@ pub fn context(analysis: &Analysis, alt: &AltTexts) -> Option<UncertaintyInfo> {
         max_roll_step: density::MAX_ROLL_STEP,
         bins: ROLL_BINS,
         occupants,
+        record: record_info(&crate::record::shipped()),
+        sensitivity_share: "1/8",
+        default_model_sd: crate::case::DEFAULT_MODEL_SD,
     })
 }
 
-/// `17.0 ± 0.1%`: a probability and its standard error in percent, with
-/// enough decimals for the error to show two significant digits (one at
-/// least, three at most).
-pub fn probability_text(probability: f64, std_error: f64) -> String {
-    let error = 100.0 * std_error;
-    let decimals = if error > 0.0 {
-        (1.0 - crate::math::log10(error).floor()).clamp(1.0, 3.0) as usize
-    } else {
-        1
-    };
-    format!(
-        "{} ± {}%",
-        fixed(100.0 * probability, decimals),
-        fixed(error, decimals)
-    )
+/// For each measurement, each surviving scenario's kept candidates' range
+/// of distance from it ([`crate::uncertainty::measured::distance`]): in sd
+/// for a normal factor, by how much outside for a range.
+fn measured_distances(
+    u: &OccupantUncertainty,
+    o: &OccupantAnalysis,
+    units: crate::units::UnitSystem,
+) -> Vec<String> {
+    let f = crate::format::Formatter::new(units);
+    u.occupant
+        .measured
+        .iter()
+        .map(|m| {
+            let each: Vec<String> = o
+                .scenarios
+                .iter()
+                .filter(|s| s.survives)
+                .map(|s| {
+                    let distances: Vec<f64> = s
+                        .kept_members
+                        .iter()
+                        .map(|&i| {
+                            crate::uncertainty::measured::distance(
+                                m,
+                                &o.candidates[i].candidate.ejection,
+                            )
+                        })
+                        .collect();
+                    let lo = distances.iter().copied().fold(f64::INFINITY, f64::min);
+                    let hi = distances.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                    let span = match m.observation {
+                        crate::case::Observation::Normal { .. } => {
+                            format!("{} sd", f.range(crate::units::Kind::Plain, lo, hi, 1))
+                        }
+                        crate::case::Observation::Range { .. } if lo == 0.0 && hi == 0.0 => {
+                            "inside".to_string()
+                        }
+                        crate::case::Observation::Range { .. } => {
+                            format!("outside by {}", f.range(m.quantity.kind(), lo, hi, 1))
+                        }
+                    };
+                    format!("{} {span}", s.scenario.id)
+                })
+                .collect();
+            format!(
+                "{}: {}",
+                m.quantity.name().replace('_', " "),
+                each.join("; ")
+            )
+        })
+        .collect()
+}
+
+/// Each of an occupant's measurements as the report states it, e.g.
+/// `landing position 147 ft, standard deviation 3 ft (the ground
+/// disturbance)`.
+fn measured_sentences(u: &OccupantUncertainty, units: crate::units::UnitSystem) -> Vec<String> {
+    let f = crate::format::Formatter::new(units);
+    u.occupant
+        .measured
+        .iter()
+        .map(|m| {
+            let kind = m.quantity.kind();
+            let name = m.quantity.name().replace('_', " ");
+            let observation = match m.observation {
+                crate::case::Observation::Normal { value, sd } => format!(
+                    "{name} {}, standard deviation {}",
+                    f.value(kind, value, 2),
+                    f.value(kind, sd, 2)
+                ),
+                crate::case::Observation::Range { low, high } => {
+                    format!("{name} from {}", f.range(kind, low, high, 2))
+                }
+            };
+            match &m.because {
+                Some(because) => format!("{observation} ({because})"),
+                None => observation,
+            }
+        })
+        .collect()
 }
 
 fn occupant(
     u: &OccupantUncertainty,
     o: &OccupantAnalysis,
+    units: crate::units::UnitSystem,
     density: FigureRef,
     tornado: Option<FigureRef>,
 ) -> OccupantPosterior {
@@ -183,8 +368,20 @@ fn occupant(
         .map(|s| {
             let name = s.id.to_string();
             let interval = |q: usize| s.intervals.map(|i| i[q]);
+            let (low, high) = u.sensitivity_range(s.id);
             PosteriorRow {
-                probability_text: probability_text(s.probability, s.std_error),
+                probability_text: crate::format::probability(s.probability),
+                std_error_text: crate::format::probability(s.std_error),
+                range_text: format!(
+                    "{}–{}",
+                    crate::format::probability(low).trim_end_matches('%'),
+                    crate::format::probability(high)
+                ),
+                alternatives: u
+                    .alternatives_of(s.id)
+                    .iter()
+                    .map(|(name, p)| format!("{name}: {}", crate::format::probability(*p)))
+                    .collect(),
                 coverage: percent(s.coverage),
                 probability: s.probability,
                 std_error: s.std_error,
@@ -216,10 +413,15 @@ fn occupant(
                 .collect()
         })
         .unwrap_or_default();
+    let largest_is_majority = best.is_some_and(|b| b.probability > 0.5);
     let best = best.map(|b| b.id.to_string());
     OccupantPosterior {
         id: u.occupant.id.clone(),
         rest_sd: u.rest_sd,
+        model_sd: u.model_sd,
+        rest_sigma: u.rest_sigma,
+        measured: measured_sentences(u, units),
+        measured_distances: measured_distances(u, o, units),
         draws: thousands(u.summary.draws),
         parameters: u
             .parameters
@@ -241,7 +443,8 @@ fn occupant(
                 },
             })
             .collect(),
-        most_probable: best.and_then(|b| rows.iter().find(|r| r.scenario == b).cloned()),
+        largest: best.and_then(|b| rows.iter().find(|r| r.scenario == b).cloned()),
+        largest_is_majority,
         rivals,
         scenarios: rows,
         nowhere: percent(u.summary.nowhere),
@@ -256,6 +459,14 @@ fn occupant(
         density,
         tornado,
         tornado_without_baseline: u.tornado.as_ref().is_some_and(|t| t.baseline.is_none()),
+        tornado_baseline: u
+            .tornado
+            .as_ref()
+            .map_or("", |t| t.baseline_kind.describe()),
+        tornado_scenario: u
+            .tornado
+            .as_ref()
+            .map_or(String::new(), |t| t.scenario.to_string()),
     }
 }
 
@@ -420,9 +631,9 @@ fn tornado_chart(t: &crate::uncertainty::tornado::Tornado) -> Chart {
             (Some(_), Some(_)) => {
                 format!("{}: swing {} rolls", bar.parameter, fixed(bar.swing(), 3))
             }
-            (None, Some(_)) => format!("{}: no root at its low end", bar.parameter),
-            (Some(_), None) => format!("{}: no root at its high end", bar.parameter),
-            (None, None) => format!("{}: no root at either end", bar.parameter),
+            (None, Some(_)) => format!("{}: removes it at its low end", bar.parameter),
+            (Some(_), None) => format!("{}: removes it at its high end", bar.parameter),
+            (None, None) => format!("{}: removes it at either end", bar.parameter),
         };
         chart.series.push(Series {
             label,
@@ -448,7 +659,7 @@ fn tornado_chart(t: &crate::uncertainty::tornado::Tornado) -> Chart {
     }
     if let Some(b) = t.baseline {
         chart.series.push(Series {
-            label: format!("all at their middle (roll {})", fixed(b, 3)),
+            label: format!("{} (roll {})", t.baseline_kind.describe(), fixed(b, 3)),
             points: vec![(b, 0.5), (b, n as f64 + 0.5)],
             color: 6,
             dashed: true,
@@ -475,13 +686,14 @@ fn tornado_chart(t: &crate::uncertainty::tornado::Tornado) -> Chart {
 }
 
 fn tornado_alt(t: &crate::uncertainty::tornado::Tornado) -> String {
-    let roll = |r: Option<f64>| r.map_or("no root".to_string(), |r| fixed(r, 3));
+    let roll =
+        |r: Option<f64>| r.map_or("no root".to_string(), |r| format!("roll {}", fixed(r, 3)));
     let each: Vec<String> = t
         .bars
         .iter()
         .map(|b| {
             format!(
-                "{}: roll {} at its low end, {} at its high end",
+                "{}: {} at its low end, {} at its high end",
                 b.parameter,
                 roll(b.roll_at_low),
                 roll(b.roll_at_high)
@@ -489,8 +701,9 @@ fn tornado_alt(t: &crate::uncertainty::tornado::Tornado) -> String {
         })
         .collect();
     format!(
-        "Tornado chart of scenario {}'s roll number at ejection, every parameter at its middle giving {}; {}.",
+        "Tornado chart of scenario {}'s roll number at ejection, {} giving {}; {}.",
         t.scenario,
+        t.baseline_kind.describe(),
         roll(t.baseline),
         each.join("; ")
     )

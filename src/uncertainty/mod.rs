@@ -6,9 +6,11 @@
 //! parameter box; it cannot say which is most likely. Here the parameters p
 //! are drawn from their distributions ([`crate::case::distribution`]), and
 //! for each draw k the posterior density over the ejection time,
-//! g(t; p_k) = π(t | p_k) · N(R(t; p_k) − R_obs; 0, σ_R) · 1[evidence keeps t]
-//! ([`density`]), is integrated over the times of each scenario S: its mass
-//! m_k(S), in 1/length. The probability of S is
+//! g(t; p_k) = π(t | p_k) · N(R(t; p_k) − R_obs; 0, σ_R) · Π_i f_i · 1[evidence keeps t]
+//! ([`density`]; σ_R = √(rest_sd² + model_sd²), widened by the slide where
+//! the run-over flag holds; f_i the measurements' factors, [`measured`]),
+//! is integrated over the times of each scenario S: its mass m_k(S), in
+//! 1/length (times 1/unit per normal measurement). The probability of S is
 //!
 //! ```text
 //! P(S) = Σ_k m_k(S) / Σ_k Σ_S' m_k(S')
@@ -18,7 +20,9 @@
 //! documented rest position (within σ_R), the evidence's hard exclusions and
 //! the priors. [`summary`] turns the draws into probabilities, their
 //! standard errors, coverages and posterior intervals; [`tornado`] shows
-//! which parameter moves the most probable scenario's ejection most.
+//! which parameter moves the ejection of the scenario with the largest
+//! share most; [`alternatives`] reruns the posterior under each other
+//! modelling choice, the range printed beside every probability.
 //!
 //! Deterministic: draw k's random numbers come from its own stream
 //! ([`draw::Stream`]), draws are computed in parallel in fixed chunks and
@@ -29,6 +33,7 @@
 pub mod density;
 pub mod draw;
 pub mod laplace;
+pub mod measured;
 pub mod quadrature;
 pub mod summary;
 pub mod tornado;
@@ -50,6 +55,11 @@ pub use summary::{OccupantSummary, ScenarioSummary};
 /// The draws of one batch of `draws: auto` (JCGM 101, 7.9: M = max(J, 10⁴)
 /// trials per batch with J = 100/(1 − 0.95) = 2000).
 pub const BATCH_DRAWS: usize = 10_000;
+/// The fewest batches `draws: auto` makes: a standard deviation of batch
+/// means from two batches is too unstable to stop on (with two, 6 of 12
+/// seeds of the validation case stopped while 2·SE was above the
+/// tolerance).
+pub const MIN_BATCHES: usize = 3;
 /// The most batches `draws: auto` makes (10⁶ draws) before it stops and
 /// says the tolerance was not reached.
 pub const MAX_BATCHES: usize = 100;
@@ -174,8 +184,12 @@ impl RollDensity {
 #[derive(Debug, Clone)]
 pub struct OccupantUncertainty {
     pub occupant: Occupant,
-    /// σ_R used, m.
+    /// The documented rest position's standard deviation, m.
     pub rest_sd: f64,
+    /// The model error of the predicted rest position, m.
+    pub model_sd: f64,
+    /// σ_R used, √(rest_sd² + model_sd²), m.
+    pub rest_sigma: f64,
     /// The uncertain parameters, in draw order.
     pub parameters: Vec<(String, crate::case::Bracket)>,
     /// Every draw, in order.
@@ -189,6 +203,9 @@ pub struct OccupantUncertainty {
     pub stabilised: bool,
     pub summary: OccupantSummary,
     pub tornado: Option<tornado::Tornado>,
+    /// The same posterior under each other modelling choice
+    /// ([`alternatives`]).
+    pub sensitivity: Vec<Alternative>,
 }
 
 /// The Monte Carlo of a whole case.
@@ -252,7 +269,7 @@ fn run_occupant(
     occupant: &Occupant,
     progress: &Progress,
 ) -> OccupantUncertainty {
-    let rest_sd = occupant.rest_sd(settings);
+    let rest_sigma = occupant.rest_sigma(settings);
     let parameters = draw::brackets(case, occupant);
     let max_roll = case.vehicle.total_roll() / std::f64::consts::TAU;
     let context = verdict::Context::for_occupant(case, occupant);
@@ -261,7 +278,7 @@ fn run_occupant(
         occupant,
         occupant_index: index,
         settings,
-        rest_sd,
+        rest_sigma,
         parameters: &parameters,
         context: &context,
         max_roll,
@@ -280,10 +297,10 @@ fn run_occupant(
         Draws::Auto { tolerance } => {
             stabilised = false;
             let mut batch_probabilities: Vec<BTreeMap<ScenarioId, f64>> = Vec::new();
-            // At least two batches, then one more at a time.
-            progress.expect(2 * BATCH_DRAWS);
+            // At least MIN_BATCHES batches, then one more at a time.
+            progress.expect(MIN_BATCHES * BATCH_DRAWS);
             while batches < MAX_BATCHES {
-                if batches >= 2 {
+                if batches >= MIN_BATCHES {
                     progress.expect(BATCH_DRAWS);
                 }
                 let start = batches * BATCH_DRAWS;
@@ -292,7 +309,12 @@ fn run_occupant(
                 draws.extend(outcomes);
                 density.merge(d);
                 batches += 1;
-                if batches >= 2 && summary::batch_half_width(&batch_probabilities) < tolerance {
+                // JCGM 101, 7.9.4 over the batches, and every probability's
+                // 2·(delta-method standard error) over all the draws.
+                if batches >= MIN_BATCHES
+                    && summary::batch_half_width(&batch_probabilities) < tolerance
+                    && 2.0 * summary::largest_std_error(&draws) < tolerance
+                {
                     stabilised = true;
                     break;
                 }
@@ -307,12 +329,42 @@ fn run_occupant(
             .iter()
             .all(|s| 2.0 * s.std_error < tolerance);
     }
+    // The tornado of the largest share among the scenarios that reach the
+    // documented rest position in some draw (coverage above zero): a
+    // scenario with mass only from near misses has a root nowhere, and no
+    // roll to chart.
     let tornado = summary
-        .most_probable()
-        .map(|best| tornado::tornado(case, occupant, &parameters, best.id));
+        .scenarios
+        .iter()
+        .filter(|s| s.coverage > 0.0)
+        .fold(None::<&summary::ScenarioSummary>, |best, s| match best {
+            Some(b) if b.probability >= s.probability => Some(b),
+            _ => Some(s),
+        })
+        .map(|best| tornado::tornado(case, occupant, &parameters, best.id, &draws));
+    let sensitivity = alternatives(settings, occupant)
+        .into_iter()
+        .map(|(name, settings, rest_sigma)| {
+            let job = Job {
+                settings: &settings,
+                rest_sigma,
+                ..job
+            };
+            let n = alternative_draws(draws.len());
+            progress.expect(n);
+            let (outcomes, _) = job.draws(0..n, &report);
+            Alternative {
+                name,
+                draws: n,
+                probabilities: summary::probabilities_with_errors(&outcomes),
+            }
+        })
+        .collect();
     OccupantUncertainty {
         occupant: occupant.clone(),
-        rest_sd,
+        rest_sd: occupant.rest_sd(settings),
+        model_sd: occupant.model_sd(settings),
+        rest_sigma,
         parameters,
         draws,
         density,
@@ -320,6 +372,106 @@ fn run_occupant(
         stabilised,
         summary,
         tornado,
+        sensitivity,
+    }
+}
+
+/// The draws of a sensitivity run beside `base` draws: an eighth of them
+/// (at least [`crate::case::MIN_DRAWS`]), the same seed. Its probabilities
+/// are the modelling choice's, within their own standard errors, which are
+/// about √8 times the base run's.
+pub fn alternative_draws(base: usize) -> usize {
+    (base / 8).max(crate::case::MIN_DRAWS as usize)
+}
+
+/// The modelling choices a probability depends on, each a name, the
+/// settings and σ_R of a run that changes it alone: the other prior, the
+/// documented rest position's sd halved and doubled (the model error kept),
+/// and the model error off (or, where the case has none, at its default
+/// [`crate::case::DEFAULT_MODEL_SD`]).
+pub fn alternatives(
+    settings: &Uncertainty,
+    occupant: &Occupant,
+) -> Vec<(String, Uncertainty, f64)> {
+    let (rest, model) = (occupant.rest_sd(settings), occupant.model_sd(settings));
+    let sigma = |rest: f64, model: f64| (rest * rest + model * model).sqrt();
+    let base = sigma(rest, model);
+    let other_prior = match settings.prior {
+        crate::case::Prior::Time => crate::case::Prior::Roll,
+        crate::case::Prior::Roll => crate::case::Prior::Time,
+    };
+    let with_prior = Uncertainty {
+        prior: other_prior,
+        ..*settings
+    };
+    let model_switch = if model > 0.0 {
+        ("model error off".to_string(), *settings, sigma(rest, 0.0))
+    } else {
+        (
+            "model error on".to_string(),
+            *settings,
+            sigma(rest, crate::case::DEFAULT_MODEL_SD),
+        )
+    };
+    vec![
+        (
+            match other_prior {
+                crate::case::Prior::Time => "prior time",
+                crate::case::Prior::Roll => "prior roll",
+            }
+            .to_string(),
+            with_prior,
+            base,
+        ),
+        (
+            "rest_sd halved".to_string(),
+            *settings,
+            sigma(0.5 * rest, model),
+        ),
+        (
+            "rest_sd doubled".to_string(),
+            *settings,
+            sigma(2.0 * rest, model),
+        ),
+        model_switch,
+    ]
+}
+
+/// One sensitivity run: a modelling choice changed alone.
+#[derive(Debug, Clone)]
+pub struct Alternative {
+    /// What it changes, e.g. `prior roll`.
+    pub name: String,
+    pub draws: usize,
+    /// Each scenario's probability and its standard error.
+    pub probabilities: BTreeMap<ScenarioId, (f64, f64)>,
+}
+
+impl OccupantUncertainty {
+    /// A scenario's probability under each alternative (0 where it has no
+    /// mass), in [`alternatives`] order.
+    pub fn alternatives_of(&self, id: ScenarioId) -> Vec<(&str, f64)> {
+        self.sensitivity
+            .iter()
+            .map(|a| {
+                let p = a.probabilities.get(&id).map_or(0.0, |&(p, _)| p);
+                (a.name.as_str(), p)
+            })
+            .collect()
+    }
+
+    /// The range of a scenario's probability over its base value and every
+    /// alternative: (low, high).
+    pub fn sensitivity_range(&self, id: ScenarioId) -> (f64, f64) {
+        let base = self
+            .summary
+            .scenarios
+            .iter()
+            .find(|s| s.id == id)
+            .map_or(0.0, |s| s.probability);
+        self.alternatives_of(id)
+            .iter()
+            .fold((base, base), |(lo, hi), &(_, p)| (lo.min(p), hi.max(p)))
     }
 }
 
@@ -329,7 +481,8 @@ struct Job<'a> {
     occupant: &'a Occupant,
     occupant_index: usize,
     settings: &'a Uncertainty,
-    rest_sd: f64,
+    /// σ_R, m.
+    rest_sigma: f64,
     parameters: &'a [(String, crate::case::Bracket)],
     context: &'a verdict::Context<'a>,
     max_roll: f64,
@@ -379,7 +532,7 @@ impl Job<'_> {
             model: &model,
             target: &self.occupant.rest_position,
         };
-        let masses = masses_of(&model, self.context, self.rest_sd, self.settings.prior);
+        let masses = masses_of(&model, self.context, self.rest_sigma, self.settings.prior);
         let scenarios = masses
             .into_iter()
             .map(|m| {
@@ -413,7 +566,15 @@ pub fn masses_of(
     rest_sd: f64,
     prior: crate::case::Prior,
 ) -> Vec<density::ScenarioMass> {
-    let (grid, states) = sampled_search_grid(model);
+    // A plan rest position's run-over flag follows the predicted rest, and
+    // may hold over a stretch of time narrower than the coarse grid's
+    // steps: such an occupant gets the solver's grid, which sees it.
+    let (grid, states) = match context.occupant.rest_position {
+        crate::case::RestPosition::Plan { .. } => {
+            sampled_plain_grid(model, crate::solve::SAMPLES_PER_ROLL)
+        }
+        crate::case::RestPosition::Along(_) => sampled_search_grid(model),
+    };
     masses_on(&grid, &states, model, context, rest_sd, prior)
 }
 

@@ -89,6 +89,49 @@ pub fn probabilities(draws: &[DrawOutcome]) -> BTreeMap<ScenarioId, f64> {
         .collect()
 }
 
+/// The delta method's standard error of P = Σ a_k / Σ b_k, a ratio of
+/// means: √(Σ_k (a_k − P b_k)² / ((n − 1) n b̄²)), with a_k = m_k(S) and
+/// b_k = M_k the draw's total mass (0 without mass or a spread).
+pub fn ratio_std_error(masses: &[f64], totals: &[f64], probability: f64) -> f64 {
+    let n = totals.len();
+    let mean_total = totals.iter().sum::<f64>() / n as f64;
+    if mean_total.is_nan() || mean_total <= 0.0 || n < 2 {
+        return 0.0;
+    }
+    let spread: f64 = masses
+        .iter()
+        .zip(totals)
+        .map(|(a, b)| (a - probability * b).powi(2))
+        .sum::<f64>()
+        / (n as f64 - 1.0);
+    (spread / (n as f64 * mean_total * mean_total)).sqrt()
+}
+
+/// P(S) and its standard error ([`ratio_std_error`]) for every scenario
+/// of `draws`.
+pub fn probabilities_with_errors(draws: &[DrawOutcome]) -> BTreeMap<ScenarioId, (f64, f64)> {
+    let probabilities = probabilities(draws);
+    let ids: Vec<ScenarioId> = probabilities.keys().copied().collect();
+    let totals: Vec<f64> = draws.iter().map(DrawOutcome::total_mass).collect();
+    group_by_scenario(draws, &ids)
+        .iter()
+        .zip(ids)
+        .map(|(group, id)| {
+            let p = probabilities[&id];
+            (id, (p, ratio_std_error(&group.masses, &totals, p)))
+        })
+        .collect()
+}
+
+/// The largest standard error ([`ratio_std_error`]) of any scenario's
+/// probability over `draws`.
+pub fn largest_std_error(draws: &[DrawOutcome]) -> f64 {
+    probabilities_with_errors(draws)
+        .values()
+        .map(|&(_, error)| error)
+        .fold(0.0, f64::max)
+}
+
 /// JCGM 101, 7.9.4: the largest over scenarios of 2 s_P, with s_P the
 /// standard deviation of the mean of the batches' probabilities,
 /// √(Σ_r (P_r − P̄)² / (h (h − 1))) over h batches.
@@ -141,18 +184,7 @@ pub fn summarise(
             } else {
                 0.0
             };
-            // Delta method for a ratio of means: Var(ā/b̄) ≈ s²(a − P b) / (n b̄²).
-            let std_error = if total > 0.0 && n > 1 {
-                let spread: f64 = masses
-                    .iter()
-                    .zip(&totals)
-                    .map(|(a, b)| (a - probability * b).powi(2))
-                    .sum::<f64>()
-                    / (n as f64 - 1.0);
-                (spread / (n as f64 * mean_total * mean_total)).sqrt()
-            } else {
-                0.0
-            };
+            let std_error = ratio_std_error(&masses, &totals, probability);
             let intervals = (!picks.is_empty()).then(|| {
                 std::array::from_fn(|q| {
                     let mut weighted: Vec<(f64, f64)> =

@@ -5,10 +5,12 @@
 //! time t is
 //!
 //! ```text
-//! g(t; p) = π(t | p) · N(F(t; p); 0, σ_R) · 1[the evidence keeps t]
+//! g(t; p) = π(t | p) · N(F(t; p); 0, σ_R) · Π_i f_i(t; p) · 1[the evidence keeps t]
 //! ```
 //!
-//! with F the solver's residual (predicted minus documented rest position
+//! with f_i the occupant's measurements' factors ([`super::measured`]: a
+//! normal factor is carried with the prior, a range with the evidence),
+//! σ_R = √(rest_sd² + model_sd²), F the solver's residual (predicted minus documented rest position
 //! along the heading at ejection, [`Residual`]), N the normal density, and
 //! π the prior: 1/t_roll for `prior: time`, ω(t)/(θ_roll − θ_0) for
 //! `prior: roll` (the roll prior of a motion that starts upright is the
@@ -181,8 +183,42 @@ struct Point {
     roll: f64,
     /// F, m.
     residual: f64,
-    /// The prior density in s, π(t) dt/ds.
+    /// The prior density in s, π(t) dt/ds, times the measurements' normal
+    /// factors.
     prior: f64,
+    /// The slide |d_slide|, m, where the run-over flag holds (the
+    /// documented rest lies where the vehicle passed after the ejection):
+    /// the rest-position factor's sd is then widened to cover it
+    /// ([`run_over_sigma`]); `None` where the flag does not hold.
+    run_over_slide: Option<f64>,
+}
+
+impl Point {
+    /// What the density's form depends on besides its smooth factors:
+    /// whether the evidence keeps the point, and whether the run-over flag
+    /// widens its rest-position factor. The quadrature cuts where it changes.
+    fn regime(&self) -> (bool, bool) {
+        (self.kept, self.run_over_slide.is_some())
+    }
+}
+
+/// The rest-position sd at an ejection the run-over flag marks: σ_R and
+/// the slide in quadrature, √(σ_R² + d_slide²), m. The vehicle passed over
+/// the documented rest position after such an ejection and may have moved
+/// the body, so the rest position says only that it came to rest within
+/// about a slide of where the model puts it.
+pub fn run_over_sigma(rest_sigma: f64, slide: f64) -> f64 {
+    (rest_sigma * rest_sigma + slide * slide).sqrt()
+}
+
+/// The grid sample's window half-width, m: [`WINDOW_SD`] σ of the sample's
+/// rest-position factor, its slide taken a tenth larger where run over
+/// (the slide between samples may exceed the sampled one).
+fn sample_band(rest_sigma: f64, run_over_slide: Option<f64>) -> f64 {
+    match run_over_slide {
+        None => WINDOW_SD * rest_sigma,
+        Some(slide) => WINDOW_SD * run_over_sigma(rest_sigma, 1.1 * slide),
+    }
 }
 
 /// A monotone run of F between sampled (or located) extrema.
@@ -193,6 +229,9 @@ struct Run<'p> {
     /// Grid index of the sampled maximum it belongs to (its end when
     /// rising, its start when falling).
     peak_index: usize,
+    /// How far from zero F's window reaches, m: [`WINDOW_SD`] σ_R, wider
+    /// where the run-over flag holds at one of its samples ([`sample_band`]).
+    band: f64,
 }
 
 /// Where a run's points lie in the buffer [`Density::runs`] fills.
@@ -200,6 +239,8 @@ struct RunSpan {
     rising: bool,
     points: std::ops::Range<usize>,
     peak_index: usize,
+    /// Grid indices of its first and last samples.
+    samples: std::ops::RangeInclusive<usize>,
 }
 
 impl RunSpan {
@@ -211,6 +252,7 @@ impl RunSpan {
             rising,
             points,
             peak_index: if rising { end } else { start },
+            samples: start..=end,
         }
     }
 }
@@ -288,18 +330,32 @@ impl<'a> Density<'a> {
             launch_radius: model.occupant.launch_radius,
             direction_error,
         };
-        let prior = prior * 2.0 * duration * s;
+        let measured = &self.evidence.occupant.measured;
+        let (factor, inside) = if measured.is_empty() {
+            (1.0, true)
+        } else {
+            super::measured::factors(measured, ejection)
+        };
+        let prior = prior * 2.0 * duration * s * factor;
+        let run_over = verdict::run_over(ejection, model.occupant.launch_radius, self.evidence);
         Point {
             s,
-            kept: !verdict::excludes(&judged, self.evidence),
+            kept: inside && !verdict::excludes(&judged, self.evidence),
             roll: ejection.roll_number(),
             residual,
             prior,
+            run_over_slide: run_over.map(|_| ejection.slide.abs()),
         }
     }
 
     /// g(t) dt/ds at `p`, 1/m: its prior times the normal density of its F.
     fn density(&self, p: &Point) -> f64 {
+        if let Some(slide) = p.run_over_slide {
+            let sigma = run_over_sigma(self.rest_sd, slide);
+            let z = p.residual / sigma;
+            return p.prior * crate::math::exp(-0.5 * z * z)
+                / (sigma * std::f64::consts::TAU.sqrt());
+        }
         let z = p.residual * (1.0 / self.rest_sd);
         p.prior * crate::math::exp(-0.5 * z * z) * self.normal_scale
     }
@@ -308,9 +364,8 @@ impl<'a> Density<'a> {
     /// (time), on the search `grid` of this draw's motion, whose `states`
     /// at the grid's samples are given.
     pub fn masses(&self, grid: &Grid, states: &[State]) -> Vec<ScenarioMass> {
-        let band = WINDOW_SD * self.rest_sd;
         let mut buffer = Vec::with_capacity(2 * grid.s.len());
-        let runs = self.runs(grid, states, band, &mut buffer);
+        let runs = self.runs(grid, states, &mut buffer);
         // Crossings counted so far by name: a run's repeat number counts the
         // earlier runs of its name that cross zero, as the solver numbers
         // its roots; a run that does not cross shares the name of the
@@ -351,7 +406,7 @@ impl<'a> Density<'a> {
             }
             let integrated = match smooth {
                 Some(w) => Some((w.mass, w.kept_root, w.nodes)),
-                None => self.integrate_run(&run, root, grid, band),
+                None => self.integrate_run(&run, root, grid, run.band),
             };
             let Some((mass, kept_root, nodes)) = integrated else {
                 continue;
@@ -395,7 +450,10 @@ impl<'a> Density<'a> {
     /// the ends is the quartic's to within [`LAPLACE_END_TOLERANCE_SD`]; and
     /// the evidence gives the same answer at all eight or nine points.
     fn smooth_window(&self, run: &Run, grid: &Grid) -> Result<Smooth, Option<f64>> {
-        if !self.model.terrain.is_flat() {
+        // Laplace's method takes the crossing's narrow window alone; with
+        // the run-over flag's wider normal anywhere, the rest of the run
+        // may hold mass too, and the whole window is integrated.
+        if !self.model.terrain.is_flat() || run.band > WINDOW_SD * self.rest_sd {
             return Err(None);
         }
         let sd = self.rest_sd;
@@ -461,12 +519,29 @@ impl<'a> Density<'a> {
             return found;
         }
         let ends = self.points([lo, hi]);
+        // With a measurement's normal factor the prior varies as much as
+        // F may: its quartic is held to the same check at the ends.
+        let prior_quartic = super::measured::has_normal(&self.evidence.occupant.measured)
+            .then(|| laplace::quartic(stencil.map(|p| p.prior)));
         let matches = ends.iter().all(|p| {
-            let modelled = laplace::value(&g, (p.s - centre) / step);
-            (p.residual / sd - modelled).abs() <= LAPLACE_END_TOLERANCE_SD
+            let u = (p.s - centre) / step;
+            let modelled = laplace::value(&g, u);
+            let prior_matches = prior_quartic.is_none_or(|q| {
+                (p.prior - laplace::value(&q, u)).abs()
+                    <= LAPLACE_END_TOLERANCE_SD * centre_point.prior
+            });
+            prior_matches && (p.residual / sd - modelled).abs() <= LAPLACE_END_TOLERANCE_SD
         });
         let kept = root.kept;
-        if !matches || stencil.iter().chain(&ends).any(|p| p.kept != kept) {
+        // The expansion is of a fixed σ_R: a window the run-over flag
+        // touches is integrated instead.
+        if !matches
+            || stencil
+                .iter()
+                .chain(&ends)
+                .chain([&root])
+                .any(|p| p.regime() != (kept, false))
+        {
             return found;
         }
         let mass = if kept {
@@ -511,18 +586,26 @@ impl<'a> Density<'a> {
     }
 
     /// F's runs on the grid, cut at its extrema; the extrema that may come
-    /// within `band` of zero located. Their points are kept in `buffer`
-    /// (one allocation for all of them).
+    /// within their samples' band ([`sample_band`]) of zero located. Their
+    /// points are kept in `buffer` (one allocation for all of them).
     fn runs<'p>(
         &self,
         grid: &Grid,
         states: &[State],
-        band: f64,
         buffer: &'p mut Vec<(f64, f64)>,
     ) -> Vec<Run<'p>> {
         let s = &grid.s;
         debug_assert_eq!(states.len(), s.len(), "one state per grid sample");
-        let values = self.residual.at_states(states);
+        let launch_radius = self.model.occupant.launch_radius;
+        let sampled: Vec<(f64, f64)> = self.model.eject_all(states, |ejection| {
+            let run_over = verdict::run_over(ejection, launch_radius, self.evidence)
+                .map(|_| ejection.slide.abs());
+            (
+                self.residual.of(ejection),
+                sample_band(self.rest_sd, run_over),
+            )
+        });
+        let (values, bands): (Vec<f64>, Vec<f64>) = sampled.into_iter().unzip();
         let n = s.len() - 1;
         // The direction of each interval; a flat one continues the last.
         let mut rising: Vec<bool> = Vec::with_capacity(n);
@@ -555,7 +638,7 @@ impl<'a> Density<'a> {
                 let step = (values[i] - values[i - 1])
                     .abs()
                     .max((values[i + 1] - values[i]).abs());
-                let (at, value) = if values[i].abs() - step <= band {
+                let (at, value) = if values[i].abs() - step <= bands[i] {
                     let sign = if rising[i - 1] { -1.0 } else { 1.0 };
                     let mut g = |x: f64| sign * self.f(x);
                     let (x, gx) = roots::brent_minimum(
@@ -602,6 +685,13 @@ impl<'a> Density<'a> {
             ));
         }
         let points: &'p [(f64, f64)] = points;
+        // Where the run-over flag holds anywhere on the grid, every run's
+        // window is the widest: the flag can switch between two samples of
+        // a run neither of which it marks (for a plan rest position the
+        // flag follows the predicted rest, not the vehicle alone).
+        let narrow = WINDOW_SD * self.rest_sd;
+        let widest = bands.iter().copied().fold(narrow, f64::max);
+        let widest = (widest > narrow).then_some(widest);
         spans
             .into_iter()
             .map(|span| Run {
@@ -612,6 +702,8 @@ impl<'a> Density<'a> {
                 },
                 points: &points[span.points],
                 peak_index: span.peak_index,
+                band: widest
+                    .unwrap_or_else(|| bands[span.samples].iter().copied().fold(0.0, f64::max)),
             })
             .collect()
     }

@@ -55,6 +55,8 @@ pub(super) fn occupant() -> Occupant {
         launch: None,
         constraints: Vec::new(),
         rest_sd: None,
+        model_sd: None,
+        measured: Vec::new(),
     }
 }
 

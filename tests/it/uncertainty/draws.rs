@@ -247,7 +247,7 @@ fn kept_roots_at_the_corners_are_the_solvers_kept_scenarios() {
         let case = crate::common::case(&repo(file));
         let settings = case
             .uncertainty
-            .unwrap_or_else(|| ejreport::case::Uncertainty::defaults(case.units));
+            .unwrap_or_else(ejreport::case::Uncertainty::defaults);
         let analysis = ejreport::analysis::analyse(&case);
         for o in &analysis.occupants {
             let context = ejreport::verdict::Context::for_occupant(&case, &o.occupant);
@@ -302,12 +302,13 @@ fn kept_roots_at_the_corners_are_the_solvers_kept_scenarios() {
 #[test]
 fn the_monte_carlo_grid_gives_the_masses_of_the_solvers_grid() {
     let (mut compared, mut worst) = (0, 0.0_f64);
+    let (mut worst_wide, mut worst_wide_total) = (0.0_f64, 0.0_f64);
     for file in FLAT_CASES {
         let case = crate::common::case(&repo(file));
         assert!(case.terrain.is_flat(), "{file}");
         let settings = case
             .uncertainty
-            .unwrap_or_else(|| ejreport::case::Uncertainty::defaults(case.units));
+            .unwrap_or_else(ejreport::case::Uncertainty::defaults);
         for (index, occupant) in case.occupants.iter().enumerate() {
             let context = ejreport::verdict::Context::for_occupant(&case, occupant);
             let brackets = uncertainty::draw::brackets(&case, occupant);
@@ -340,11 +341,60 @@ fn the_monte_carlo_grid_gives_the_masses_of_the_solvers_grid() {
                     assert!(share <= 2e-4, "{at} {}: {} vs {}", a.id, a.mass, b.mass);
                 }
                 compared += 1;
+                // With the model error the windows are wide: a flank that
+                // never comes near the documented rest may hold mass on
+                // one grid and not the other, but only a negligible share.
+                let sigma = occupant.rest_sigma(&settings);
+                let by_name = |m: Vec<uncertainty::density::ScenarioMass>| {
+                    m.into_iter()
+                        .map(|m| (m.id.to_string(), m.mass))
+                        .collect::<std::collections::BTreeMap<_, _>>()
+                };
+                let coarse = by_name(uncertainty::masses_of(
+                    &model,
+                    &context,
+                    sigma,
+                    settings.prior,
+                ));
+                let dense = by_name(uncertainty::masses_on_grid(
+                    &model,
+                    &context,
+                    sigma,
+                    settings.prior,
+                    ejreport::solve::SAMPLES_PER_ROLL,
+                ));
+                let total: f64 = dense.values().sum();
+                let coarse_total: f64 = coarse.values().sum();
+                let total_share = (coarse_total - total).abs() / total;
+                worst_wide_total = worst_wide_total.max(total_share);
+                // Under the default model error the windows are wide and
+                // the two grids' totals differ by up to 0.6 % of a draw's
+                // total (cases/evidence-obstacle.yaml 1L; 2e-4 or better on
+                // the other cases): not yet explained to the end (a
+                // suspect: an obstacle's exclusion narrower than a wide
+                // panel's node spacing). The bound holds what is measured,
+                // so a regression beyond it fails.
+                assert!(
+                    total_share <= 1e-2,
+                    "{at} σ_R {sigma}: total {coarse_total} vs {total}"
+                );
+                for name in coarse.keys().chain(dense.keys()) {
+                    let (a, b) = (
+                        coarse.get(name).unwrap_or(&0.0),
+                        dense.get(name).unwrap_or(&0.0),
+                    );
+                    let share = (a - b).abs() / total;
+                    worst_wide = worst_wide.max(share);
+                    assert!(share <= 1e-2, "{at} σ_R {sigma} {name}: {a} vs {b}");
+                }
             }
         }
     }
     assert!(compared >= 400, "{compared} draws compared");
-    eprintln!("{compared} draws; worst difference of a scenario's mass {worst:.1e} of the total");
+    eprintln!(
+        "{compared} draws; worst difference of a scenario's mass {worst:.1e} of the total; \
+         with the model error, of a total {worst_wide_total:.1e} and of a scenario {worst_wide:.1e}"
+    );
 }
 
 /// A measured history's roll need not slow with its translation: thinned by
@@ -383,7 +433,7 @@ fn auto_draws_stop_when_every_half_width_is_below_the_tolerance() {
     let result = uncertainty::run(&case, &settings, &|_, _| {});
     let o = &result.occupants[0];
     assert!(o.stabilised);
-    assert!(o.batches >= 2);
+    assert!(o.batches >= uncertainty::MIN_BATCHES);
     assert_eq!(o.draws.len(), o.batches * uncertainty::BATCH_DRAWS);
     // The reported standard errors are then well below the tolerance too.
     for s in &o.summary.scenarios {

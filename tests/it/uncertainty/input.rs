@@ -38,12 +38,15 @@ fn settings_and_their_defaults() {
     assert_eq!(u.draws, Draws::Fixed(500));
     assert_eq!((u.seed, u.prior, u.tolerance), (3, Prior::Time, None));
     assert_eq!(u.rest_sd, 0.3048, "1 ft in a us case");
+    assert_eq!(u.model_sd, ejreport::case::DEFAULT_MODEL_SD);
     let si = parse(
         &GOOD.replace("title: Test case", "title: Test case\nunits: si"),
         "c.yaml",
     )
     .unwrap();
-    assert_eq!(si.uncertainty.unwrap().rest_sd, 0.3, "0.3 m in an si case");
+    // The defaults do not change with the display units.
+    let si = si.uncertainty.unwrap();
+    assert_eq!((si.rest_sd, si.model_sd), (u.rest_sd, u.model_sd));
     let auto = parse(
         &GOOD.replace(
             "draws: 500",

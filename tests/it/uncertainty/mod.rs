@@ -4,5 +4,7 @@
 
 mod draws;
 mod input;
+mod measured;
 mod oracle;
 mod outputs;
+mod record;

@@ -37,11 +37,20 @@ fn masses_match_the_independent_quadrature() {
         for want in c["occupants"].as_array().unwrap() {
             let id = want["id"].as_str().unwrap();
             let occupant = case.occupants.iter().find(|o| o.id == id).unwrap();
-            let rest_sd = occupant.rest_sd(&settings);
+            let rest_sd = occupant.rest_sigma(&settings);
             assert!(
                 (rest_sd - want["sigma_m"].as_f64().unwrap()).abs() < 1e-12,
                 "{name} {id}: σ_R"
             );
+            for (key, mine) in [
+                ("rest_sd_m", occupant.rest_sd(&settings)),
+                ("model_sd_m", occupant.model_sd(&settings)),
+            ] {
+                assert!(
+                    (mine - want[key].as_f64().unwrap()).abs() < 1e-12,
+                    "{name} {id}: {key}"
+                );
+            }
             let context = Context::for_occupant(&case, occupant);
             for point in want["points"].as_array().unwrap() {
                 let number = |key: &str| point[key].as_f64().unwrap();
@@ -139,13 +148,16 @@ fn a_window_across_a_ground_contact_keeps_its_accuracy() {
     let p = ejreport::uncertainty::draw::draw(&brackets, &mut stream);
     let model = model_at(&case, occupant, &p).unwrap();
     let context = Context::for_occupant(&case, occupant);
+    // σ_R of the documented position alone (the model error off), as
+    // narrow as the kink matters most at.
     let rest_sd = occupant.rest_sd(&settings);
     assert_eq!(settings.prior, ejreport::case::Prior::Time);
     let total: f64 = masses_of(&model, &context, rest_sd, settings.prior)
         .iter()
         .map(|m| m.mass)
         .sum();
-    // ∫ π N(F; σ_R) 1[kept] dt with π = 1/t_end and dt = 2 t_end s ds.
+    // ∫ π N(F; σ) 1[kept] dt with π = 1/t_end and dt = 2 t_end s ds, σ
+    // = σ_R, or √(σ_R² + d_slide²) where the run-over flag holds.
     let residual = ejreport::solve::Residual {
         model: &model,
         target: &occupant.rest_position,
@@ -165,8 +177,13 @@ fn a_window_across_a_ground_contact_keeps_its_accuracy() {
         if ejreport::verdict::excludes(&judged, &context) {
             continue;
         }
-        let z = residual.of(&ejection) / rest_sd;
-        brute += (-0.5 * z * z).exp() / (rest_sd * std::f64::consts::TAU.sqrt()) * 2.0 * s * h;
+        let sigma =
+            match ejreport::verdict::run_over(&ejection, model.occupant.launch_radius, &context) {
+                Some(_) => (rest_sd * rest_sd + ejection.slide * ejection.slide).sqrt(),
+                None => rest_sd,
+            };
+        let z = residual.of(&ejection) / sigma;
+        brute += (-0.5 * z * z).exp() / (sigma * std::f64::consts::TAU.sqrt()) * 2.0 * s * h;
     }
     let relative = (total - brute).abs() / brute;
     eprintln!("total {total}, brute force {brute}: {relative:.2e}");

@@ -43,7 +43,7 @@ fn the_command_prints_every_format_and_writes_the_samples() {
     );
     assert!(csv.status.success(), "{}", text(&csv.stderr));
     let csv = text(&csv.stdout);
-    assert!(csv.starts_with("occupant,scenario,probability,std_error,coverage,roll_low,roll_median,roll_high,time_low_s,"), "{csv}");
+    assert!(csv.starts_with("occupant,scenario,probability,std_error,probability_low,probability_high,coverage,roll_low,roll_median,roll_high,time_low_s,"), "{csv}");
     let samples = fs::read_to_string(dir.path().join("draws.csv")).unwrap();
     assert!(samples.starts_with(
         "occupant,draw,drag_factor,launch_radius_in,slide_friction,scenario,mass,kept_root\n"
@@ -56,6 +56,48 @@ fn the_command_prints_every_format_and_writes_the_samples() {
     );
     let value: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
     assert_eq!(value["settings"]["mass_unit"], "1/ft");
+    // Every probability's range over the modelling choices holds it, and
+    // names the four alternatives.
+    for o in value["occupants"].as_array().unwrap() {
+        for s in o["scenarios"].as_array().unwrap() {
+            let p = s["probability"].as_f64().unwrap();
+            let range = &s["sensitivity"];
+            assert!(range["low"].as_f64().unwrap() <= p && p <= range["high"].as_f64().unwrap());
+            let names: Vec<&str> = range["alternatives"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|a| a["name"].as_str().unwrap())
+                .collect();
+            assert_eq!(
+                names,
+                [
+                    "prior roll",
+                    "rest_sd halved",
+                    "rest_sd doubled",
+                    "model error off"
+                ]
+            );
+        }
+    }
+    // The validation record, with the keys a reviewer recomputes.
+    let record = &value["validation_record"];
+    for key in [
+        "log_score",
+        "uniform_log_score",
+        "top_hits",
+        "atds",
+        "interval_hits",
+        "intervals",
+    ] {
+        assert!(!record[key].is_null(), "validation_record.{key}");
+    }
+    for atd in record["per_atd"].as_array().unwrap() {
+        for key in ["observed_scenario", "probability", "rank", "hdr_level"] {
+            assert!(atd.get(key).is_some(), "per_atd.{key}");
+        }
+    }
+    assert!(record["with_landing_positions"]["log_score"].is_number());
     assert_eq!(value["occupants"][0]["draws"], 200);
     let sum: f64 = value["occupants"][0]["scenarios"]
         .as_array()
@@ -166,10 +208,71 @@ fn the_report_has_the_probabilities_figures_and_observed_rolls() {
     let typ = &rendered.typst;
     assert!(typ.contains("= Which ejection is most likely <sec-posterior>"));
     assert!(typ.contains("== Which ejection is most likely: the posterior"));
-    assert!(
-        typ.contains("most probably"),
-        "summary names the most probable scenario"
+    // A scenario is called most probable only above one half of the
+    // posterior; below, the summary names the largest share.
+    let u = analysis.uncertainty.as_ref().unwrap();
+    for o in &u.occupants {
+        let best = o.summary.most_probable().unwrap();
+        let called = format!("Occupant #\"{}\": most probably", o.occupant.id);
+        assert_eq!(
+            typ.contains(&called),
+            best.probability > 0.5,
+            "{}: largest share {}",
+            o.occupant.id,
+            best.probability
+        );
+        if best.probability <= 0.5 {
+            assert!(typ.contains(&format!(
+                "Occupant #\"{}\": no scenario holds half of the posterior; the largest share is #\"{}\"'s",
+                o.occupant.id, best.id
+            )));
+        }
+    }
+    for phrase in ["most probable", "most likely"] {
+        for (at, _) in typ.match_indices(phrase) {
+            let context = &typ[at.saturating_sub(200)..(at + 200).min(typ.len())];
+            // Only the headings and the paper's own words.
+            assert!(
+                context.contains("Which ejection is most likely")
+                    || context.contains("possible ejection scenarios is most likely"),
+                "{phrase} outside a heading or quotation: {context}"
+            );
+        }
+    }
+    // The summary says where the record is no better than uniform.
+    let record = ejreport::record::shipped();
+    let shipped = record.row(ejreport::record::AS_SHIPPED).unwrap();
+    assert_eq!(
+        typ.contains("on that test the probabilities did no better than no information"),
+        shipped.no_better_than_uniform()
     );
+    assert!(typ.contains("== The record on the validation test <sec-record>"));
+    // Probabilities print with at most three significant digits.
+    for s in &u.occupants[0].summary.scenarios {
+        assert!(typ.contains(&format!(
+            "[#\"{}\"], [#\"{}\"], [#\"{}\"]",
+            s.id,
+            ejreport::format::probability(s.probability),
+            ejreport::format::probability(s.std_error)
+        )));
+    }
+    // Every tornado has a baseline where its scenario exists, and ranks a
+    // parameter that removes the scenario first.
+    for o in &u.occupants {
+        let t = o.tornado.as_ref().unwrap();
+        assert!(
+            t.baseline.is_some(),
+            "{}: tornado without a baseline",
+            o.occupant.id
+        );
+        let removes: Vec<bool> = t.bars.iter().map(|b| b.removes()).collect();
+        assert!(removes.windows(2).all(|w| w[0] >= w[1]), "{removes:?}");
+        assert!(
+            t.bars
+                .iter()
+                .any(|b| b.roll_at_low.is_some() || b.roll_at_high.is_some())
+        );
+    }
     assert_eq!(
         typ.matches("the smallest highest-density region of the posterior")
             .count(),
