@@ -59,20 +59,9 @@ pub(super) fn decimals_for_step(step: f64) -> usize {
     digits.clamp(0.0, 12.0) as usize
 }
 
-/// plotters' own tick positions for `range` with at most `max` labels;
-/// where that leaves fewer than two (a range narrower than one round step
-/// of so few labels: a tornado of roll 2.84 to 2.94 labelled "3" alone),
-/// the fewest more labels that give two, so that no axis reads as one
-/// number.
+/// plotters' own tick positions for `range` with at most `max` labels.
 pub(super) fn ticks(range: (f64, f64), max: usize) -> Vec<f64> {
-    let coordinates = RangedCoordf64::from(range.0..range.1);
-    let mut labels = max;
-    let mut points = coordinates.key_points(labels);
-    while points.len() < 2 && labels < max.max(2) + 10 {
-        labels += 1;
-        points = coordinates.key_points(labels);
-    }
-    points
+    RangedCoordf64::from(range.0..range.1).key_points(max)
 }
 
 /// Whether `(lo, hi)` is a range plotters can map and label.
