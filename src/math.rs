@@ -44,6 +44,13 @@ pub fn hypot(x: f64, y: f64) -> f64 {
     libm::hypot(x, y)
 }
 
+/// √(a² + b²) as written: two standard deviations combined in quadrature
+/// (the textbook expression bit for bit, where [`hypot`] rounds otherwise;
+/// standard deviations are far from overflowing their squares).
+pub fn in_quadrature(a: f64, b: f64) -> f64 {
+    (a * a + b * b).sqrt()
+}
+
 /// eˣ.
 pub fn exp(x: f64) -> f64 {
     libm::exp(x)

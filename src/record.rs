@@ -129,14 +129,14 @@ pub fn with_landing_positions(case: &Case) -> Case {
 
 /// Both rows from the validation case as shipped (`case`).
 pub fn compute(case: &Case) -> ValidationRecord {
-    let row = |name: &str, case: &Case| row(name, &crate::analysis::with_uncertainty(case));
+    let run = |name: &str, case: &Case| row(name, &crate::analysis::with_uncertainty(case));
     ValidationRecord {
         tool: crate::tool::VERSION.to_string(),
         case: case.title.clone(),
         landing_sd_ft: LANDING_SD_FT,
         rows: vec![
-            row(AS_SHIPPED, case),
-            row(WITH_LANDING_POSITIONS, &with_landing_positions(case)),
+            run(AS_SHIPPED, case),
+            run(WITH_LANDING_POSITIONS, &with_landing_positions(case)),
         ],
     }
 }

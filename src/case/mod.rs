@@ -590,8 +590,7 @@ impl Occupant {
     /// `settings`: the measurement's and the model's in quadrature,
     /// √(rest_sd² + model_sd²), m.
     pub fn rest_sigma(&self, settings: &Uncertainty) -> f64 {
-        let (rest, model) = (self.rest_sd(settings), self.model_sd(settings));
-        (rest * rest + model * model).sqrt()
+        crate::math::in_quadrature(self.rest_sd(settings), self.model_sd(settings))
     }
 }
 

@@ -394,7 +394,7 @@ pub fn alternatives(
     occupant: &Occupant,
 ) -> Vec<(String, Uncertainty, f64)> {
     let (rest, model) = (occupant.rest_sd(settings), occupant.model_sd(settings));
-    let sigma = |rest: f64, model: f64| (rest * rest + model * model).sqrt();
+    let sigma = crate::math::in_quadrature;
     let base = sigma(rest, model);
     let other_prior = match settings.prior {
         crate::case::Prior::Time => crate::case::Prior::Roll,

@@ -20,12 +20,7 @@ occupants:
 
 /// Parses `GOOD` with `from` replaced by `to`, expecting failure.
 fn fails(from: &str, to: &str) -> CaseErrors {
-    assert!(GOOD.contains(from), "test fixture lacks {from:?}");
-    let text = GOOD.replacen(from, to, 1);
-    match parse(&text, "case.yaml") {
-        Ok(_) => panic!("expected an error for {to:?}"),
-        Err(e) => e,
-    }
+    crate::common::edit_fails(GOOD, from, to)
 }
 
 #[test]

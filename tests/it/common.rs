@@ -11,6 +11,16 @@ use ejreport::folder::build::BuildOptions;
 use ejreport::report::Templates;
 use ejreport::typeset::Engine;
 
+/// The errors of `good` with its first `from` replaced by `to`, which must
+/// not parse (the fixture must contain `from`).
+pub fn edit_fails(good: &str, from: &str, to: &str) -> CaseErrors {
+    assert!(good.contains(from), "test fixture lacks {from:?}");
+    match ejreport::case::parse(&good.replacen(from, to, 1), "case.yaml") {
+        Ok(_) => panic!("expected an error for {to:?}"),
+        Err(e) => e,
+    }
+}
+
 /// A path inside the repository.
 pub fn repo(path: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(path)

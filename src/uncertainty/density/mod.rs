@@ -208,7 +208,7 @@ impl Point {
 /// the body, so the rest position says only that it came to rest within
 /// about a slide of where the model puts it.
 pub fn run_over_sigma(rest_sigma: f64, slide: f64) -> f64 {
-    (rest_sigma * rest_sigma + slide * slide).sqrt()
+    crate::math::in_quadrature(rest_sigma, slide)
 }
 
 /// The grid sample's window half-width, m: [`WINDOW_SD`] σ of the sample's

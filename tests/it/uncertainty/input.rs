@@ -24,11 +24,7 @@ occupants:
 ";
 
 fn fails(from: &str, to: &str) -> CaseErrors {
-    assert!(GOOD.contains(from), "fixture lacks {from:?}");
-    match parse(&GOOD.replacen(from, to, 1), "case.yaml") {
-        Ok(_) => panic!("expected an error for {to:?}"),
-        Err(e) => e,
-    }
+    crate::common::edit_fails(GOOD, from, to)
 }
 
 #[test]

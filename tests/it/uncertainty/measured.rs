@@ -32,11 +32,7 @@ occupants:
 ";
 
 fn fails(from: &str, to: &str) -> ejreport::case::CaseErrors {
-    assert!(GOOD.contains(from), "fixture lacks {from:?}");
-    match parse(&GOOD.replacen(from, to, 1), "case.yaml") {
-        Ok(_) => panic!("expected an error for {to:?}"),
-        Err(e) => e,
-    }
+    crate::common::edit_fails(GOOD, from, to)
 }
 
 #[test]
@@ -128,20 +124,17 @@ fn bad_measurements_are_named_with_their_line_and_column() {
     );
 }
 
-/// The validation case's 1L at the middle of its parameters, with the
-/// measurements of `extra` (YAML lines under the occupant).
+/// The validation case's 1L alone, with the measurements of `extra` (YAML
+/// list items under `measured:`).
 fn one_occupant(extra: &str) -> ejreport::case::Case {
     let text = std::fs::read_to_string(crate::common::repo("cases/expedition-dolly.yaml")).unwrap();
+    let rest = "    rest_position: 191 ft\n";
+    let text = match extra {
+        "" => text,
+        _ => text.replacen(rest, &format!("{rest}    measured:\n{extra}"), 1),
+    };
     let mut case = parse(&text, "expedition-dolly.yaml").unwrap();
     case.occupants.truncate(1);
-    if !extra.is_empty() {
-        let with = format!(
-            "{GOOD_HEAD}{extra}",
-            GOOD_HEAD = "title: t\nvehicle:\n  roll_distance: 106 ft\n  rolls: 4\n  drag_factor: 0.4\noccupants:\n  - id: 1L\n    side: leading\n    launch_radius: 51 in\n    slide_friction: 0.6\n    rest_position: 191 ft\n    measured:\n"
-        );
-        let parsed = parse(&with, "m.yaml").unwrap();
-        case.occupants[0].measured = parsed.occupants[0].measured.clone();
-    }
     case
 }
 
