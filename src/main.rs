@@ -73,7 +73,7 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(failure) => {
-            eprintln!("{failure}");
+            cmd::say!("{failure}");
             ExitCode::from(failure.exit_code())
         }
     }

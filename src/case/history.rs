@@ -8,6 +8,12 @@ use crate::units::Kind;
 /// The largest history file ejreport reads, bytes: 10⁶ rows of a video or
 /// sensor export fit many times over.
 pub const MAX_HISTORY_BYTES: u64 = 256 * 1024 * 1024;
+/// The latest time a history row may have, s: a rollover lasts seconds.
+const MAX_TIME: f64 = 600.0;
+/// The largest |x| of a row, m (the case file's bound on scene positions).
+const POSITION_LIMIT: f64 = super::plausible::POSITION.high;
+/// The largest |roll| of a row, rad (the case file's bound on rolls).
+const ROLL_LIMIT: f64 = super::MAX_ROLLS * std::f64::consts::TAU;
 
 /// A history read from its CSV.
 #[derive(Debug)]
@@ -146,8 +152,11 @@ pub fn parse(bytes: &[u8]) -> Result<ParsedHistory, HistoryError> {
         let cell = |(index, factor): (usize, f64)| -> Result<f64, HistoryError> {
             let name = &headers[index];
             let text = record.get(index).unwrap_or("");
+            // A subnormal value is no measurement, and its arithmetic is
+            // where NaN comes from.
+            let normal = |v: f64| v == 0.0 || v.is_normal();
             match text.parse::<f64>() {
-                Ok(v) if v.is_finite() && (v * factor).is_finite() => Ok(v * factor),
+                Ok(v) if normal(v) && normal(v * factor) => Ok(v * factor),
                 _ => Err(error(
                     Some(row),
                     Some(name),
@@ -156,6 +165,31 @@ pub fn parse(bytes: &[u8]) -> Result<ParsedHistory, HistoryError> {
             }
         };
         let (t, x, r) = (cell(time)?, cell(position)?, cell(roll)?);
+        // The case file's own bounds, row by row: the solver's work grows
+        // with the roll, and the arithmetic must stay finite.
+        for (value, (index, _), limit, what) in [
+            (t, time, MAX_TIME, "a time within 0 to 600 s"),
+            (
+                x,
+                position,
+                POSITION_LIMIT,
+                "a position within 100 km (328,084 ft)",
+            ),
+            (
+                r,
+                roll,
+                ROLL_LIMIT,
+                "a roll within 100 rolls (36,000 deg) of upright",
+            ),
+        ] {
+            if value.abs() > limit {
+                return Err(error(
+                    Some(row),
+                    Some(&headers[index]),
+                    format!("outside the plausible range: expected {what}"),
+                ));
+            }
+        }
         if let Some(&last) = times.last() {
             if t <= last {
                 return Err(error(
@@ -206,6 +240,18 @@ pub fn parse(bytes: &[u8]) -> Result<ParsedHistory, HistoryError> {
             "the vehicle neither moves nor rolls over the history",
         ));
     }
+    let travelled = positions[positions.len() - 1] - positions[0];
+    if travelled > super::plausible::ROLL_DISTANCE.high {
+        return Err(error(
+            None,
+            Some(&headers[position.0]),
+            format!(
+                "the vehicle travels {travelled:.0} m over the history: outside the plausible \
+                 range of a roll distance, {}",
+                super::plausible::ROLL_DISTANCE.text
+            ),
+        ));
+    }
     let motion = History::new(&times, positions, rolls)
         .ok_or_else(|| error(None, None, "the rows cannot be interpolated"))?;
     Ok(ParsedHistory { motion, headers })
@@ -213,6 +259,27 @@ pub fn parse(bytes: &[u8]) -> Result<ParsedHistory, HistoryError> {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn rows_beyond_the_case_files_bounds_are_refused_with_their_row_and_column() {
+        let base = "t [s], x [ft], roll [deg]\n0, 0, 0\n0.5, 20, 180\n";
+        for (last, column, says) in [
+            ("1, 30, 1e10", "roll [deg]", "within 100 rolls"),
+            ("1, 30, 1e300", "roll [deg]", "within 100 rolls"),
+            ("1e6, 30, 360", "t [s]", "within 0 to 600 s"),
+            ("1, 1e9, 360", "x [ft]", "within 100 km"),
+            ("1, 30, 5e-324", "roll [deg]", "a finite number"),
+            ("1, 4000, 360", "x [ft]", "roll distance"),
+        ] {
+            let e = parse(format!("{base}{last}\n").as_bytes()).unwrap_err();
+            let shown = e.to_string();
+            assert!(
+                shown.contains(column) && shown.contains(says),
+                "{last}: {shown}"
+            );
+        }
+        assert!(parse(format!("{base}1, 30, 360\n").as_bytes()).is_ok());
+    }
+
     use super::*;
     use crate::motion::Motion;
     use crate::units::FOOT;

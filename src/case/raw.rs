@@ -27,6 +27,9 @@ impl fmt::Display for Scalar {
     }
 }
 
+/// 2^53: every integer up to it is exactly an f64.
+pub const EXACT_INTEGERS: u64 = 1 << 53;
+
 struct ScalarVisitor;
 
 impl<'de> Visitor<'de> for ScalarVisitor {
@@ -34,11 +37,21 @@ impl<'de> Visitor<'de> for ScalarVisitor {
     fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
         f.write_str("a number or a value with its unit (like `106 ft`)")
     }
+    // An integer beyond 2^53 has no exact f64: it is kept as its digits, so
+    // that a whole number (a seed) reads exactly, quoted or not.
     fn visit_i64<E: de::Error>(self, v: i64) -> Result<Scalar, E> {
-        Ok(Scalar::Number(v as f64))
+        Ok(if v.unsigned_abs() > EXACT_INTEGERS {
+            Scalar::Text(v.to_string())
+        } else {
+            Scalar::Number(v as f64)
+        })
     }
     fn visit_u64<E: de::Error>(self, v: u64) -> Result<Scalar, E> {
-        Ok(Scalar::Number(v as f64))
+        Ok(if v > EXACT_INTEGERS {
+            Scalar::Text(v.to_string())
+        } else {
+            Scalar::Number(v as f64)
+        })
     }
     fn visit_f64<E: de::Error>(self, v: f64) -> Result<Scalar, E> {
         Ok(Scalar::Number(v))

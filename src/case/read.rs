@@ -10,11 +10,29 @@ use super::raw::{self, Param, Scalar};
 use super::*;
 use crate::units::{DEGREE, Kind, PAPER_GRAVITY};
 
+/// The longest `title` or `analyst`, characters.
+pub const MAX_LINE_CHARS: usize = 500;
+
 impl Checker<'_> {
     pub(super) fn case(&mut self, raw: raw::CaseFile) -> Option<Case> {
         let title = raw.title.trim().to_string();
         if title.is_empty() {
             self.error("title", "must not be empty");
+        }
+        // A title and an analyst are a line of the report's first page and
+        // strings of the PDF's metadata (at most 32,767 bytes there).
+        for (field, text) in [("title", Some(&title)), ("analyst", raw.analyst.as_ref())] {
+            if let Some(text) = text
+                && text.chars().count() > MAX_LINE_CHARS
+            {
+                self.error(
+                    field,
+                    format!(
+                        "is {} characters long: at most {MAX_LINE_CHARS} (one line of the report)",
+                        text.chars().count()
+                    ),
+                );
+            }
         }
         let date = raw.date.as_deref().and_then(|d| self.date("date", d));
         let gravity = match &raw.gravity {
@@ -601,7 +619,10 @@ impl Checker<'_> {
     /// A whole number in `[min, max]` at `path`.
     fn whole(&mut self, path: &str, raw: &Scalar, min: u64, max: u64, what: &str) -> Option<u64> {
         let parsed = match raw {
-            Scalar::Number(n) if n.fract() == 0.0 && *n >= 0.0 && *n <= u64::MAX as f64 => {
+            // Beyond 2^53 a float is no longer the whole number written.
+            Scalar::Number(n)
+                if n.fract() == 0.0 && *n >= 0.0 && *n <= raw::EXACT_INTEGERS as f64 =>
+            {
                 Some(*n as u64)
             }
             Scalar::Text(t) => t.trim().parse::<u64>().ok(),
@@ -614,7 +635,13 @@ impl Checker<'_> {
                 None
             }
             None => {
-                self.error(path, format!("expected {what}, found `{raw}`"));
+                let inexact = matches!(raw, Scalar::Number(n) if *n > raw::EXACT_INTEGERS as f64);
+                let hint = if inexact {
+                    ": a number with a decimal point or an exponent above 2^53 is not exact, write its digits"
+                } else {
+                    ""
+                };
+                self.error(path, format!("expected {what}, found `{raw}`{hint}"));
                 None
             }
         }

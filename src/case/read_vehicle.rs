@@ -421,14 +421,44 @@ pub fn check_relative(file: &str) -> Result<(), String> {
     }
     // The history is copied into the build folder at the same path: it must
     // not take the place of a file the build writes.
+    // Compared without case: on a case-insensitive file system
+    // `Uncertainty.CSV` is `uncertainty.csv`.
     use crate::tool::files;
-    let first = file.split('/').next().unwrap_or("");
-    if [files::CANDIDATES_CSV, files::CALIBRATION_CSV].contains(&file)
-        || [files::FIGURES, files::TEMPLATES].contains(&first)
-    {
+    let lower = file.to_ascii_lowercase();
+    let first = lower.split('/').next().unwrap_or("");
+    let outputs = [
+        files::CANDIDATES_CSV,
+        files::CALIBRATION_CSV,
+        files::UNCERTAINTY_CSV,
+    ];
+    if outputs.contains(&lower.as_str()) || [files::FIGURES, files::TEMPLATES].contains(&first) {
         return Err(format!(
             "`{file}` is where a build writes its own output: keep histories elsewhere, e.g. `histories/`"
         ));
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::check_relative;
+
+    #[test]
+    fn a_history_may_not_take_the_place_of_an_output() {
+        for file in [
+            "candidates.csv",
+            "uncertainty.csv",
+            "Uncertainty.CSV",
+            "calibration.csv",
+            "figures/x.csv",
+            "Templates/x.csv",
+        ] {
+            let e = check_relative(file).expect_err(file);
+            assert!(
+                e.contains("where a build writes its own output"),
+                "{file}: {e}"
+            );
+        }
+        assert!(check_relative("histories/uncertainty.csv").is_ok());
+    }
 }

@@ -125,7 +125,7 @@ pub fn run(args: Args) -> Result<(), Failure> {
     }
     let built = build(&args.input, &options).map_err(failure)?;
     for warning in &built.warnings {
-        eprintln!("warning: {warning}");
+        super::say!("warning: {warning}");
     }
     super::emit(&format!("{}\n", wrote(&built)))
 }
@@ -183,11 +183,11 @@ fn summarise(outcomes: &[Outcome]) -> Result<(), Failure> {
         match &outcome.result {
             Ok(built) => {
                 for warning in &built.warnings {
-                    eprintln!("warning: {warning}");
+                    super::say!("warning: {warning}");
                 }
             }
             Err(e) => {
-                eprintln!("error: {}: {e}\n", outcome.case.display());
+                super::say!("error: {}: {e}\n", outcome.case.display());
                 failed.push(outcome);
             }
         }

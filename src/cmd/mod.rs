@@ -12,7 +12,7 @@ pub mod verify;
 pub mod watch;
 
 use std::fmt;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use ejreport::case::Case;
 use ejreport::error::{Classify, ErrorClass};
@@ -96,6 +96,53 @@ pub fn write_atomically(path: &Path, text: &str, replace: bool) -> std::io::Resu
         staging.persist_noclobber(&path).map_err(|e| e.error)?;
     }
     Ok(())
+}
+
+/// Writes `text` and a newline to standard error, ignoring a closed or
+/// broken stream: a message nobody can read must not turn a clean exit
+/// code into a panic (`eprintln!` panics there).
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr(), $($arg)*);
+    }};
+}
+pub(crate) use say;
+
+/// Refuses an output path that is one of the run's inputs (the case file,
+/// or a file it refers to, such as a measured history), followed through
+/// links: writing there would destroy the input. A path that does not
+/// exist yet is no input.
+pub fn refuse_input_as_output(output: &Path, inputs: &[PathBuf]) -> Result<(), Failure> {
+    let Ok(target) = std::fs::canonicalize(output) else {
+        return Ok(());
+    };
+    for input in inputs {
+        if std::fs::canonicalize(input).is_ok_and(|i| i == target) {
+            return Err(Failure::bad_input(format!(
+                "`{}` is an input of this run (`{}`): writing there would destroy it; give \
+                 another output path",
+                output.display(),
+                input.display()
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The files a run on the case at `case_path` reads: the case file and the
+/// files it refers to, relative to its folder.
+pub fn case_inputs(case_path: &Path, case: &Case) -> Vec<PathBuf> {
+    let folder = case_path.parent().unwrap_or(Path::new(""));
+    std::iter::once(case_path.to_path_buf())
+        .chain(
+            case.vehicle
+                .motion
+                .referenced_files()
+                .into_iter()
+                .map(|file| folder.join(file)),
+        )
+        .collect()
 }
 
 /// Reads and validates a case file.

@@ -21,6 +21,12 @@ pub struct Args {
 pub fn run(args: Args) -> Result<(), Failure> {
     let dir = package::locate(&args.input, &args.out_dir)?;
     let zip = args.output.unwrap_or_else(|| dir.with_extension("zip"));
+    // Neither the case named nor a file of the folder being packaged.
+    let mut inputs = vec![args.input.clone()];
+    if let Ok(files) = std::fs::read_dir(&dir) {
+        inputs.extend(files.filter_map(|f| f.ok().map(|f| f.path())));
+    }
+    super::refuse_input_as_output(&zip, &inputs)?;
     let packaged = package::package(&dir, &zip)?;
     super::emit(&format!(
         "wrote {} ({} files from {})\n",

@@ -40,9 +40,12 @@ pub struct Args {
 
 pub fn run(args: Args) -> Result<(), Failure> {
     let case = read_case(&args.case)?;
+    if let Some(path) = &args.samples {
+        super::refuse_input_as_output(path, &super::case_inputs(&args.case, &case))?;
+    }
     let settings = case.uncertainty.unwrap_or_else(Uncertainty::defaults);
     if case.uncertainty.is_none() {
-        eprintln!(
+        super::say!(
             "note: the case has no `uncertainty:` block; using the defaults (20000 draws, seed 1, prior time)"
         );
     }

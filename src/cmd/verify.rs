@@ -67,7 +67,8 @@ pub fn run(args: Args) -> Result<u8, Failure> {
     if verdict == Verdict::Reproduced {
         super::emit(&summary)?;
     } else {
-        eprint!("{summary}");
+        // Unread if stderr is closed, but never a panic.
+        let _ = std::io::Write::write_all(&mut std::io::stderr(), summary.as_bytes());
     }
     Ok(verdict.exit_code())
 }

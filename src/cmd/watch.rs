@@ -42,7 +42,7 @@ pub fn run(args: Args) -> Result<(), Failure> {
             if let Some(dir) = &args.flags.templates {
                 watched.push_str(&format!(" (and {})", dir.display()));
             }
-            eprintln!("watching {watched} for changes; Ctrl-C to stop");
+            super::say!("watching {watched} for changes; Ctrl-C to stop");
             first = false;
         }
         let mut result = Ok(());
@@ -64,7 +64,7 @@ pub fn run(args: Args) -> Result<(), Failure> {
                     }
                 }
                 Event::Trouble(message) => {
-                    eprintln!("warning: watching: {message}");
+                    super::say!("warning: watching: {message}");
                     Control::Continue
                 }
             })
@@ -108,12 +108,12 @@ fn rebuild(args: &Args, options: &BuildOptions) -> Result<(), Failure> {
     match build(&args.case, options) {
         Ok(built) => {
             for warning in &built.warnings {
-                eprintln!("warning: {warning}");
+                super::say!("warning: {warning}");
             }
             super::emit(&format!("{}\n", wrote(&built)))
         }
         Err(e) => {
-            eprintln!("{}", failure(e));
+            super::say!("{}", failure(e));
             Ok(())
         }
     }

@@ -101,11 +101,18 @@ impl CaseFolder {
 impl crate::case::Attachments for CaseFolder {
     fn read(&self, relative: &str) -> Result<Vec<u8>, String> {
         let path = self.dir.join(relative);
-        // A link could reach outside the folder that packages carry.
-        if fs::symlink_metadata(&path).is_ok_and(|m| m.file_type().is_symlink()) {
-            return Err(format!(
-                "`{relative}` is a symbolic link: give the file itself, inside the case file's folder"
-            ));
+        // A link anywhere on the path (the file, or a folder it goes
+        // through) could reach outside the folder that packages carry.
+        let mut walked = self.dir.clone();
+        for component in Path::new(relative).components() {
+            walked.push(component);
+            if fs::symlink_metadata(&walked).is_ok_and(|m| m.file_type().is_symlink()) {
+                let link = walked.strip_prefix(&self.dir).unwrap_or(&walked).display();
+                return Err(format!(
+                    "`{relative}` goes through the symbolic link `{link}`: give the file itself, \
+                     inside the case file's folder"
+                ));
+            }
         }
         read_bytes(
             &path,

@@ -321,3 +321,27 @@ fn roll_numbers_may_carry_their_unit() {
         "found `rolls`",
     );
 }
+
+#[test]
+fn a_title_or_analyst_longer_than_a_line_is_refused_naming_the_field() {
+    let long = "x".repeat(40_000);
+    let e = fails("title: Test case\n", &format!("title: {long}\n"));
+    let shown = e.to_string();
+    assert!(
+        shown.contains("title") && shown.contains("at most 500"),
+        "{}",
+        &shown[..200.min(shown.len())]
+    );
+    let e = fails(
+        "title: Test case\n",
+        &format!("title: Test case\nanalyst: {}\n", "y".repeat(501)),
+    );
+    assert!(e.errors.iter().any(|e| e.path == "analyst"), "{e}");
+    assert!(
+        ejreport::case::parse(
+            &GOOD.replace("title: Test case", &format!("title: {}", "z".repeat(500))),
+            "c.yaml"
+        )
+        .is_ok()
+    );
+}

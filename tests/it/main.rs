@@ -18,6 +18,7 @@ mod evidence;
 mod exports;
 mod figures;
 mod init;
+mod inputs;
 mod motion;
 mod no_missed_roots;
 mod properties;

@@ -215,3 +215,24 @@ fn bad_distributions_are_named_with_their_line_and_column() {
     );
     assert_error(&e, "occupants[0].launch_radius.normal[0]", 12, 30, "unit");
 }
+
+#[test]
+fn a_seed_above_2_53_reads_exactly_quoted_or_not() {
+    // 2^53 + 1 has no f64: read through one it would run as 2^53.
+    for seed in [
+        "9007199254740993",
+        "\"9007199254740993\"",
+        "18446744073709551615",
+    ] {
+        let text = GOOD.replace("  seed: 3\n", &format!("  seed: {seed}\n"));
+        let case = parse(&text, "case.yaml").unwrap_or_else(|e| panic!("{seed}: {e}"));
+        let want: u64 = seed.trim_matches('"').parse().unwrap();
+        assert_eq!(case.uncertainty.unwrap().seed, want, "{seed}");
+    }
+    // Written as a float it is not the number written: refused, saying why.
+    let e = fails("  seed: 3\n", "  seed: 1.0e17\n");
+    assert!(
+        e.to_string().contains("is not exact, write its digits"),
+        "{e}"
+    );
+}
