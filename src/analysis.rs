@@ -79,6 +79,56 @@ pub fn analyse(case: &Case) -> Analysis {
     }
 }
 
+/// The finding when the documented rest position lies on ground steeper
+/// than the slide friction of some corners: static friction cannot hold an
+/// occupant there ([`crate::terrain::Terrain::holds_at_rest`]), so those
+/// corners have no candidate at all.
+fn steep_rest_note(
+    case: &Case,
+    occupant: &Occupant,
+    corners: &[Corner],
+    format: &Formatter,
+) -> Option<String> {
+    let crate::case::RestPosition::Along(x) = occupant.rest_position else {
+        return None;
+    };
+    let terrain = &case.terrain;
+    if corners
+        .iter()
+        .any(|c| terrain.arrests_at(x, c.slide_friction))
+    {
+        return Some(format!(
+            "finding: the documented rest position ({}) is a vertex of the ground where \
+             slides stop (the bottom of a valley between slopes steeper than friction, or a \
+             turn of the ground sharp enough to take all of a slide's speed): every ejection \
+             whose slide reaches it rests there, over whole intervals of ejection time, so \
+             the rest position does not fix the time; the candidates listed are the ends of \
+             those intervals as the search sampled them",
+            format.length(x)
+        ));
+    }
+    let ruled_out: Vec<&Corner> = corners
+        .iter()
+        .filter(|c| !terrain.holds_at_rest(x, c.slide_friction))
+        .collect();
+    if ruled_out.is_empty() {
+        return None;
+    }
+    let slope = terrain.slope_ahead(x).abs();
+    let codes: Vec<String> = ruled_out.iter().map(|c| c.code()).collect();
+    Some(format!(
+        "finding: the documented rest position ({}) lies on ground of slope tan β = {}, \
+         steeper than the slide friction of {} of the {} corners ({}): static friction \
+         cannot hold an occupant there, so no ejection at those corners comes to rest \
+         there and they have no candidate",
+        format.length(x),
+        crate::format::fixed(slope, 3),
+        ruled_out.len(),
+        corners.len(),
+        codes.join(", ")
+    ))
+}
+
 fn analyse_occupant(case: &Case, occupant: &Occupant) -> OccupantAnalysis {
     let (solutions, candidates) = solve::solve_occupant(case, occupant);
     let corners: Vec<Corner> = solutions.iter().map(|s| s.model.corner.clone()).collect();
@@ -101,6 +151,9 @@ fn analyse_occupant(case: &Case, occupant: &Occupant) -> OccupantAnalysis {
             format.value(crate::units::Kind::Radius, occupant.launch_radius.high, 0),
             format.length(case.vehicle.roll_distance())
         ));
+    }
+    if let Some(note) = steep_rest_note(case, occupant, &corners, &format) {
+        notes.push(note);
     }
     let validation = occupant
         .observed

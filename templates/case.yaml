@@ -302,9 +302,12 @@ occupants:
 #     launch: up
     ## constraints (optional): injury and scene bounds on a predicted
     ## quantity; a candidate outside them is excluded. A list:
-    ##   quantity (required): one of max_height (a length), landing_speed
-    ##     (a speed), slide (a length), throw (a length), roll (a roll
-    ##     number, rolls) or time_in_air (a time).
+    ##   quantity (required): one of max_height (a length: the equivalent
+    ##     height of the landing's vertical speed, v_z,land^2/2g, the paper's
+    ##     h_max), apex_height (a length: the flight's greatest height above
+    ##     the ground beneath it), fall_height (a length: launch height minus
+    ##     landing height), landing_speed (a speed), slide (a length), throw
+    ##     (a length), roll (a roll number, rolls) or time_in_air (a time).
     ##   min (optional): the lowest allowed value, in the quantity's units.
     ##   max (optional): the highest allowed value, not below min. Give min,
     ##     max or both.

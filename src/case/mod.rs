@@ -412,7 +412,12 @@ pub struct Published {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ConstrainedQuantity {
+    /// The equivalent height of the landing's vertical speed, v_z,land²/2g.
     MaxHeight,
+    /// The flight's greatest height above the ground beneath it.
+    ApexHeight,
+    /// Launch height minus landing height.
+    FallHeight,
     LandingSpeed,
     Slide,
     Throw,
@@ -421,8 +426,10 @@ pub enum ConstrainedQuantity {
 }
 
 impl ConstrainedQuantity {
-    const ALL: [(&'static str, ConstrainedQuantity); 6] = [
+    const ALL: [(&'static str, ConstrainedQuantity); 8] = [
         ("max_height", ConstrainedQuantity::MaxHeight),
+        ("apex_height", ConstrainedQuantity::ApexHeight),
+        ("fall_height", ConstrainedQuantity::FallHeight),
         ("landing_speed", ConstrainedQuantity::LandingSpeed),
         ("slide", ConstrainedQuantity::Slide),
         ("throw", ConstrainedQuantity::Throw),
@@ -447,6 +454,8 @@ impl ConstrainedQuantity {
     pub fn kind(self) -> Kind {
         match self {
             ConstrainedQuantity::MaxHeight
+            | ConstrainedQuantity::ApexHeight
+            | ConstrainedQuantity::FallHeight
             | ConstrainedQuantity::Slide
             | ConstrainedQuantity::Throw => Kind::Length,
             ConstrainedQuantity::LandingSpeed => Kind::Speed,

@@ -36,26 +36,36 @@ pub fn csv_header(analysis: &Analysis) -> Vec<String> {
     header
 }
 
-/// True when the case gives a terrain: its candidates then also carry the
-/// fall height and the number of ground pieces the slide crossed.
+/// True when the case gives a terrain that is not flat (a flat one is the
+/// paper's ground, and its output is the same as without one): its
+/// candidates then also carry the apex and fall heights and what the slide
+/// met.
 fn has_terrain(case: &crate::case::Case) -> bool {
-    !case.terrain.vertices().is_empty()
+    !case.terrain.is_flat()
 }
 
 /// The terrain columns, in display units.
-fn terrain_columns(units: crate::units::UnitSystem) -> [String; 2] {
+fn terrain_columns(units: crate::units::UnitSystem) -> [String; 5] {
     [
+        Kind::Length.column("apex_height", units),
         Kind::Length.column("fall_height", units),
         "slide_pieces".to_string(),
+        "slide_reversals".to_string(),
+        "concave_turns".to_string(),
     ]
 }
 
-/// A candidate's terrain values, as the columns of [`terrain_columns`] show them.
-fn terrain_values(a: &Assessed, units: crate::units::UnitSystem) -> (f64, usize) {
+/// A candidate's terrain values in display units, in [`terrain_columns`]
+/// order: the two heights, then the slide's three counts.
+fn terrain_values(a: &Assessed, units: crate::units::UnitSystem) -> ([f64; 2], [usize; 3]) {
     let e = &a.candidate.ejection;
     (
-        Kind::Length.display(units, e.fall_height),
-        e.ground.slide_pieces,
+        [e.apex_height, e.fall_height].map(|h| Kind::Length.display(units, h)),
+        [
+            e.ground.slide_pieces,
+            e.ground.slide_reversals,
+            e.ground.concave_turns,
+        ],
     )
 }
 
@@ -96,8 +106,9 @@ pub fn csv_records(analysis: &Analysis) -> Vec<Vec<String>> {
                     .map(|f| f.display(&a.candidate, units).to_string()),
             );
             if has_terrain(&analysis.case) {
-                let (fall, pieces) = terrain_values(a, units);
-                row.extend([fall.to_string(), pieces.to_string()]);
+                let (heights, counts) = terrain_values(a, units);
+                row.extend(heights.iter().map(f64::to_string));
+                row.extend(counts.iter().map(usize::to_string));
             }
             row.push(a.verdict.label().to_string());
             row.push(a.verdict.joined(&format));
@@ -142,10 +153,14 @@ fn candidate_json(a: &Assessed, units: crate::units::UnitSystem, terrain: bool) 
         );
     }
     if terrain {
-        let [fall_key, pieces_key] = terrain_columns(units);
-        let (fall, pieces) = terrain_values(a, units);
-        map.insert(fall_key, json!(fall));
-        map.insert(pieces_key, json!(pieces));
+        let (heights, counts) = terrain_values(a, units);
+        let values = heights
+            .iter()
+            .map(|h| json!(h))
+            .chain(counts.iter().map(|c| json!(c)));
+        for (key, value) in terrain_columns(units).into_iter().zip(values) {
+            map.insert(key, value);
+        }
     }
     Value::Object(map)
 }

@@ -45,7 +45,9 @@ pub struct Ejection {
     /// Launch velocity components, m/s (eqs. 11, 12).
     pub launch_vx: f64,
     pub launch_vz: f64,
-    /// Equivalent maximum height h_max, m (eq. 13).
+    /// Equivalent maximum height h_max, m (eq. 13): on any ground the
+    /// height whose free fall gives the landing's vertical speed,
+    /// v_z,land²/2g (eq. 14 read backwards).
     pub max_height: f64,
     /// Time in the air, s (eq. 16).
     pub time_in_air: f64,
@@ -60,8 +62,10 @@ pub struct Ejection {
     pub slide: f64,
     /// Rest position x_rest, m (eq. 21).
     pub rest_x: f64,
-    /// The flight's peak above the ground at the landing point, m (on flat
-    /// ground: h_max for an upward launch, z_launch for a downward one).
+    /// The flight's greatest height above the ground beneath it, m (on
+    /// flat ground: h_max for an upward launch, z_launch for a downward one).
+    pub apex_height: f64,
+    /// Launch height minus landing height, m (on flat ground z_launch).
     pub fall_height: f64,
     /// What the ground did (all false on flat ground).
     pub ground: GroundContact,
@@ -81,6 +85,12 @@ pub struct GroundContact {
     pub rest_beyond: bool,
     /// Pieces of ground the slide touched (1 on flat ground).
     pub slide_pieces: usize,
+    /// How often the slide stopped on a slope steeper than friction and
+    /// slid back down.
+    pub slide_reversals: usize,
+    /// Concave changes of slope the slide crossed, each with the landing
+    /// law's loss.
+    pub concave_turns: usize,
 }
 
 /// The speed of a velocity (v_x, v_z), m/s.
@@ -179,7 +189,7 @@ pub fn eject_released(
     let throw = throw_distance(launch_vx, time_in_air);
     let landing_x = launch_x + throw; // eq. 18
     let slide = slide_distance(landing_vx, landing_vz, occupant.slide_friction, g);
-    let fall_height = if launch_vz > 0.0 {
+    let apex_height = if launch_vz > 0.0 {
         max_height
     } else {
         launch_z
@@ -204,7 +214,8 @@ pub fn eject_released(
         landing_vz,
         slide,
         rest_x: landing_x + slide, // eq. 21
-        fall_height,
+        apex_height,
+        fall_height: launch_z,
         ground: GroundContact {
             slide_pieces: 1,
             ..GroundContact::default()
@@ -213,34 +224,59 @@ pub fn eject_released(
 }
 
 /// How far the launch point of an ejection at `state` is above the ground
-/// at its own x, m: z_g(x_cg) + r [1 + sin(θ+φ)] − z_g(x_launch). Where it
-/// changes sign the launch point emerges from (or sinks into) the ground
-/// and the flight begins (or ends) abruptly: the solver samples there.
+/// at its own x, m: z_cg + r sin(θ+φ) − z_g(x_launch), with the CG on the
+/// ground's offset ([`Terrain::cg_height`]). The perimeter is a circle of
+/// radius r about a CG at distance r from the ground, so this is never
+/// negative but by rounding; it is zero where the launch point is the
+/// contact point.
 pub fn launch_clearance(state: &State, occupant: &OccupantParams, terrain: &Terrain) -> f64 {
-    let release_angle = state.roll_angle + occupant.portal_angle;
-    let (launch_x, height) = launch_position(
-        state.position,
-        occupant.launch_radius,
-        ReleaseDirection::of(release_angle),
-    );
-    terrain.height(state.position) + height - terrain.height(launch_x)
+    let launch = Launch::over(state, occupant, terrain);
+    launch.z - terrain.height(launch.x)
+}
+
+/// The launch point and velocity of an ejection over a terrain.
+struct Launch {
+    x: f64,
+    z: f64,
+    vx: f64,
+    vz: f64,
+}
+
+impl Launch {
+    /// The slingshot release (eqs. 9 to 12) from a CG on the ground's
+    /// offset: x = x_cg − r cos(θ+φ), z = z_cg(x_cg) + r sin(θ+φ), v_x =
+    /// v_cg + ω r sin(θ+φ), v_z = ω r cos(θ+φ) + v_cg z_cg'(x_cg).
+    fn over(state: &State, occupant: &OccupantParams, terrain: &Terrain) -> Launch {
+        let r = occupant.launch_radius;
+        let release = ReleaseDirection::of(state.roll_angle + occupant.portal_angle);
+        let cg = terrain.cg_height(state.position, r);
+        let (vx, tangential_vz) = launch_velocity(state.speed, state.roll_rate, r, release);
+        Launch {
+            x: state.position - r * release.cos,
+            z: cg.z + r * release.sin,
+            vx,
+            vz: tangential_vz + state.speed * cg.slope,
+        }
+    }
 }
 
 /// Predicts the ejection at `state` over `terrain`. A flat terrain (any
 /// constant height) is the paper's model, [`eject_from`], exactly.
-/// Otherwise, with z_g the ground and z_g' its slope ahead:
+/// Otherwise, with z_g the ground:
 ///
-/// - the CG is at z_g(x_cg) + r and moves up at v_cg z_g'(x_cg), so
-///   x_launch = x_cg − r cos(θ+φ), z_launch = z_g(x_cg) + r [1 + sin(θ+φ)],
-///   v_x = v_cg + ω r sin(θ+φ), v_z = ω r cos(θ+φ) + v_cg z_g'(x_cg);
+/// - the CG rides on the ground's offset at the launch radius r
+///   ([`Terrain::cg_height`]) and the launch follows from it ([`Launch::over`]);
 /// - the flight lasts to the first τ > 0 at which z(τ) = z_g(x(τ))
 ///   ([`Terrain::landing_time`]); a launch point at or below the ground
 ///   lands at once (τ = 0), flagged;
-/// - h_max = (z_launch − z_g(x_launch)) + v_z²/2g (eq. 13 above the ground
-///   under the launch point), the throw is x_land − x_launch;
+/// - h_max = v_z,land²/2g (eq. 14 read backwards, eq. 13's value on flat
+///   ground), the apex height is the flight's greatest height above the
+///   ground beneath it ([`Terrain::highest_above`]), the fall height is
+///   z_launch − z_g(x_land), the throw x_land − x_launch;
 /// - the landing loss μ |v_n| comes off |v_t| in the ground's frame (slope
 ///   angle α at the landing point) and cannot exceed it (eq. 19);
-/// - the slide follows the ground ([`Terrain::slide`]).
+/// - the slide follows the ground ([`Terrain::slide`]): a loss at each
+///   concave turn, no rest on a slope steeper than friction.
 pub fn eject_on(
     state: &State,
     occupant: &OccupantParams,
@@ -251,38 +287,28 @@ pub fn eject_on(
         return eject_from(state, occupant, gravity);
     }
     let g = gravity;
-    let r = occupant.launch_radius;
     let mu = occupant.slide_friction;
     let release_angle = state.roll_angle + occupant.portal_angle;
-    let vehicle_x = state.position;
-    let release = ReleaseDirection::of(release_angle);
-    let (launch_x, height_on_cg_ground) = launch_position(vehicle_x, r, release);
-    let launch_z = terrain.height(vehicle_x) + height_on_cg_ground;
-    let (launch_vx, tangential_vz) = launch_velocity(state.speed, state.roll_rate, r, release);
-    let launch_vz = tangential_vz + state.speed * terrain.slope_ahead(vehicle_x);
-    let above = launch_clearance(state, occupant, terrain);
+    let launch = Launch::over(state, occupant, terrain);
+    let above = launch.z - terrain.height(launch.x);
     let launched_below = above <= 0.0;
-    let (max_height, time_in_air) = if launched_below {
+    let time_in_air = if launched_below {
+        0.0
+    } else {
+        terrain.landing_time(launch.x, launch.z, launch.vx, launch.vz, g)
+    };
+    let throw = throw_distance(launch.vx, time_in_air);
+    let landing_x = launch.x + throw;
+    let landing_vx = launch.vx;
+    let landing_vz_up = launch.vz - g * time_in_air;
+    let max_height = landing_vz_up * landing_vz_up * (0.5 / g);
+    let (apex_height, fall_height) = if launched_below {
         (0.0, 0.0)
     } else {
         (
-            max_height(above, launch_vz, g),
-            terrain.landing_time(launch_x, launch_z, launch_vx, launch_vz, g),
+            terrain.highest_above((launch.x, launch.z), (launch.vx, launch.vz), g, time_in_air),
+            launch.z - terrain.height(landing_x),
         )
-    };
-    let throw = throw_distance(launch_vx, time_in_air);
-    let landing_x = launch_x + throw;
-    let landing_vx = launch_vx;
-    let landing_vz_up = launch_vz - g * time_in_air;
-    let peak = if launch_vz > 0.0 {
-        launch_z + launch_vz * launch_vz / (2.0 * g)
-    } else {
-        launch_z
-    };
-    let fall_height = if launched_below {
-        0.0
-    } else {
-        peak - terrain.height(landing_x)
     };
     // The landing in the ground's frame: tangent (cos α, sin α), normal
     // (−sin α, cos α).
@@ -291,28 +317,26 @@ pub fn eject_on(
     let along = landing_vx * cos + landing_vz_up * sin;
     let into = -landing_vx * sin + landing_vz_up * cos;
     let slide_speed = (along.abs() - mu * into.abs()).max(0.0);
-    let end = if slide_speed > 0.0 {
-        terrain.slide(landing_x, along.signum(), slide_speed, mu, g)
+    let direction = if along != 0.0 {
+        along.signum()
+    } else if landing_vx < 0.0 {
+        -1.0
     } else {
-        crate::terrain::SlideEnd {
-            rest_x: landing_x,
-            pieces: 1,
-            sped_up: false,
-            beyond: false,
-        }
+        1.0
     };
+    let end = terrain.slide(landing_x, direction, slide_speed, mu, g);
     Ejection {
         gravity,
         time: state.time,
         roll_angle: state.roll_angle,
         release_angle,
-        vehicle_x,
+        vehicle_x: state.position,
         vehicle_speed: state.speed,
         roll_rate: state.roll_rate,
-        launch_x,
-        launch_z,
-        launch_vx,
-        launch_vz,
+        launch_x: launch.x,
+        launch_z: launch.z,
+        launch_vx: launch.vx,
+        launch_vz: launch.vz,
         max_height,
         time_in_air,
         throw,
@@ -321,6 +345,7 @@ pub fn eject_on(
         landing_vz: -landing_vz_up,
         slide: end.rest_x - landing_x,
         rest_x: end.rest_x,
+        apex_height,
         fall_height,
         ground: GroundContact {
             launched_below,
@@ -328,6 +353,8 @@ pub fn eject_on(
             sped_up: end.sped_up,
             rest_beyond: end.beyond,
             slide_pieces: end.pieces,
+            slide_reversals: end.reversals,
+            concave_turns: end.concave_turns,
         },
     }
 }

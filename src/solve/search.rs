@@ -339,8 +339,14 @@ pub fn find_roots(residual: &Residual, grid: Grid) -> (Vec<Root>, Samples) {
     let mut f_mut = f;
     let mut roots: Vec<(f64, Flank)> = Vec::new();
 
-    // Sign changes and exact zeros at samples.
+    // Sign changes and exact zeros at samples. Inside a run of exact zeros
+    // (a terrain's vertex where every slide that reaches it stops, so whole
+    // intervals of ejection time rest there) only the run's ends are kept.
+    let zero = |i: usize| values[i] == 0.0;
     for i in 0..=n {
+        if zero(i) && i > 0 && i < n && zero(i - 1) && zero(i + 1) {
+            continue;
+        }
         if values[i] == 0.0 {
             let before = if i > 0 { values[i - 1] } else { values[i] };
             let after = if i < n { values[i + 1] } else { values[i] };

@@ -615,7 +615,7 @@ fn sampled_search_grid(model: &CornerModel) -> (Grid, Vec<State>) {
 /// and the motion's state at each of its samples.
 fn sampled_plain_grid(model: &CornerModel, samples_per_roll: usize) -> (Grid, Vec<State>) {
     let grid = crate::solve::with_ground_events(
-        crate::solve::search_grid_with(model.motion.as_ref(), &model.terrain, samples_per_roll),
+        crate::solve::search_grid_with(model.motion.as_ref(), samples_per_roll),
         model,
     );
     let states = model.states_on(&grid.s);

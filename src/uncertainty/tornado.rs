@@ -89,10 +89,8 @@ pub fn scenario_roll(
     id: ScenarioId,
 ) -> Option<f64> {
     let model = model_at(case, occupant, p)?;
-    let grid = crate::solve::with_ground_events(
-        crate::solve::search_grid(model.motion.as_ref(), &case.terrain),
-        &model,
-    );
+    let grid =
+        crate::solve::with_ground_events(crate::solve::search_grid(model.motion.as_ref()), &model);
     let residual = Residual {
         model: &model,
         target: &occupant.rest_position,

@@ -471,6 +471,8 @@ fn constrained_value(candidate: &impl Subject, quantity: ConstrainedQuantity) ->
     let e = candidate.ejection();
     match quantity {
         ConstrainedQuantity::MaxHeight => e.max_height,
+        ConstrainedQuantity::ApexHeight => e.apex_height,
+        ConstrainedQuantity::FallHeight => e.fall_height,
         ConstrainedQuantity::LandingSpeed => e.landing_speed(),
         ConstrainedQuantity::Slide => e.slide.abs(),
         ConstrainedQuantity::Throw => e.throw,

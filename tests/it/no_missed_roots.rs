@@ -381,12 +381,18 @@ fn on_random_terrains_every_continuous_sign_change_is_a_root() {
         setup.model.path = PlanPath::new(0.0, roll_distance);
         let (lo, hi) = rest_span(&setup);
         let target = RestPosition::Along(rng.range(lo, hi));
+        if hi - lo < 1e-9 * hi.abs().max(1.0) {
+            // Every slide ends at the bottom of a valley between slopes
+            // steeper than friction: the residual is zero throughout, with
+            // no crossing to find.
+            continue;
+        }
         let residual = Residual {
             model: &setup.model,
             target: &target,
         };
         let grid = ejreport::solve::with_ground_events(
-            ejreport::solve::search_grid(setup.model.motion.as_ref(), &setup.model.terrain),
+            ejreport::solve::search_grid(setup.model.motion.as_ref()),
             &setup.model,
         );
         let roots: Vec<f64> = find_roots(&residual, grid)

@@ -7,7 +7,8 @@ parameter corner, with what each root predicts, in
 tests/it/data/terrain/expected.json; --check re-reads the case files as a
 user's files, recomputes everything and compares.
 
-The terrain rules (SI internally; x on the paper's x axis, z up):
+The terrain rules (SI internally; x on the paper's x axis, z up; g gravity, mu the
+corner's slide friction, r its launch radius):
 
 1. `terrain:` is a list of ground points `{x, z}` (lengths with units), x
    strictly increasing, at least one point.  The ground z_g(x) is linear
@@ -15,32 +16,79 @@ The terrain rules (SI internally; x on the paper's x axis, z up):
    is flat at z = 0.  The slope z_g'(x) is that of the segment ahead at a
    vertex (x in [x_i, x_{i+1}) uses segment i), 0 before the first point and
    from the last point on.  The two constant extensions are segments too.
-2. The vehicle is the paper's (eqs. 1 to 7, one drag factor).  Its CG rides
-   at z_g(x_cg) + r (r the corner's launch radius) with vertical velocity
-   v_cg z_g'(x_cg).  Launch (release angle theta + phi):
-   x_L = x_cg - r cos, z_L = z_g(x_cg) + r (1 + sin),
-   v_x = v_cg + omega r sin, v_z = omega r cos + v_cg z_g'(x_cg).
+2. The CG on the ground's offset.  The vehicle is the paper's (eqs. 1 to 7,
+   one drag factor).  At horizontal position x its CG rides at z_cg(x), the
+   maximum over every feature valid at x of:
+   - each segment k (extensions included; slope s_k, sec_k = sqrt(1 + s_k^2),
+     sin b_k = s_k / sec_k): the offset line line_k(x) + r sec_k, valid where
+     the foot of the normal x + r sin b_k lies in the segment's closed interval,
+     i.e. x in [left_k - r sin b_k, right_k - r sin b_k] (infinite bounds for
+     the extensions);
+   - each terrain point j: the arc z_j + sqrt(r^2 - (x - x_j)^2), valid where
+     |x - x_j| <= r.
+   (The lowest centre of a disc of radius r that does not penetrate the
+   ground.)  Its slope z_cg'(x) is the winning feature's (a line: s_k; an arc:
+   -(x - x_j) / sqrt(r^2 - (x - x_j)^2)); where features tie in value, the one
+   with the larger slope wins (the one that wins just ahead, towards +x).  A
+   terrain with no points, or all points at one z, is flat: z_cg = that z + r
+   and z_cg' = 0 (the paper's model exactly).  Launch (release angle
+   theta + phi, CG speed v_cg along x, roll rate omega):
+   x_L = x_cg - r cos(theta+phi), z_L = z_cg(x_cg) + r sin(theta+phi),
+   v_x = v_cg + omega r sin(theta+phi),
+   v_z = omega r cos(theta+phi) + v_cg z_cg'(x_cg).
 3. Flight: the parabola until the first tau > 0 at which it meets the ground
    (the quadratic per segment, roots kept if their x lies in the segment's
    closed interval; the smallest positive one; a tangential touch lands).
-   A launch at or below the ground at x_L lands at once (tau = 0, at x_L with
-   the launch velocity; `launched_below`; throw, max height, fall height 0).
-   throw = x_land - x_L; max height = z_L - z_g(x_L) (+ v_z^2 / 2g if v_z > 0);
-   fall height = z_L (+ v_z^2 / 2g if v_z > 0) - z_g(x_land).
+   A launch at or below the ground at x_L (z_L <= z_g(x_L)) lands at once
+   (tau = 0, at x_L with the launch velocity; `launched_below`).
+   throw = x_land - x_L (0 when launched below).
+3b. Heights, with v_z,land = v_z - g tau:
+   - max height = v_z,land^2 / 2g (eq. 13/14's h_max on flat ground, upward
+     and downward launches alike; also when launched below, v_z,land = v_z);
+   - apex height = the maximum over 0 <= tau' <= tau of z(tau') - z_g(x(tau')),
+     the flight's greatest height above the ground beneath it (taken at
+     tau' = 0, tau' = tau, a segment's stationary point (v_z - s_k v_x) / g
+     whose x lies on that segment, or a vertex crossing); 0 when launched below;
+   - fall height = z_L - z_g(x_land); 0 when launched below.
 4. Landing on the segment in the direction of horizontal travel (at a vertex:
    ahead if v_x >= 0, behind if v_x < 0), slope angle alpha:
    v_t = v . (cos a, sin a), v_n = v . (-sin a, cos a),
-   u = max(0, |v_t| - mu |v_n|), the slide going the way of sign(v_t).
-5. Slide, segment by segment with E = u^2 / 2: beta the slope angle in the
-   direction of travel (uphill positive), a = g (mu cos beta + sin beta),
-   L = (horizontal length left on the segment) / cos beta.  If a > 0 and
-   E <= a L the occupant stops (E / a) cos beta further on horizontally;
-   otherwise E -= a L and it goes on to the next segment.
-   `rest_beyond_terrain`: the rest x lies outside [x_first, x_last].
-6. F(t) = x_rest(t) - rest_position.  F jumps (the CG crossing a vertex steps
-   v_z, a flight grazing a convex edge, a launch point emerging from the
-   ground): a sign change is a root only if |F| < 1e-6 m at both ends of the
-   bisected bracket.
+   u = max(0, |v_t| - mu |v_n|), the slide going the way of sign(v_t).  If
+   u = 0 the occupant is at rest at the landing point and rule 5's at-rest
+   check applies, with d the direction of horizontal travel (+1 if v_x >= 0).
+5. Slide, with static friction and concave-turn losses.  State: x, direction
+   d = +-1, E = v^2 / 2, the segment k it moves on (from a vertex: the segment
+   in direction d).  Repeat:
+   - On segment k: beta = atan(d s_k) (uphill positive), a = g (mu cos beta +
+     sin beta), L = (horizontal length left on k in direction d) / cos beta.
+   - If a > 0 and E <= a L, the motion stops at x_s = x + d (E / a) cos beta:
+     if |s_k| <= mu the occupant rests at x_s; otherwise it reverses
+     (x = x_s, d = -d, E = 0, same segment; one reversal) and goes on.
+   - Otherwise E -= a L, x = the segment's end, k = the next segment in
+     direction d (one vertex crossing).  With beta' = atan(d s_k') of the new
+     segment, if delta = beta' - beta > 0 (a concave turn): v = sqrt(2E),
+     v' = max(v cos delta - mu v sin delta, 0), E = v'^2 / 2 (one concave
+     turn); a convex turn (delta <= 0) loses nothing.
+   - Trap: on arriving at vertex j (after the turn's loss), if both of its
+     segments rise away from j steeper than friction (d s_ahead > mu and
+     -d s_behind > mu) and E < a_ahead L_ahead and E < a_behind L_behind (a
+     and L for climbing each whole segment away from j), it rests at x_j.
+   - Otherwise, if E = 0 after the turn, the at-rest check at the vertex.
+   - At rest (a landing with u = 0, or E = 0 at a vertex): strictly inside a
+     segment it rests if |s_k| <= mu, else it starts sliding downhill from
+     rest (d = -sign(s_k), E = 0).  At a vertex: if the segment in direction d
+     descends away from it steeper than friction (d s < -mu) it slides that
+     way; else if the segment in -d does (-d s < -mu) it slides that way
+     (d = -d); else it rests at the vertex.
+   - More than MAX_SLIDE_STEPS steps is an assertion failure.
+   slide_segments = 1 + the vertex crossings (reversals do not count),
+   slide_reversals = the reversals, concave_turns = the crossings with
+   delta > 0.  `rest_beyond_terrain`: the rest x lies outside
+   [x_first, x_last].
+6. F(t) = x_rest(t) - rest_position.  F jumps (the CG passing a concave offset
+   intersection steps v_z, a flight grazing a convex edge, a slide just
+   failing to climb over a steep segment's top, a trap): a sign change is a
+   root only if |F| < 1e-6 m at both ends of the bisected bracket.
 7. Corners: drag factor, launch radius, slide friction, low before high; one
    code letter each (L, H, or - for a single value).
 
@@ -85,6 +133,7 @@ CHECK_TOLERANCE = 1e-9  # s (times, t_roll, roll numbers) and m (lengths), for -
 EXPECTED_TOLERANCE = 1e-6  # s: written to expected.json for the Rust test
 REST_TOLERANCE = 0.003048  # m (0.01 ft): written to expected.json for the Rust test
 INTERVAL_SLACK = 1e-9  # m: a flight root's x may lie this far outside its segment
+MAX_SLIDE_STEPS = 10_000  # rule 5's safety cap (an assertion failure, not a stop)
 
 # Generation acceptance: what makes a root fragile to compare
 MIN_ROOT_GAP = 1e-3  # s between two roots of one corner
@@ -193,6 +242,11 @@ class Terrain:
         self.anchor_z = np.array([zs[max(k - 1, 0)] if n else 0.0 for k in range(n + 1)])
         # cos and sin of the slope angle, from the slope (no atan round trip)
         self.secant = np.sqrt(1.0 + self.slope * self.slope)
+        self.sine = self.slope / self.secant
+        self.zs = np.array(zs)
+        self.width = self.right - self.left  # horizontal; inf for the extensions
+        self.flat = n == 0 or all(z == zs[0] for z in zs)
+        self.flat_z = zs[0] if n else 0.0
 
     def ahead(self, x):
         """Index of the segment ahead of x (x in [x_i, x_{i+1}) is segment i + 1)."""
@@ -208,6 +262,33 @@ class Terrain:
 
     def height(self, x):
         return self.line(self.ahead(x), x)
+
+    def cg(self, x, r):
+        """Rule 2: (z_cg, z_cg', winning feature) at x for launch radius r; the
+        features are the offset lines 0 .. n and the arcs n + 1 .. 2n."""
+        x = np.atleast_1d(np.asarray(x, dtype=float))
+        if self.flat:
+            return (np.full(x.shape, self.flat_z + r), np.zeros(x.shape),
+                    np.zeros(x.shape, dtype=np.int64))
+        k = np.arange(self.count)
+        lines = self.line(k[None, :], x[:, None]) + r * self.secant[None, :]
+        foot = x[:, None] + r * self.sine[None, :]
+        line_ok = (foot >= self.left[None, :]) & (foot <= self.right[None, :])
+        dx = x[:, None] - self.xs[None, :]
+        arc_ok = np.abs(dx) <= r
+        with np.errstate(invalid="ignore", divide="ignore"):
+            rise = np.sqrt(np.maximum(r * r - dx * dx, 0.0))
+            arcs = self.zs[None, :] + rise
+            arc_slope = -dx / rise
+        values = np.concatenate([np.where(line_ok, lines, -math.inf),
+                                 np.where(arc_ok, arcs, -math.inf)], axis=1)
+        slopes = np.concatenate([np.broadcast_to(self.slope[None, :], lines.shape),
+                                 arc_slope], axis=1)
+        top = values.max(axis=1)
+        tie = values == top[:, None]  # the larger slope among equal values
+        pick = np.where(tie, slopes, -math.inf).argmax(axis=1)
+        rows = np.arange(len(x))
+        return top, slopes[rows, pick], pick.astype(np.int64)
 
     def beyond(self, x):
         if len(self.xs) == 0:
@@ -241,13 +322,13 @@ def launch(vehicle, terrain, portal_angle, radius, t):
     """Rule 2: the launch state for an array of ejection times."""
     x_cg, v_cg, theta, omega = vehicle.state(t)
     release = theta + portal_angle
-    cg_segment = terrain.ahead(x_cg)
-    cg_slope = terrain.slope[cg_segment]
+    z_cg, cg_slope, cg_feature = terrain.cg(x_cg, radius)
     cos, sin = np.cos(release), np.sin(release)
     return Record(
-        theta=theta, x_cg=x_cg, cg_segment=cg_segment, cg_slope=cg_slope,
+        theta=theta, x_cg=x_cg, z_cg=z_cg, cg_feature=cg_feature, cg_slope=cg_slope,
+        ground_slope=terrain.slope[terrain.ahead(x_cg)],
         x=x_cg - radius * cos,  # eq. 9
-        z=terrain.line(cg_segment, x_cg) + radius * (1.0 + sin),  # eq. 10 over z_g(x_cg)
+        z=z_cg + radius * sin,  # eq. 10 over the CG's offset height
         vx=v_cg + omega * radius * sin,  # eq. 11
         vz=omega * radius * cos + v_cg * cg_slope)  # eq. 12 plus the CG's climb
 
@@ -282,11 +363,28 @@ def trajectory(terrain, g, friction, x0, z0, vx, vz):
     flight_segment = np.where(below, -1, flight_segment)
     land_x = x0 + vx * tau
     land_vx, land_vz = vx, vz - g * tau
-    up = vz > 0.0
-    peak = np.where(up, z0 + vz * vz / (2.0 * g), z0)
     throw = np.where(below, 0.0, land_x - x0)
-    max_height = np.where(below, 0.0, peak - ground0)
-    fall_height = np.where(below, 0.0, peak - terrain.height(land_x))
+
+    # Heights (rule 3b).  The clearance c + b tau - g tau^2 / 2 is concave on each
+    # segment: its greatest value is at tau = 0, at the landing (0), at a segment's
+    # stationary point b / g lying on that segment, or at a vertex crossing.
+    max_height = land_vz * land_vz / (2.0 * g)
+    stationary = b / g
+    with np.errstate(invalid="ignore"):
+        x_star = x0[:, None] + vx[:, None] * stationary
+        on_segment = (stationary >= 0.0) & (stationary <= tau[:, None]) \
+            & (x_star >= terrain.left[None, :]) & (x_star <= terrain.right[None, :])
+    apex = np.maximum(z0 - ground0, 0.0)
+    apex = np.maximum(apex, np.where(on_segment, c + b * b / (2.0 * g), -math.inf).max(axis=1))
+    if len(terrain.xs):
+        with np.errstate(invalid="ignore", divide="ignore"):
+            t_vertex = (terrain.xs[None, :] - x0[:, None]) / vx[:, None]
+            crossing = (vx[:, None] != 0.0) & (t_vertex >= 0.0) & (t_vertex <= tau[:, None])
+            at_vertex = z0[:, None] + vz[:, None] * t_vertex \
+                - 0.5 * g * t_vertex * t_vertex - terrain.zs[None, :]
+        apex = np.maximum(apex, np.where(crossing, at_vertex, -math.inf).max(axis=1))
+    apex_height = np.where(below, 0.0, apex)
+    fall_height = np.where(below, 0.0, z0 - terrain.height(land_x))
 
     # Landing: the segment in the direction of horizontal travel
     forward = land_vx >= 0.0
@@ -296,43 +394,136 @@ def trajectory(terrain, g, friction, x0, z0, vx, vz):
     v_t = (land_vx + land_vz * s) / sec  # v . (cos a, sin a)
     v_n = (land_vz - land_vx * s) / sec  # v . (-sin a, cos a)
     u = np.maximum(0.0, np.abs(v_t) - friction * np.abs(v_n))
-    direction = np.sign(v_t)
-
-    # Slide: segment by segment in the direction of v_t
-    energy = 0.5 * u * u
-    x = land_x.copy()
-    segment = np.where(direction >= 0.0, terrain.ahead(land_x), terrain.behind(land_x))
-    rest_x = np.where(direction == 0.0, land_x, math.nan)
-    touched = np.ones(len(x0), dtype=int)
-    rest_segment = np.where(direction == 0.0, land_segment, -1)
-    moving = direction != 0.0
-    for _ in range(terrain.count + 1):
-        if not moving.any():
-            break
-        slope, sec = terrain.slope[segment], terrain.secant[segment]
-        cos_b, sin_b = 1.0 / sec, direction * slope / sec
-        a = g * (friction * cos_b + sin_b)
-        with np.errstate(invalid="ignore"):
-            left = np.where(direction > 0.0, terrain.right[segment] - x,
-                            x - terrain.left[segment])
-            length = left * sec
-            stops = moving & (a > 0.0) & (energy <= a * length)
-            rest_x = np.where(stops, x + direction * (energy / a) * cos_b, rest_x)
-            rest_segment = np.where(stops, segment, rest_segment)
-            on = moving & ~stops
-            energy = np.where(on, energy - a * length, energy)
-        x = np.where(on, np.where(direction > 0.0, terrain.right[segment],
-                                  terrain.left[segment]), x)
-        segment = np.where(on, segment + direction.astype(int), segment)
-        touched = np.where(on, touched + 1, touched)
-        moving = on
-    if moving.any():
-        raise AssertionError("a slide that does not stop")
+    moving = u > 0.0
+    direction = np.where(moving, np.sign(v_t), np.where(forward, 1.0, -1.0))
+    segment = np.where(direction > 0.0, terrain.ahead(land_x), terrain.behind(land_x))
+    vertex = np.searchsorted(terrain.xs, land_x)  # the point at land_x, if any
+    on_vertex = (vertex < len(terrain.xs)) & \
+        (terrain.xs[np.minimum(vertex, max(len(terrain.xs) - 1, 0))] == land_x) \
+        if len(terrain.xs) else np.zeros(len(x0), dtype=bool)
+    out = slide(terrain, g, friction, land_x, direction, 0.5 * u * u,
+                np.where(moving, segment, land_segment), ~moving,
+                np.where(~moving & on_vertex, vertex, -1))
     return Record(below=below, tau=tau, flight_segment=flight_segment, land_x=land_x,
                   land_vx=land_vx, land_vz=land_vz, throw=throw, max_height=max_height,
-                  fall_height=fall_height, land_segment=land_segment, v_t=v_t, v_n=v_n,
-                  u=u, direction=direction, rest_x=rest_x, rest_segment=rest_segment,
-                  slide_segments=touched, beyond=terrain.beyond(rest_x))
+                  apex_height=apex_height, fall_height=fall_height,
+                  land_segment=land_segment, v_t=v_t, v_n=v_n, u=u, direction=direction,
+                  rest_x=out.rest_x, rest_segment=out.rest_segment,
+                  slide_segments=out.touched, reversals=out.reversals,
+                  concave_turns=out.turns, trapped=out.trapped, final_direction=out.d,
+                  beyond=terrain.beyond(out.rest_x))
+
+
+def slide(terrain, g, mu, x, d, energy, segment, check, vertex):
+    """Rule 5 for arrays of start states: x, direction d, E, segment k, whether the
+    at-rest check comes first (check) and at which vertex (vertex, -1 inside a
+    segment).  Only the unfinished samples are carried from step to step."""
+    n = len(x)
+    rest_x = np.full(n, math.nan)
+    rest_segment = np.full(n, -1, dtype=np.int64)
+    touched = np.ones(n, dtype=np.int64)
+    reversals = np.zeros(n, dtype=np.int64)
+    turns = np.zeros(n, dtype=np.int64)
+    trapped = np.zeros(n, dtype=bool)
+    final_d = np.zeros(n)
+    idx = np.arange(n)
+    X, D, E = (np.asarray(a, dtype=float).copy() for a in (x, d, energy))
+    K, C, V = np.asarray(segment).astype(np.int64), np.asarray(check).copy(), \
+        np.asarray(vertex).astype(np.int64)
+    slope, sec, xs = terrain.slope, terrain.secant, terrain.xs
+
+    def finish(mask, where_x, seg):
+        rest_x[idx[mask]] = where_x[mask]
+        rest_segment[idx[mask]] = seg[mask]
+        final_d[idx[mask]] = D[mask]
+
+    for _ in range(MAX_SLIDE_STEPS):
+        if not len(idx):
+            break
+        done = np.zeros(len(idx), dtype=bool)
+        # At rest inside a segment: stays if the segment holds, else slides downhill
+        inside = C & (V < 0)
+        s_k = slope[K]
+        holds = inside & (np.abs(s_k) <= mu)
+        finish(holds, X, K)
+        done |= holds
+        starts = inside & ~holds
+        D = np.where(starts, -np.sign(s_k), D)
+        # At rest at a vertex: the way d, else the way -d, if steeper than friction
+        at = C & (V >= 0)
+        j = np.maximum(V, 0)
+        top = terrain.count - 1
+        ahead = np.minimum(np.where(D > 0.0, j + 1, j), top)
+        behind = np.minimum(np.where(D > 0.0, j, j + 1), top)
+        first = at & (D * slope[ahead] < -mu)
+        second = at & ~first & (-D * slope[behind] < -mu)
+        stays = at & ~first & ~second
+        if stays.any():
+            finish(stays, xs[j] if len(xs) else X, ahead)
+        done |= stays
+        K = np.where(first, ahead, np.where(second, behind, K))
+        D = np.where(second, -D, D)
+        X = np.where(first | second, xs[j] if len(xs) else X, X)
+        E = np.where(C, 0.0, E)
+        C = np.zeros(len(idx), dtype=bool)
+        V = np.full(len(idx), -1, dtype=np.int64)
+
+        # One step on segment K
+        go = ~done
+        s_k, sec_k = slope[K], sec[K]
+        cos_b, sin_b = 1.0 / sec_k, D * s_k / sec_k
+        a = g * (mu * cos_b + sin_b)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            room = np.where(D > 0.0, terrain.right[K] - X, X - terrain.left[K])
+            length = room * sec_k
+            stops = go & (a > 0.0) & (E <= a * length)
+            x_stop = X + D * (E / a) * cos_b
+        steep = np.abs(s_k) > mu
+        rests = stops & ~steep
+        finish(rests, x_stop, K)
+        done |= rests
+        back = stops & steep
+        X = np.where(back, x_stop, X)
+        D = np.where(back, -D, D)
+        E = np.where(back, 0.0, E)
+        reversals[idx[back]] += 1
+        on = go & ~stops
+        with np.errstate(invalid="ignore"):
+            E = np.where(on, E - a * length, E)
+        X = np.where(on, np.where(D > 0.0, terrain.right[K], terrain.left[K]), X)
+        j = np.where(D > 0.0, K, K - 1)  # the vertex reached
+        nxt = np.where(on, K + D.astype(np.int64), K)
+        touched[idx[on]] += 1
+        delta = np.arctan(D * slope[nxt]) - np.arctan(D * s_k)
+        concave = on & (delta > 0.0)
+        with np.errstate(invalid="ignore"):
+            v = np.sqrt(2.0 * np.maximum(E, 0.0))
+            v_after = np.maximum(v * np.cos(delta) - mu * v * np.sin(delta), 0.0)
+        E = np.where(concave, 0.5 * v_after * v_after, E)
+        turns[idx[concave]] += 1
+        # Trap: both segments at the vertex rise away from it steeper than friction,
+        # and E climbs neither whole
+        s_ahead, s_behind = slope[nxt], s_k
+        with np.errstate(invalid="ignore"):
+            climb_ahead = g * (mu + D * s_ahead) * terrain.width[nxt]
+            climb_behind = g * (mu - D * s_behind) * terrain.width[K]
+            trap = on & (D * s_ahead > mu) & (-D * s_behind > mu) & \
+                (E < climb_ahead) & (E < climb_behind)
+        if trap.any():
+            finish(trap, X, nxt)
+            trapped[idx[trap]] = True
+        done |= trap
+        zero = on & ~trap & (E == 0.0)
+        C = zero
+        V = np.where(zero, j, -1)
+        K = nxt
+
+        keep = ~done
+        idx, X, D, E, K, C, V = (arr[keep] for arr in (idx, X, D, E, K, C, V))
+    if len(idx):
+        raise AssertionError(f"a slide that does not stop in {MAX_SLIDE_STEPS} steps")
+    return Record(rest_x=rest_x, rest_segment=rest_segment, touched=touched,
+                  reversals=reversals, turns=turns, trapped=trapped, d=final_d)
 
 
 def eject(vehicle, terrain, portal_angle, radius, friction, t):
@@ -357,11 +548,17 @@ def eject(vehicle, terrain, portal_angle, radius, friction, t):
 
 def regime(e):
     """One integer per sample naming the smooth piece of F it lies on: F is smooth
-    while none of these change (a change is a kink or a jump of F)."""
-    code = e.launch.cg_segment.astype(np.int64)
-    for part, size in ((e.below, 2), (e.flight_segment + 1, 16), (e.land_segment, 16),
-                       (e.direction + 1, 3), (e.u > 0.0, 2), (e.rest_segment + 1, 16),
-                       (e.v_n > 0.0, 2)):
+    while none of these change (a change is a kink or a jump of F).  The CG's winning
+    feature, launched below or not, the flight's segment, the landing segment, the
+    slide's start direction, sliding or not, the rest segment, the sign of v_n, the
+    counts of vertex crossings, reversals and concave turns, a trap, and the final
+    direction."""
+    code = np.asarray(e.launch.cg_feature, dtype=np.int64)
+    for part, size in ((e.below, 2), (e.flight_segment + 1, 32), (e.land_segment, 32),
+                       (e.direction + 1, 3), (e.u > 0.0, 2), (e.rest_segment + 1, 32),
+                       (e.v_n > 0.0, 2), (np.minimum(e.slide_segments, 63), 64),
+                       (np.minimum(e.reversals, 63), 64), (np.minimum(e.concave_turns, 63), 64),
+                       (e.trapped, 2), (e.final_direction + 1, 3)):
         code = code * size + np.asarray(part, dtype=np.int64)
     return code
 
@@ -461,6 +658,10 @@ def solve_corner(vehicle, terrain, occupant, radius, friction, points=SCAN_POINT
         near_miss=float(min(miss)) if miss else math.inf,
         vertex_gap=vertex_gap, jumps=int(len(jumps)), jumps_crossed=jumps_crossed,
         multi=int(np.count_nonzero(r.slide_segments >= 2)),
+        reversing=int(np.count_nonzero(r.reversals >= 1)),
+        turning=int(np.count_nonzero(r.concave_turns >= 1)),
+        trapped=int(np.count_nonzero(r.trapped)),
+        from_rest=int(np.count_nonzero(r.u == 0.0)),
         sloped=int(np.count_nonzero(r.launch.cg_slope != 0.0)),
         below=int(np.count_nonzero(r.below)),
         beyond=int(np.count_nonzero(r.beyond)),
@@ -468,15 +669,19 @@ def solve_corner(vehicle, terrain, occupant, radius, friction, points=SCAN_POINT
     rows = [{"t": float(roots[i]), "roll": float(r.launch.theta[i] / math.tau),
              "rest_x_m": float(r.rest_x[i]), "landing_x_m": float(r.land_x[i]),
              "throw_m": float(r.throw[i]), "max_height_m": float(r.max_height[i]),
+             "apex_height_m": float(r.apex_height[i]),
              "fall_height_m": float(r.fall_height[i]), "launched_below": bool(r.below[i]),
              "rest_beyond_terrain": bool(r.beyond[i]),
-             "slide_segments": int(r.slide_segments[i])} for i in range(len(roots))]
+             "slide_segments": int(r.slide_segments[i]),
+             "slide_reversals": int(r.reversals[i]),
+             "concave_turns": int(r.concave_turns[i])} for i in range(len(roots))]
     return rows, diag
 
 
 WORST_MIN = ("min_slope", "min_gap", "edge_gap", "kink_gap", "jump_gap", "ends_miss",
              "near_miss", "vertex_gap")
-TOTALS = ("jumps", "jumps_crossed", "multi", "sloped", "below", "beyond", "roots")
+TOTALS = ("jumps", "jumps_crossed", "multi", "reversing", "turning", "trapped", "from_rest",
+          "sloped", "below", "beyond", "roots")
 
 
 def solve_case(case, points=SCAN_POINTS):
@@ -595,6 +800,24 @@ def draw_terrain(rng, kind, d):
         start = -rng.uniform(5.0, 30.0)
         h = (x - start) * slope(rng, 0.08, 0.3)
         pts = [(start, -h), (x, 0.0), (x + rng.uniform(30.0, 80.0), rng.uniform(-3.0, 0.5))]
+    elif kind == "backslope":  # flat, a steep rise (1:1 to 1:1.5), flat on top
+        x = d + rng.uniform(25.0, 70.0)
+        h = rng.uniform(5.0, 12.0)
+        a = x + h / rng.uniform(0.67, 1.0)
+        pts = [(x, 0.0), (a, h), (a + rng.uniform(20.0, 50.0), h)]
+    elif kind == "drop":  # a steep drop (grade 0.7 to 1.5 down), then flat
+        x = rng.uniform(0.6, 1.2) * d
+        h = rng.uniform(4.0, 10.0)
+        a = x + h / rng.uniform(0.7, 1.5)
+        pts = [(-rng.uniform(5.0, 30.0), 0.0), (x, 0.0), (a, -h),
+               (a + rng.uniform(40.0, 100.0), -h)]
+    elif kind == "crest":  # a rise to a crest, then a fall: flights graze the crest
+        x = rng.uniform(0.6, 1.1) * d
+        h = rng.uniform(3.0, 7.0)
+        a = x + h / slope(rng, 0.15, 0.4)
+        low = rng.uniform(-2.0, 1.0)
+        b = a + (h - low) / slope(rng, 0.3, 0.8)
+        pts = [(x, 0.0), (a, h), (b, low), (b + rng.uniform(20.0, 60.0), low)]
     else:  # "multi": a random walk of 5 or 6 points over the path and beyond
         n = rng.choice((5, 6))
         x = rng.uniform(-30.0, 0.3 * d)
@@ -652,56 +875,64 @@ def draw_case_text(rng, name, kind, si, inches):
                          f"{w.radius(round(min(60.0, low + rng.uniform(3.0, 6.0)), 2))}]")
         else:
             lines.append(f"    launch_radius: {w.radius(round(low, 2))}")
-        mu = rng.uniform(0.4, 0.68)
+        steep = kind in STEEP_KINDS  # friction below the steep pieces' grades
+        mu = rng.uniform(0.4, 0.55) if steep else rng.uniform(0.4, 0.68)
         if rng.random() < 0.75:
-            lines.append(f"    slide_friction: [{fmt(mu, 3)}, "
-                         f"{fmt(min(0.8, mu + rng.uniform(0.06, 0.15)), 3)}]")
+            high = min(0.65, mu + rng.uniform(0.06, 0.12)) if steep \
+                else min(0.8, mu + rng.uniform(0.06, 0.15))
+            lines.append(f"    slide_friction: [{fmt(mu, 3)}, {fmt(high, 3)}]")
         else:
             lines.append(f"    slide_friction: {fmt(mu, 3)}")
         lines.append(f"    rest_position: REST_{oid}")  # chosen by `add_rest`
-    return "\n".join(lines) + "\n", Record(d_ft=d_ft, si=si, below=kind.startswith("slope"))
+    return "\n".join(lines) + "\n", Record(d_ft=d_ft, si=si, near=kind.startswith("slope"),
+                                          reversals=kind == "backslope")
 
 
 def add_rest(rng, text, facts):
     """Replaces each REST_<id> placeholder with a rest position that every corner
-    reaches, at least MIN_VERTEX_GAP from every vertex, the best of a few random
-    levels by the number of crossings (with facts.below, first by the number of
-    crossings launched below the ground); None if there is none."""
+    reaches, at least MIN_VERTEX_GAP from every vertex and not on a segment steeper
+    than the friction of any corner (no root can rest there), the best of a few
+    random levels by the number of crossings (with facts.reversals, first by the
+    number of crossings after a reversal, half the levels drawn among the rest
+    positions reached after one); None if there is none."""
     w = Writer(facts.si)
     case = load_case_text(text.replace("REST_1L", "0 m").replace("REST_2R", "0 m"))
-    vertices = case.terrain.xs / FOOT
+    terrain = case.terrain
+    vertices = terrain.xs / FOOT
     s = np.linspace(0.0, 1.0, COARSE_POINTS)
     for occupant in case.occupants:
-        curves, below = [], []
+        curves, frictions, wanted = [], [], []
         for _, drag, radius, friction in corners(case, occupant):
             v = Vehicle(case, drag)
-            e = eject(v, case.terrain, occupant.portal_angle, radius, friction, v.t_roll * s * s)
+            e = eject(v, terrain, occupant.portal_angle, radius, friction, v.t_roll * s * s)
             curves.append(e.rest_x / FOOT)
-            below.append(e.below[:-1] & e.below[1:])
-        nearest = 0.4 * facts.d_ft if facts.below else facts.d_ft + 10.0
+            frictions.append(friction)
+            wanted.append((e.reversals[:-1] > 0) & (e.reversals[1:] > 0))
+        nearest = 0.4 * facts.d_ft if facts.near else facts.d_ft + 10.0
         low = max(max(c.min() for c in curves), nearest) + 0.5
         high = min(min(c.max() for c in curves), facts.d_ft + 110.0) - 0.5
         if low >= high:
             return None
-        # With facts.below, half the candidates are rest positions some corner reaches
-        # from a launch below the ground
-        reached = np.concatenate([c[1:][b] for c, b in zip(curves, below)]) if facts.below \
-            else np.array([])
+        reached = np.concatenate([c[1:][w] for c, w in zip(curves, wanted)]) \
+            if facts.reversals else np.array([])
         reached = reached[(reached > low) & (reached < high)]
         best = None
-        for i in range(24 if facts.below else 12):
+        for i in range(24 if facts.reversals else 12):
             if i % 2 and len(reached):
                 level = round(float(reached[rng.randrange(len(reached))]), 2)
             else:
                 level = round(rng.uniform(low, high), 2)
             if len(vertices) and np.abs(vertices - level).min() < MIN_VERTEX_GAP / FOOT + 0.05:
                 continue
+            grade = abs(float(terrain.slope[terrain.ahead(np.array([level * FOOT]))][0]))
+            if grade > min(frictions):
+                continue
             crossings = [np.diff(np.sign(c - level)) != 0 for c in curves]
             counts = [int(np.count_nonzero(x)) for x in crossings]
             score = (min(counts), sum(counts))
-            if facts.below:
+            if facts.reversals:
                 score = (min(min(counts), 2),
-                         sum(int(np.count_nonzero(x & b)) for x, b in zip(crossings, below)))\
+                         sum(int(np.count_nonzero(x & w)) for x, w in zip(crossings, wanted)))\
                     + score
             if best is None or score > best[0]:
                 best = (score, level)
@@ -715,8 +946,12 @@ def add_rest(rng, text, facts):
 KINDS = [("ditch", False, False), ("ditch", True, False), ("wide-ditch", False, False),
          ("wide-ditch", True, True), ("down", False, False), ("slope-down", True, False),
          ("up", False, True), ("slope-up", False, False), ("berm", False, False),
-         ("multi", False, False), ("multi", True, False), ("multi-long", False, False)]
-MIN_BELOW = 4  # roots launched below the ground, in each slope-* case
+         ("multi", False, False), ("multi", True, False), ("multi-long", False, False),
+         ("backslope", False, False), ("backslope", True, False),
+         ("drop", False, True), ("drop", True, False), ("crest", False, False),
+         ("crest", True, True)]
+STEEP_KINDS = {"backslope", "drop", "crest"}  # slide friction 0.4 to 0.65
+MIN_REVERSING = 3  # roots that slide up a backslope and back, in each backslope case
 
 
 def generate():
@@ -736,14 +971,14 @@ def generate():
             case = load_case_text(text)
             _, rough = solve_case(case, COARSE_POINTS * 2 + 1)
             if fragile(rough) is not None or rough.roots < MIN_ROOTS_PER_CORNER * rough.corners \
-                    or (facts.below and rough.below < MIN_BELOW):
+                    or (facts.reversals and rough.reversing < MIN_REVERSING):
                 continue
             table, worst = solve_case(case)
             why = fragile(worst)
             if why is None and worst.roots < MIN_ROOTS_PER_CORNER * worst.corners:
                 why = f"fewer than {MIN_ROOTS_PER_CORNER} roots per corner on average"
-            if why is None and facts.below and worst.below < MIN_BELOW:
-                why = "too few roots launched below the ground"
+            if why is None and facts.reversals and worst.reversing < MIN_REVERSING:
+                why = "too few roots after a reversal"
             if why is None:
                 break
         else:
@@ -755,23 +990,29 @@ def generate():
         grand.corners += worst.corners
         print(f"{name}: {kind}, attempt {attempt}, {worst.corners} corners, "
               f"{worst.roots} roots (min {worst.min_roots}/corner), {worst.multi} multi-segment "
-              f"slides, {worst.sloped} sloped launches, {worst.below} below; min gap "
+              f"slides, {worst.reversing} reversing, {worst.turning} concave turns, "
+              f"{worst.trapped} trapped, {worst.sloped} sloped launches, {worst.below} below; min gap "
               f"{worst.min_gap:.4f} s, kink {worst.kink_gap:.4f} s, jump {worst.jump_gap:.4f} s, "
               f"min |dF/dt| {worst.min_slope:.3f} m/s, near miss "
               f"{min(worst.near_miss, worst.ends_miss):.3f} m "
               f"({time.perf_counter() - started:.0f} s)", flush=True)
     (DATA / EXPECTED).write_text(json.dumps(expected, indent=1) + "\n", encoding="utf-8")
     print(f"wrote {len(KINDS)} cases and {DATA / EXPECTED}: {grand.corners} corners, "
-          f"{grand.roots} roots, {grand.multi} multi-segment slides, {grand.sloped} sloped "
-          f"launches, {grand.below} launched below, {grand.beyond} beyond the terrain")
+          f"{grand.roots} roots, {grand.multi} multi-segment slides, {grand.reversing} with a "
+          f"reversal, {grand.turning} with a concave turn, {grand.trapped} trapped, "
+          f"{grand.sloped} sloped launches, {grand.below} launched below, {grand.beyond} beyond "
+          f"the terrain")
 
 
 # ==== Self-test
 
 def self_test():
-    """(a) constant terrain equals the paper (base.eject); (b) hand-computed slides over
-    several segments; (c) a landing exactly on a vertex; (d) a launch below ground;
-    (e) random launches against brute force; (f) the ground's conventions."""
+    """(a) constant terrain equals the paper (base.eject); (b) hand-computed slides with
+    concave and convex turns; (c) a landing exactly on a vertex; (d) a launch below the
+    ground, and launches from the CG's offset never below it; (g) reversals, traps,
+    starts from rest; (h) the CG's offset height: a slope, a convex arc, a concave
+    intersection and its tie; (e) random launches and offsets against brute force;
+    (f) the ground's conventions."""
     problems = []
 
     def close(a, b, what, tol=1e-12):
@@ -782,6 +1023,11 @@ def self_test():
     def same(a, b, what):
         if a != b:
             problems.append(f"{what}: {a!r} != {b!r}")
+
+    def counts(r, segments, reversals, turns, what, trapped=False):
+        same((int(r.slide_segments[0]), int(r.reversals[0]), int(r.concave_turns[0]),
+              bool(r.trapped[0])), (segments, reversals, turns, trapped),
+             f"{what} (segments, reversals, concave turns, trapped)")
 
     # (a) Flat ground at any constant height, with or without points, is eqs. 9 to 21.
     paper = load_case_text("title: t\nvehicle:\n  roll_distance: 106 ft\n  rolls: 4\n"
@@ -794,6 +1040,8 @@ def self_test():
             Terrain([(-10.0, -2.0), (30.0, -2.0), (60.0, -2.0)]),
             Terrain([(0.0, 3.5 * FOOT), (200.0, 3.5 * FOOT)])]
     for terrain in flat:
+        same(terrain.flat, True, "(a) a constant terrain is flat")
+        lift = terrain.flat_z
         for occupant in paper.occupants:
             for code, drag, radius, mu in corners(paper, occupant):
                 vehicle = Vehicle(paper, drag)
@@ -811,45 +1059,53 @@ def self_test():
                     close(e.tau[i], p.time_in_air, f"{where} t={t} time in air (eq. 16)")
                     close(e.land_vx[i], p.land_vx, f"{where} t={t} landing v_x (eq. 15)")
                     close(-e.land_vz[i], p.land_vz, f"{where} t={t} landing v_z (eq. 14)")
-                    # eq. 13 for an upward launch; a downward one reports its launch height
+                    # eq. 13 for upward and downward launches alike
+                    close(e.max_height[i], p.max_height, f"{where} t={t} max height (eq. 13)")
                     up = p.vz > 0.0
-                    close(e.max_height[i], p.max_height if up else p.z0,
-                          f"{where} t={t} max height")
-                    close(e.fall_height[i], p.max_height if up else p.z0,
-                          f"{where} t={t} fall height")
+                    close(e.apex_height[i], p.max_height if up else p.z0,
+                          f"{where} t={t} apex height")
+                    close(e.fall_height[i], p.z0, f"{where} t={t} fall height")
                     close(e.launch.x[i], p.x0, f"{where} t={t} launch x (eq. 9)")
+                    close(e.launch.z[i] - lift, p.z0, f"{where} t={t} launch z (eq. 10)")
                     close(e.launch.vz[i], p.vz, f"{where} t={t} launch v_z (eq. 12)")
+                    same((int(e.reversals[i]), int(e.concave_turns[i]), bool(e.trapped[i])),
+                         (0, 0, False), f"{where} t={t} no reversal, turn or trap")
                     if not len(terrain.xs):  # (points make segments, even collinear)
                         same(int(e.slide_segments[i]), 1, f"{where} t={t} slide segments")
 
     g = 8.0  # exact arithmetic in the hand examples below
-    # (b1) Terrain (0, 0), (10, 0), (20, 5): flat, then uphill at grade 1/2.
-    #      Launch at (0, 4) with v = (9, 0), g = 8, mu = 1/2: tau = 1, landing at x = 9,
-    #      v = (9, -8) on the flat: u = 9 - 4 = 5, E = 12.5.  Flat 1 m left: a = 4,
-    #      a L = 4 < 12.5, E = 8.5 at x = 10.  Uphill: cos b = 2/sqrt5, sin b = 1/sqrt5,
-    #      a = 8 (1/sqrt5 + 1/sqrt5) = 16/sqrt5, L = 5 sqrt5, a L = 80 > 8.5: it stops
-    #      E/a = 8.5 sqrt5/16 along the ground, 8.5/8 = 1.0625 horizontally: rest 11.0625,
-    #      two segments.
+    # (b1) A concave turn.  Terrain (0, 0), (10, 0), (20, 5): flat, then uphill at
+    #      grade 1/2.  Launch at (0, 4) with v = (9, 0), g = 8, mu = 1/2: tau = 1,
+    #      landing at x = 9, v = (9, -8) on the flat: u = 9 - 4 = 5, E = 12.5.  Flat 1 m
+    #      left: a = 4, a L = 4 < 12.5, E = 8.5 at x = 10.  The turn: delta = atan(1/2),
+    #      cos = 2/sqrt5, sin = 1/sqrt5: v' = v (2 - 1/2)/sqrt5, E = 8.5 * 2.25/5 = 3.825.
+    #      Uphill: a = 16/sqrt5, a L = 80 > 3.825: it stops 3.825/8 = 0.478125
+    #      horizontally on, where |s| = 1/2 <= mu holds it: rest 10.478125, two segments,
+    #      one concave turn.  Max height v_z,land^2/2g = 4, apex 4, fall 4.
     r = trajectory(Terrain([(0.0, 0.0), (10.0, 0.0), (20.0, 5.0)]), g, 0.5, 0.0, 4.0, 9.0, 0.0)
     close(r.tau[0], 1.0, "(b1) time in air")
     close(r.land_x[0], 9.0, "(b1) landing x")
     close(r.u[0], 5.0, "(b1) slide speed")
-    close(r.rest_x[0], 11.0625, "(b1) rest x")
-    same(int(r.slide_segments[0]), 2, "(b1) slide segments")
+    close(r.rest_x[0], 10.478125, "(b1) rest x")
+    counts(r, 2, 0, 1, "(b1)")
     close(r.fall_height[0], 4.0, "(b1) fall height")
-    # (b2) Terrain (0, 0), (10, 0), (12, -2), (20, -2): the same landing, then a 45 deg
-    #      drop steeper than the friction angle: a = 8 (0.5 - 1)/sqrt2 = -2 sqrt2,
-    #      L = 2 sqrt2, E = 8.5 + 8 = 16.5 at x = 12; flat: a = 4, L = 8, a L = 32 > 16.5:
-    #      16.5/4 = 4.125 on: rest 16.125, three segments, within the terrain.
+    close(r.max_height[0], 4.0, "(b1) max height")
+    close(r.apex_height[0], 4.0, "(b1) apex height")
+    # (b2) Terrain (0, 0), (10, 0), (12, -2), (20, -2): the same landing, a convex turn
+    #      at x = 10 (nothing lost), a 45 deg drop steeper than the friction angle:
+    #      a = 8 (0.5 - 1)/sqrt2 = -2 sqrt2, L = 2 sqrt2, E = 8.5 + 8 = 16.5 at x = 12;
+    #      the concave turn of 45 deg there: v' = v (1 - 1/2)/sqrt2, E = 16.5/8 = 2.0625;
+    #      flat: a = 4: 2.0625/4 = 0.515625 on: rest 12.515625, three segments, one
+    #      concave turn, within the terrain.
     ditch = [(0.0, 0.0), (10.0, 0.0), (12.0, -2.0), (20.0, -2.0)]
     r = trajectory(Terrain(ditch), g, 0.5, 0.0, 4.0, 9.0, 0.0)
-    close(r.rest_x[0], 16.125, "(b2) rest x")
-    same(int(r.slide_segments[0]), 3, "(b2) slide segments")
+    close(r.rest_x[0], 12.515625, "(b2) rest x")
+    counts(r, 3, 0, 1, "(b2)")
     same(bool(r.beyond[0]), False, "(b2) rest beyond terrain")
-    # (b3) The mirror image of (b2), travelling towards -x: rest at -16.125.
+    # (b3) The mirror image of (b2), travelling towards -x: rest at -12.515625.
     r = trajectory(Terrain([(-x, z) for x, z in reversed(ditch)]), g, 0.5, 0.0, 4.0, -9.0, 0.0)
-    close(r.rest_x[0], -16.125, "(b3) rest x (mirrored)")
-    same(int(r.slide_segments[0]), 3, "(b3) slide segments")
+    close(r.rest_x[0], -12.515625, "(b3) rest x (mirrored)")
+    counts(r, 3, 0, 1, "(b3)")
     close(r.throw[0], -9.0, "(b3) throw (signed)")
 
     # (c) Terrain (10, 0), (20, -5): flat to x = 10, then downhill at grade -1/2.
@@ -857,69 +1113,190 @@ def self_test():
     #     vertex x = 10 with v = (10, -8); travelling +x, the slope is the segment ahead:
     #     cos a = 2/sqrt5, sin a = -1/sqrt5, v_t = 28/sqrt5, v_n = -6/sqrt5.  mu = 3/4:
     #     u = 23.5/sqrt5, E = 55.225.  Downhill: a = 8 (1.5 - 1)/sqrt5 = 4/sqrt5,
-    #     L = 5 sqrt5, a L = 20: E = 35.225 at x = 20, then the flat extension: a = 6,
-    #     35.225/6 on: rest 25.8708333..., two segments, beyond the terrain.  (Taking the
-    #     flat segment behind would give u = 4 and rest 11.333...)
+    #     L = 5 sqrt5, a L = 20: E = 35.225 at x = 20; onto the flat extension a concave
+    #     turn of atan(1/2): v' = v (2 - 3/4)/sqrt5, E = 35.225 * 1.5625/5 = 11.0078125;
+    #     a = 6: 11.0078125/6 on: rest 21.834635416..., two segments, beyond the
+    #     terrain.  (Taking the flat segment behind would give u = 4 and rest 11.333...)
     r = trajectory(Terrain([(10.0, 0.0), (20.0, -5.0)]), g, 0.75, 0.0, 4.0, 10.0, 0.0)
     same(float(r.land_x[0]), 10.0, "(c) landing exactly on the vertex")
     close(r.v_t[0], 28.0 / math.sqrt(5.0), "(c) tangential landing speed")
     close(r.v_n[0], -6.0 / math.sqrt(5.0), "(c) normal landing speed")
     close(r.u[0], 23.5 / math.sqrt(5.0), "(c) slide speed")
-    close(r.rest_x[0], 20.0 + 35.225 / 6.0, "(c) rest x")
-    same(int(r.slide_segments[0]), 2, "(c) slide segments")
+    close(r.rest_x[0], 20.0 + 11.0078125 / 6.0, "(c) rest x")
+    counts(r, 2, 0, 1, "(c)")
     same(bool(r.beyond[0]), True, "(c) rest beyond terrain")
     close(r.fall_height[0], 4.0, "(c) fall height")
     # (c2) The mirror image of (c), travelling -x: terrain (-20, -5), (-10, 0), launch at
     #     (0, 4) with v = (-10, 0).  It lands exactly on the vertex x = -10, and going -x
-    #     the slope is the segment behind (downhill towards -x): rest -25.8708333...
+    #     the slope is the segment behind (downhill towards -x): rest -21.834635416...
     r = trajectory(Terrain([(-20.0, -5.0), (-10.0, 0.0)]), g, 0.75, 0.0, 4.0, -10.0, 0.0)
     same(float(r.land_x[0]), -10.0, "(c2) landing exactly on the vertex, going -x")
-    close(r.rest_x[0], -20.0 - 35.225 / 6.0, "(c2) rest x")
+    close(r.rest_x[0], -20.0 - 11.0078125 / 6.0, "(c2) rest x")
 
     # (d) Terrain (0, 0), (10, 5): uphill at grade 1/2.  Launch at (4, 1), below the
     #     ground (2 there), v = (6, 2), g = 8, mu = 1/2: lands at once at x = 4 with the
     #     launch velocity; v_t = 14/sqrt5, v_n = -2/sqrt5, u = 13/sqrt5, E = 16.9; uphill
     #     a = 16/sqrt5, 6 m left: L = 3 sqrt5, a L = 48 > 16.9: 16.9/8 = 2.1125 on:
-    #     rest 6.1125; throw, max height and fall height 0.
+    #     rest 6.1125; throw, apex height and fall height 0, max height 2^2/16 = 0.25.
     hill = Terrain([(0.0, 0.0), (10.0, 5.0)])
     r = trajectory(hill, g, 0.5, 4.0, 1.0, 6.0, 2.0)
     same(bool(r.below[0]), True, "(d) launched below")
     same(float(r.tau[0]), 0.0, "(d) time in air")
     same(float(r.land_x[0]), 4.0, "(d) landing x")
-    same((float(r.throw[0]), float(r.max_height[0]), float(r.fall_height[0])),
-         (0.0, 0.0, 0.0), "(d) throw, max height, fall height")
+    same((float(r.throw[0]), float(r.apex_height[0]), float(r.fall_height[0])),
+         (0.0, 0.0, 0.0), "(d) throw, apex height, fall height")
+    close(r.max_height[0], 0.25, "(d) max height")
     close(r.rest_x[0], 6.1125, "(d) rest x")
-    same(int(r.slide_segments[0]), 1, "(d) slide segments")
+    counts(r, 1, 0, 0, "(d)")
     r = trajectory(hill, g, 0.5, 4.0, 2.0, 6.0, 2.0)  # exactly at the ground: below too
     same(bool(r.below[0]), True, "(d) launched at the ground")
-    # ... and through the vehicle: an occupant released downward on a down slope
-    down = Terrain([(0.0, 0.0), (40.0, -20.0)])
-    vehicle = Vehicle(paper, 0.4)
-    ts = np.linspace(0.0, vehicle.t_roll, 20001)
-    e = eject(vehicle, down, base.PORTAL_ANGLE["trailing"], 1.2, 0.6, ts)
-    if not e.below.any():
-        problems.append("(d) no launch below the ground on a slope")
-    zg = down.height(e.launch.x)
-    same(bool(np.all(e.below == (e.launch.z <= zg))), True, "(d) below means z_L <= z_g(x_L)")
-    same(bool(np.all(e.throw[e.below] == 0.0)), True, "(d) no throw when below")
-    # The CG follows the ground: on the slope z_L - r (1 + sin) = z_g(x_cg)
-    lift = e.launch
-    release = lift.theta + base.PORTAL_ANGLE["trailing"]
-    close(float(np.max(np.abs(lift.z - 1.2 * (1 + np.sin(release)) - down.height(lift.x_cg)))),
-          0.0, "(d) CG at z_g(x_cg) + r", 1e-12)
+    # ... and through the vehicle: with the CG on the ground's offset, no launch point
+    # is below the ground but by rounding, on a down slope and over a V and a crest
+    for pts in ([(0.0, 0.0), (40.0, -20.0)], [(0.0, 0.0), (20.0, -8.0), (30.0, 5.0)],
+                [(10.0, 0.0), (15.0, 3.0), (21.0, -4.0), (60.0, -4.0)]):
+        terrain = Terrain(pts)
+        vehicle = Vehicle(paper, 0.4)
+        ts = np.linspace(0.0, vehicle.t_roll, 20001)
+        for side in ("leading", "trailing"):
+            e = eject(vehicle, terrain, base.PORTAL_ANGLE[side], 1.2, 0.6, ts)
+            clearance = e.launch.z - terrain.height(e.launch.x)
+            if clearance.min() < -1e-12:
+                problems.append(f"(d) a launch {clearance.min():.3e} m below the ground")
+            lift = e.launch
+            release = lift.theta + base.PORTAL_ANGLE[side]
+            close(float(np.max(np.abs(lift.z - 1.2 * np.sin(release) - lift.z_cg))), 0.0,
+                  "(d) z_L = z_cg + r sin", 1e-12)
+
+    # (g1) A reversal on a steep backslope.  Terrain (0, 0), (10, 0), (14, 4), (30, 4):
+    #      a 45 deg wall 4 high.  The landing of (b1), E = 8.5 at x = 10; the concave turn
+    #      of 45 deg: v' = v (1 - 1/2)/sqrt2, E = 8.5/8 = 1.0625.  Up the wall:
+    #      a = 8 (1/2 + 1)/sqrt2 = 6 sqrt2, a L = 48: it stops 1.0625/12 horizontally on;
+    #      |s| = 1 > mu, so it reverses there (E = 0) and slides back down: a = -2 sqrt2
+    #      over 1.0625/12 sqrt2: E = 1.0625/3 at x = 10; the concave turn (going -x, from
+    #      -45 deg to 0) leaves E = 1.0625/24; flat a = 4: 1.0625/96 back from x = 10.
+    #      Rest 10 - 1.0625/96, three segments (two crossings), one reversal, two turns.
+    wall = Terrain([(0.0, 0.0), (10.0, 0.0), (14.0, 4.0), (30.0, 4.0)])
+    r = trajectory(wall, g, 0.5, 0.0, 4.0, 9.0, 0.0)
+    close(r.rest_x[0], 10.0 - 1.0625 / 96.0, "(g1) rest x after a reversal")
+    counts(r, 3, 1, 2, "(g1)")
+    same(float(r.final_direction[0]), -1.0, "(g1) resting going -x")
+    # (g2) A V-shaped trap.  Terrain (-10, 5), (0, 0), (10, 5): grades -1/2 and +1/2,
+    #      mu = 0.4 < 1/2, g = 8.  Launch at (-2, 2) with v = (0, 0): tau = 1/2, landing
+    #      at x = -2 (ground 1) with v = (0, -4); sec = sqrt5/2: v_t = 4/sqrt5,
+    #      v_n = -8/sqrt5, u = 0.8/sqrt5, E = 0.064, sliding +x downhill: a = -1.6/sqrt5,
+    #      L = sqrt5: E = 1.664 at x = 0.  The concave turn delta = 2 atan(1/2):
+    #      cos = 0.6, sin = 0.8: v' = v (0.6 - 0.32), E = 1.664 * 0.0784 = 0.1304576.
+    #      Both sides rise steeper than friction and E < 8 (0.4 + 0.5) 10 = 72 climbs
+    #      neither: it rests at x = 0 (trapped), two segments, one concave turn.
+    vee = Terrain([(-10.0, 5.0), (0.0, 0.0), (10.0, 5.0)])
+    r = trajectory(vee, g, 0.4, -2.0, 2.0, 0.0, 0.0)
+    close(r.u[0], 0.8 / math.sqrt(5.0), "(g2) slide speed")
+    same(float(r.rest_x[0]), 0.0, "(g2) trapped at the bottom of the V")
+    counts(r, 2, 0, 1, "(g2)", trapped=True)
+    # ... and with friction 0.6 the V's sides hold: E = 0.064 -> u^2/2 with
+    #     u = 4/sqrt5 - 0.6 * 8/sqrt5 < 0: no slide, at rest on a side that holds it
+    r = trajectory(vee, g, 0.6, -2.0, 2.0, 0.0, 0.0)
+    same((float(r.u[0]), float(r.rest_x[0])), (0.0, -2.0), "(g2) at rest on a side")
+    # (g3) A start from rest on a steep piece.  Terrain (0, 0), (10, 10): grade 1,
+    #      mu = 1/2, g = 8.  Launch at (3, 6) with v = (4, 0): tau = 1/2, landing at
+    #      x = 5 (ground 5) with v = (4, -4), normal to the slope: v_t = 0, u = 0.  At
+    #      rest inside a segment steeper than friction it slides down from rest:
+    #      a = -2 sqrt2 over 5 sqrt2: E = 20 at x = 0; the concave turn of 45 deg:
+    #      E = 20/8 = 2.5; flat a = 4: 0.625 on: rest -0.625, beyond the terrain, two
+    #      segments, one concave turn.
+    r = trajectory(Terrain([(0.0, 0.0), (10.0, 10.0)]), g, 0.5, 3.0, 6.0, 4.0, 0.0)
+    close(r.land_x[0], 5.0, "(g3) landing x")
+    same(float(r.u[0]), 0.0, "(g3) no slide speed")
+    close(r.rest_x[0], -0.625, "(g3) rest x after a start from rest")
+    counts(r, 2, 0, 1, "(g3)")
+    same(bool(r.beyond[0]), True, "(g3) rest beyond terrain")
+    # (g4) A start from rest at a vertex.  Terrain (0, 0), (10, 0), (14, -4), (30, -4):
+    #      launch at (6, 4) with v = (4, 0): tau = 1, landing exactly on x = 10 with
+    #      v = (4, -8); going +x the segment ahead (45 deg down): v_t = 12/sqrt2,
+    #      v_n = -4/sqrt2, mu = 3: u = 0.  The segment ahead descends steeper than
+    #      friction?  -1 < -3 no; behind (flat) neither: it rests at x = 10.
+    #      With mu = 1/2 on the same landing u = 10/sqrt2 > 0 (a slide, no start
+    #      from rest): E = 25 going down, a = -2 sqrt2 over 4 sqrt2: E = 41 at x = 14,
+    #      the concave turn: E = 41/8; flat a = 4: rest 14 + 41/32.
+    step = Terrain([(0.0, 0.0), (10.0, 0.0), (14.0, -4.0), (30.0, -4.0)])
+    r = trajectory(step, g, 3.0, 6.0, 4.0, 4.0, 0.0)
+    same((float(r.land_x[0]), float(r.u[0]), float(r.rest_x[0])), (10.0, 0.0, 10.0),
+         "(g4) at rest on the vertex")
+    r = trajectory(step, g, 0.5, 6.0, 4.0, 4.0, 0.0)
+    close(r.rest_x[0], 14.0 + 41.0 / 32.0, "(g4) rest x over the edge")
+    counts(r, 2, 0, 1, "(g4)")
+    # (g5) Terrain (0, 0), (10, 4), (14, 0), (30, 0), mu = 0.9, an occupant starting at
+    #      rest at the crest x = 10 (slide's own entry, d = +1): the segment ahead (grade
+    #      -1) descends steeper than friction: a = 8 (0.9 - 1)/sqrt2 over 4 sqrt2:
+    #      E = 3.2 at x = 14; the concave turn of 45 deg: v' = v (1 - 0.9)/sqrt2,
+    #      E = 3.2 * 0.01/2 = 0.016; flat a = 7.2: rest 14 + 0.016/7.2.
+    crest = Terrain([(0.0, 0.0), (10.0, 4.0), (14.0, 0.0), (30.0, 0.0)])
+    out = slide(crest, g, 0.9, np.array([10.0]), np.array([1.0]), np.array([0.0]),
+                np.array([2]), np.array([True]), np.array([1]))
+    close(out.rest_x[0], 14.0 + 0.016 / 7.2, "(g5) rest x from rest at a crest", 1e-10)
+    same((int(out.touched[0]), int(out.turns[0])), (2, 1), "(g5) segments, turns")
+    #      ... and going -x from the same vertex (d = -1): the segment in -x (grade 0.4
+    #      up towards +x) rises 0.4 away going -x? -(-1)(0.4) = 0.4: no; the segment in
+    #      +x (-d s = -1 < -0.9) descends: it turns round and goes the same way.
+    out = slide(crest, g, 0.9, np.array([10.0]), np.array([-1.0]), np.array([0.0]),
+                np.array([1]), np.array([True]), np.array([1]))
+    close(out.rest_x[0], 14.0 + 0.016 / 7.2, "(g5) rest x turning round", 1e-10)
+
+    # (h1) The CG on a slope: terrain (0, 0), (100, 75), grade 3/4, sec 5/4, r = 1: at
+    #      x = 50 (foot of the normal at 50.6, on the segment) z_cg = 37.5 + 1.25 with
+    #      slope 3/4.  Launch with x_cg = 50, v_cg = 4, theta + phi = 90 deg, omega = 2:
+    #      x_L = 50, z_L = 39.75, v_x = 4 + 2 = 6, v_z = 0 + 4 * 3/4 = 3.
+    ramp = Terrain([(0.0, 0.0), (100.0, 75.0)])
+    z, sl, _ = ramp.cg(np.array([50.0]), 1.0)
+    close(z[0], 38.75, "(h1) z_cg on a slope")
+    same(float(sl[0]), 0.75, "(h1) z_cg' on a slope")
+    stub = Record(state=lambda t: (np.array([50.0]), np.array([4.0]), np.array([0.0]),
+                                   np.array([2.0])))
+    lift = launch(stub, ramp, math.pi / 2.0, 1.0, np.array([0.0]))
+    close(lift.x[0], 50.0, "(h1) launch x")
+    close(lift.z[0], 39.75, "(h1) launch z")
+    close(lift.vx[0], 6.0, "(h1) launch v_x")
+    close(lift.vz[0], 3.0, "(h1) launch v_z")
+    # (h2) Over a convex vertex: terrain (0, 0), (10, 0), (20, -10), r = 1.  At x = 10.5
+    #      the flat's offset ends at x = 10, the 45 deg fall's starts at 10 + 1/sqrt2:
+    #      only the arc about (10, 0) is valid: z_cg = sqrt(1 - 1/4) = sqrt3/2, slope
+    #      -0.5/(sqrt3/2) = -1/sqrt3.  At x = 11 the fall's line: -1 + sqrt2 (the arc:
+    #      0, lower), slope -1; at x = 9.5 the flat: 1, slope 0.
+    edge = Terrain([(0.0, 0.0), (10.0, 0.0), (20.0, -10.0)])
+    z, sl, feature = edge.cg(np.array([10.5, 11.0, 9.5]), 1.0)
+    close(z[0], math.sqrt(3.0) / 2.0, "(h2) z_cg on the arc")
+    close(sl[0], -1.0 / math.sqrt(3.0), "(h2) z_cg' on the arc")
+    same(int(feature[0]), edge.count + 1, "(h2) the arc about the second point wins")
+    close(z[1], math.sqrt(2.0) - 1.0, "(h2) z_cg past the arc")
+    same((float(sl[1]), float(z[2]), float(sl[2])), (-1.0, 1.0, 0.0), "(h2) lines")
+    # (h3) At a concave intersection: terrain (0, 0), (10, 0), (14, 3), (40, 3), grade
+    #      3/4 (sec 5/4), r = 3.  The flat's offset z = 3 on [0, 10]; the rise's
+    #      0.75 (x - 10) + 3.75 on [10 - 1.8, 14 - 1.8]: they meet at x = 9 exactly
+    #      (the arc about (10, 0) is sqrt8 < 3 there).  At the tie z_cg = 3 and the larger
+    #      slope wins (3/4, the rise's, which wins ahead); at 8.9 the flat (slope 0), at
+    #      9.1 the rise: 3.075, slope 3/4.  The CG's v_z steps there by v_cg 3/4.
+    notch = Terrain([(0.0, 0.0), (10.0, 0.0), (14.0, 3.0), (40.0, 3.0)])
+    z, sl, feature = notch.cg(np.array([9.0, 8.9, 9.1]), 3.0)
+    same((float(z[0]), float(sl[0]), int(feature[0])), (3.0, 0.75, 2), "(h3) the tie at x = 9")
+    same((float(z[1]), float(sl[1])), (3.0, 0.0), "(h3) before the intersection")
+    close(z[2], 3.075, "(h3) after the intersection")
+    same(float(sl[2]), 0.75, "(h3) slope after the intersection")
 
     # (e) Random terrains and launch states against a brute-force solution: the first
-    #     sign change of z(tau) - z_g(x(tau)) over dense samples, bisected, and a slide
-    #     walked in short steps (np.interp is the ground; the segment conventions at a
-    #     vertex are rule 4's).
+    #     sign change of z(tau) - z_g(x(tau)) over dense samples, bisected; the apex
+    #     from dense samples of the clearance; a slide walked in steps of at most
+    #     0.25 m, one sample at a time (np.interp is the ground; the segment conventions
+    #     at a vertex are rule 4's); and z_cg as the highest point of a disc resting on
+    #     densely sampled ground.
     rng = random.Random(SEED + 1)
-    worst_land = worst_rest = 0.0
-    for trial in range(150):
+    worst_land = worst_rest = worst_apex = worst_cg = worst_cg_slope = 0.0
+    seen = Record(reversals=0, turns=0, trapped=0, from_rest=0)
+    for trial in range(300):
         x, z = rng.uniform(-20.0, 10.0), rng.uniform(-3.0, 3.0)
         pts = [(x, z)]
         for _ in range(rng.randint(0, 5)):
             x += rng.uniform(2.0, 20.0)
-            z += rng.uniform(-0.6, 0.6) * (x - pts[-1][0])
+            z += rng.choice((rng.uniform(-0.6, 0.6), rng.uniform(-1.5, 1.5))) * (x - pts[-1][0])
             pts.append((x, z))
         terrain = Terrain(pts)
         px, pz = np.array([p[0] for p in pts]), np.array([p[1] for p in pts])
@@ -927,14 +1304,14 @@ def self_test():
         def ground(xx):
             return np.interp(xx, px, pz)
 
-        g, mu = base.PAPER_GRAVITY, rng.uniform(0.4, 0.8)
+        g, mu = base.PAPER_GRAVITY, rng.uniform(0.3, 0.8)
         x0 = rng.uniform(-25.0, 40.0)
         z0 = float(ground(x0)) + rng.uniform(-0.5, 6.0)
         vx, vz = rng.uniform(-15.0, 25.0), rng.uniform(-10.0, 10.0)
         r = trajectory(terrain, g, mu, x0, z0, vx, vz)
         if z0 <= ground(x0):
             same(bool(r.below[0]), True, f"(e) trial {trial} launched below")
-            land, land_vz = x0, vz
+            land, land_vz, apex = x0, vz, 0.0
         else:
             tau = np.linspace(0.0, 10.0, 200_001)[1:]
             i = int(np.argmax(z0 + vz * tau - g * tau * tau / 2.0 - ground(x0 + vx * tau) <= 0.0))
@@ -947,16 +1324,45 @@ def self_test():
                     lo = mid
             land, land_vz = x0 + vx * hi, vz - g * hi
             worst_land = max(worst_land, abs(land - float(r.land_x[0])))
+            tt = np.linspace(0.0, hi, 400_001)
+            if vx != 0.0:  # and the vertex crossings, where the clearance has corners
+                crossings = (px - x0) / vx
+                tt = np.union1d(tt, crossings[(crossings > 0.0) & (crossings < hi)])
+            apex = float(np.max(z0 + vz * tt - g * tt * tt / 2.0 - ground(x0 + vx * tt)))
+        worst_apex = max(worst_apex, abs(apex - float(r.apex_height[0])))
+        close(r.max_height[0], land_vz * land_vz / (2.0 * g), f"(e) trial {trial} max height",
+              1e-6)
+
+        def toward(xx, d):
+            return int(terrain.ahead(xx) if d > 0 else terrain.behind(xx))
 
         def slope_towards(xx, d):
-            return float(terrain.slope[terrain.ahead(xx) if d > 0 else terrain.behind(xx)])
+            return float(terrain.slope[toward(xx, d)])
 
         s_land = slope_towards(land, 1 if vx >= 0.0 else -1)
         cos_a, sin_a = 1.0 / math.hypot(1.0, s_land), s_land / math.hypot(1.0, s_land)
         v_t, v_n = vx * cos_a + land_vz * sin_a, -vx * sin_a + land_vz * cos_a
         energy = max(0.0, abs(v_t) - mu * abs(v_n)) ** 2 / 2.0
-        d, xx = (1.0 if v_t > 0.0 else -1.0), land
-        while v_t != 0.0:
+        resting = energy == 0.0
+        d, xx = (1.0 if (v_t > 0.0 if not resting else vx >= 0.0) else -1.0), land
+        flips = bends = 0
+        for _ in range(200_000):
+            vertex_here = bool(np.any(px == xx))
+            if resting:
+                if vertex_here:
+                    if d * slope_towards(xx, d) < -mu:
+                        resting = False
+                    elif d * slope_towards(xx, -d) > mu:
+                        d, resting = -d, False
+                    else:
+                        break
+                else:
+                    s_here = slope_towards(xx, 1)
+                    if abs(s_here) <= mu:
+                        break
+                    d, resting = -math.copysign(1.0, s_here), False
+                energy = 0.0
+                continue
             sl = slope_towards(xx, d)
             sec = math.hypot(1.0, sl)
             a = g * (mu + d * sl) / sec
@@ -965,13 +1371,58 @@ def self_test():
             step = min(0.25, room)
             if a > 0.0 and energy <= a * step * sec:
                 xx += d * energy / a / sec
-                break
+                if abs(sl) <= mu:
+                    break
+                d, energy, flips = -d, 0.0, flips + 1
+                continue
             energy -= a * step * sec
-            xx = xx + d * step if step < room else min(ahead, key=lambda v: abs(v[0] - xx))[0]
+            if step < room:
+                xx += d * step
+                continue
+            old_k = toward(xx, d)
+            xx = min(ahead, key=lambda v: abs(v[0] - xx))[0]
+            new = slope_towards(xx, d)
+            bend = math.atan(d * new) - math.atan(d * sl)
+            if bend > 0.0:
+                v = math.sqrt(2.0 * energy)
+                energy = max(v * math.cos(bend) - mu * v * math.sin(bend), 0.0) ** 2 / 2.0
+                bends += 1
+            new_k = toward(xx, d)
+            if d * new > mu and -d * sl > mu \
+                    and energy < g * (mu + d * new) * float(terrain.width[new_k]) \
+                    and energy < g * (mu - d * sl) * float(terrain.width[old_k]):
+                seen.trapped += 1
+                break
+            if energy == 0.0:
+                resting = True
+        else:
+            problems.append(f"(e) trial {trial}: the brute-force slide does not stop")
+        seen.reversals += flips > 0
+        seen.turns += bends > 0
+        seen.from_rest += float(r.u[0]) == 0.0
+        same((int(r.reversals[0]), int(r.concave_turns[0])), (flips, bends),
+             f"(e) trial {trial} reversals and concave turns")
         worst_rest = max(worst_rest, abs(xx - float(r.rest_x[0])))
-    if worst_land > 1e-9 or worst_rest > 1e-8:
+
+        # The CG's offset: the lowest centre of a disc of radius rr above the ground
+        rr = rng.uniform(0.8, 1.6)
+        for xc in np.linspace(px[0] - 3.0, px[-1] + 3.0, 7):
+            u = np.union1d(np.linspace(xc - rr, xc + rr, 200_001),
+                           px[np.abs(px - xc) <= rr])
+            lowest = float(np.max(ground(u) + np.sqrt(np.maximum(rr * rr - (u - xc) ** 2, 0.0))))
+            zc, sc, _ = terrain.cg(np.array([xc, xc - 1e-5, xc + 1e-5]), rr)
+            worst_cg = max(worst_cg, abs(lowest - float(zc[0])))
+            if abs(sc[1] - sc[2]) < 1e-3:  # no corner of z_cg within 1e-5
+                worst_cg_slope = max(worst_cg_slope,
+                                     abs((zc[2] - zc[1]) / 2e-5 - float(sc[0])))
+    if worst_land > 1e-9 or worst_rest > 1e-8 or worst_apex > 1e-8:
         problems.append(f"(e) brute force: landing x within {worst_land:.2e} m, "
-                        f"rest x within {worst_rest:.2e} m")
+                        f"rest x within {worst_rest:.2e} m, apex within {worst_apex:.2e} m")
+    if worst_cg > 1e-7 or worst_cg_slope > 1e-4:
+        problems.append(f"(e) brute force: z_cg within {worst_cg:.2e} m, "
+                        f"z_cg' within {worst_cg_slope:.2e}")
+    if min(seen.reversals, seen.turns, seen.trapped, seen.from_rest) < 3:
+        problems.append(f"(e) the random trials exercise too little: {vars(seen)}")
 
     # (f) The ground itself: continuous, at the points' heights, the slope of the
     #     segment ahead at a vertex and 0 on the extensions.
@@ -1048,9 +1499,11 @@ def check():
         grand.corners += worst.corners
         for key in TOTALS:
             setattr(grand, key, getattr(grand, key) + getattr(worst, key))
-    print(f"roots with a slide over two or more segments: {grand.multi}; launched with the CG "
-          f"on a slope: {grand.sloped}; launched below the ground: {grand.below}; at rest beyond "
-          f"the terrain: {grand.beyond}; sign changes across jumps (not roots): "
+    print(f"roots with a slide over two or more segments: {grand.multi}; with a reversal: "
+          f"{grand.reversing}; with a concave turn: {grand.turning}; trapped: {grand.trapped}; "
+          f"landing with no slide speed (u = 0): {grand.from_rest}; launched with the CG on a "
+          f"slope: {grand.sloped}; launched below the ground: {grand.below}; at rest beyond the "
+          f"terrain: {grand.beyond}; sign changes across jumps (not roots): "
           f"{grand.jumps_crossed}")
     print(f"{'all cases agree' if ok else 'CASES DISAGREE'}: {grand.cases} cases, "
           f"{grand.corners} corners, {grand.roots} roots in "

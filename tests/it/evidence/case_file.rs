@@ -197,12 +197,12 @@ fn obstacle_height_must_be_positive() {
 
 #[test]
 fn unknown_constraint_quantity() {
-    let (text, e) = fails("quantity: max_height", "quantity: fall_height");
+    let (text, e) = fails("quantity: max_height", "quantity: drop_height");
     assert_error(
         &e,
         "occupants[0].constraints[0].quantity",
-        where_is(&text, "quantity:", "fall_height"),
-        "unknown quantity `fall_height`: expected one of max_height, landing_speed, slide, throw, roll, time_in_air",
+        where_is(&text, "quantity:", "drop_height"),
+        "unknown quantity `drop_height`: expected one of max_height, apex_height, fall_height, landing_speed, slide, throw, roll, time_in_air",
     );
 }
 

@@ -123,7 +123,8 @@ pub(super) fn flight(launch_x: f64, launch_z: f64, vx: f64, vz: f64, slide: f64)
         landing_vz: (2.0 * G * max_height).sqrt(),
         slide,
         rest_x: landing_x + slide,
-        fall_height: if vz > 0.0 { max_height } else { launch_z },
+        apex_height: if vz > 0.0 { max_height } else { launch_z },
+        fall_height: launch_z,
         ground: ejreport::occupant::GroundContact {
             slide_pieces: 1,
             ..Default::default()

@@ -57,26 +57,38 @@ fn a_slope_steeper_than_friction_speeds_the_slide_up_and_says_so() {
 }
 
 #[test]
-fn a_launch_point_below_the_ground_lands_at_once() {
-    // On a 1:1 uphill (z = x), CG at x = 5 (ground 5), r = 1.5 m, release
-    // angle θ + φ = 225 deg: the launch point is at x = 5 − 1.5 cos 225 =
-    // 6.061, z = 5 + 1.5 (1 + sin 225) = 5.439, while the ground there is
-    // at 6.061: 0.621 m below it (2 r √½ − r).
-    let terrain = Terrain::new(&[(0.0, 0.0), (10.0, 10.0)]).unwrap();
-    let e = eject_on(
-        &state(5.0, 3.0, std::f64::consts::PI * 1.25, 0.5),
-        &occupant(1.5, 0.6),
-        G,
-        &terrain,
-    );
-    assert!(e.ground.launched_below, "{e:?}");
-    assert_eq!(e.time_in_air, 0.0);
-    assert_eq!(e.landing_x, e.launch_x);
-    assert!(
-        (e.ground.below_by - (1.5 * 0.5f64.sqrt() + 1.5 * 0.5f64.sqrt() - 1.5)).abs() < 1e-12,
-        "{e:?}"
-    );
-    assert!(e.rest_x.is_finite());
+fn the_perimeter_never_sinks_into_the_ground() {
+    // With the CG at z_g + r (the old model) a 1:2 slope let the perimeter
+    // sink 5.4 in below the ground for release angles near 270 deg. With
+    // the CG on the ground's offset the launch point's clearance is never
+    // negative, and is zero where it is the contact point: on slopes of
+    // 1:2 and 1:1, over a crest and at the foot of a rise, at every
+    // release angle.
+    let grounds = [
+        vec![(0.0, 0.0), (10.0, 5.0)],
+        vec![(0.0, 0.0), (10.0, 10.0)],
+        vec![(0.0, 0.0), (5.0, 4.0), (10.0, 1.0)],
+        vec![(0.0, 0.0), (5.0, 0.0), (10.0, 6.0)],
+    ];
+    for points in grounds {
+        let terrain = Terrain::new(&points).unwrap();
+        for x in [2.0, 4.7, 5.0, 5.3, 8.0] {
+            let mut lowest = f64::INFINITY;
+            for i in 0..3600 {
+                let theta = f64::from(i) * std::f64::consts::TAU / 3600.0;
+                let clearance = ejreport::occupant::launch_clearance(
+                    &state(x, 3.0, theta, 0.5),
+                    &occupant(1.5, 0.6),
+                    &terrain,
+                );
+                lowest = lowest.min(clearance);
+            }
+            assert!(lowest > -1e-12, "{points:?} at x = {x}: {lowest}");
+            // Sampled every 0.1 deg: over a crest the clearance grows
+            // linearly away from the contact angle.
+            assert!(lowest < 1e-3, "{points:?} at x = {x}: touches, {lowest}");
+        }
+    }
 }
 
 #[test]
@@ -102,7 +114,7 @@ fn a_case_on_an_embankment_flags_and_never_writes_nan() {
         csv.lines()
             .next()
             .unwrap()
-            .contains(",fall_height_ft,slide_pieces,")
+            .contains(",apex_height_ft,fall_height_ft,slide_pieces,slide_reversals,concave_turns,")
     );
     let json = ejreport::export::solve::to_json(&analysis);
     assert!(json.contains("\"terrain\""));

@@ -6,6 +6,7 @@
 
 mod edges;
 mod oracle;
+mod physics;
 
 use std::fs;
 use std::path::Path;

@@ -1,6 +1,7 @@
 //! Every root of the randomized terrain cases of `tests/it/data/terrain/`
 //! against the independent oracle `tests/oracle/terrain_cases.py` (its own
-//! ground, flight, landing and slide, and a brute-force scan). Rerun the
+//! ground, the CG on its offset, flight, heights, landing and a slide with
+//! static friction and concave-turn losses, and a brute-force scan). Rerun the
 //! oracle with `python3 tests/oracle/terrain_cases.py --check`.
 
 use std::collections::BTreeMap;
@@ -20,7 +21,7 @@ fn every_root_matches_the_independent_implementation() {
     let rest_tolerance = expected["rest_tolerance_m"].as_f64().unwrap();
     let cases = expected["cases"].as_object().unwrap();
     assert!(cases.len() >= 8, "the oracle's cases are missing");
-    let (mut roots_checked, mut multi_piece, mut below) = (0, 0, 0);
+    let (mut roots_checked, mut multi_piece, mut reversed, mut turned) = (0, 0, 0, 0);
     let (mut worst_t, mut worst_rest) = (0.0_f64, 0.0_f64);
     for (file, case_expected) in cases {
         let text = std::fs::read_to_string(repo(&format!("tests/it/data/terrain/{file}"))).unwrap();
@@ -62,6 +63,8 @@ fn every_root_matches_the_independent_implementation() {
                         (e.rest_x, "rest_x_m"),
                         (e.landing_x, "landing_x_m"),
                         (e.throw, "throw_m"),
+                        (e.max_height, "max_height_m"),
+                        (e.apex_height, "apex_height_m"),
                         (e.fall_height, "fall_height_m"),
                     ] {
                         assert!(
@@ -69,15 +72,6 @@ fn every_root_matches_the_independent_implementation() {
                             "{at} t {}: {key} {ours} vs {}",
                             e.time,
                             number(key)
-                        );
-                    }
-                    // The oracle's h_max counts v_z²/2g for an upward launch only;
-                    // ejreport keeps eq. 13's equivalent height for a downward
-                    // one too (so that flat ground is eq. 13 exactly).
-                    if e.launch_vz > 0.0 {
-                        assert!(
-                            (e.max_height - number("max_height_m")).abs() <= rest_tolerance,
-                            "{at}: h_max"
                         );
                     }
                     assert_eq!(
@@ -90,26 +84,42 @@ fn every_root_matches_the_independent_implementation() {
                         root["rest_beyond_terrain"].as_bool().unwrap(),
                         "{at}"
                     );
+                    let count = |key: &str| root[key].as_u64().unwrap();
                     assert_eq!(
-                        e.ground.slide_pieces as u64,
-                        root["slide_segments"].as_u64().unwrap(),
-                        "{at} t {}: pieces",
+                        (
+                            e.ground.slide_pieces as u64,
+                            e.ground.slide_reversals as u64,
+                            e.ground.concave_turns as u64
+                        ),
+                        (
+                            count("slide_segments"),
+                            count("slide_reversals"),
+                            count("concave_turns")
+                        ),
+                        "{at} t {}: pieces, reversals, concave turns",
                         e.time
                     );
+                    reversed += usize::from(e.ground.slide_reversals > 0);
+                    turned += usize::from(e.ground.concave_turns > 0);
                     worst_t = worst_t.max((e.time - number("t")).abs());
                     worst_rest = worst_rest.max((e.rest_x - number("rest_x_m")).abs());
                     multi_piece += usize::from(e.ground.slide_pieces > 1);
-                    below += usize::from(e.ground.launched_below);
                     roots_checked += 1;
                 }
             }
         }
     }
-    println!("{roots_checked} roots; largest |dt| {worst_t:e} s, |d rest| {worst_rest:e} m");
-    assert!(roots_checked >= 200, "{roots_checked}");
+    println!(
+        "{roots_checked} roots in {} cases; largest |dt| {worst_t:e} s, |d rest| {worst_rest:e} m; \
+         {reversed} slid back, {turned} over a concave turn",
+        cases.len()
+    );
+    assert!(cases.len() >= 10, "{}", cases.len());
+    assert!(roots_checked >= 150, "{roots_checked}");
     assert!(
         multi_piece >= 10,
         "slides across several pieces: {multi_piece}"
     );
-    assert!(below >= 1, "launches below the ground: {below}");
+    assert!(reversed >= 5, "slides back down a steep piece: {reversed}");
+    assert!(turned >= 10, "slides over a concave turn: {turned}");
 }

@@ -408,7 +408,7 @@ fn a_history_is_searched_on_the_solvers_grid() {
     let brackets = uncertainty::draw::brackets(&case, occupant);
     let p = uncertainty::draw::draw(&brackets, &mut uncertainty::draw::Stream::new(7, 0, 0));
     let model = uncertainty::model_at(&case, occupant, &p).unwrap();
-    let solvers = ejreport::solve::search_grid(model.motion.as_ref(), &model.terrain);
+    let solvers = ejreport::solve::search_grid(model.motion.as_ref());
     assert_eq!(uncertainty::search_grid(&model).s, solvers.s);
     // A reconstructed motion's grid is thinned.
     let case = crate::common::case(&repo("cases/expedition-dolly.yaml"));
@@ -418,7 +418,6 @@ fn a_history_is_searched_on_the_solvers_grid() {
     let model = uncertainty::model_at(&case, occupant, &p).unwrap();
     let coarse = ejreport::solve::search_grid_with(
         model.motion.as_ref(),
-        &model.terrain,
         uncertainty::density::SAMPLES_PER_ROLL,
     );
     assert!(uncertainty::search_grid(&model).s.len() < coarse.s.len());

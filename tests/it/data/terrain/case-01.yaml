@@ -3,22 +3,18 @@
 title: Terrain oracle case-01.yaml (ditch)
 units: us
 vehicle:
-  roll_distance: 158.06 ft
-  rolls: 2.02
-  drag_factor: [0.455, 0.524]
+  roll_distance: 131.18 ft
+  rolls: 3.27
+  drag_factor: 0.34
 terrain:
-  - {x: 132.19 ft, z: 0 ft}
-  - {x: 147.31 ft, z: -7.8 ft}
-  - {x: 167.31 ft, z: -7.8 ft}
-  - {x: 185.91 ft, z: 0 ft}
+  - {x: 113.88 ft, z: 0 ft}
+  - {x: 122.23 ft, z: -4.26 ft}
+  - {x: 128.56 ft, z: -4.26 ft}
+  - {x: 152.97 ft, z: 0 ft}
 occupants:
   - id: 1L
     side: leading
-    launch_radius: 49.44 in
-    slide_friction: [0.492, 0.639]
-    rest_position: 182.09 ft
-  - id: 2R
-    side: trailing
-    launch_radius: 49.51 in
-    slide_friction: [0.495, 0.59]
-    rest_position: 172.61 ft
+    portal_angle: 124.4 deg
+    launch_radius: [39.1 in, 42.17 in]
+    slide_friction: [0.5, 0.644]
+    rest_position: 141.98 ft

@@ -2,18 +2,20 @@
 # expected.json holds the roots computed from this text.
 title: Terrain oracle case-02.yaml (ditch)
 units: si
+gravity: 9.80665 m/s^2
 vehicle:
-  roll_distance: 47.43 m
-  rolls: 4.79
-  drag_factor: [0.324, 0.425]
+  roll_distance: 24.515 m
+  rolls: 2.45
+  drag_factor: 0.385
 terrain:
-  - {x: 40.237 m, z: 0 m}
-  - {x: 46.278 m, z: -2.262 m}
-  - {x: 48.652 m, z: -2.262 m}
-  - {x: 52.77 m, z: 0 m}
+  - {x: 13.265 m, z: 0 m}
+  - {x: 15.097 m, z: -0.954 m}
+  - {x: 19.379 m, z: -0.954 m}
+  - {x: 25.225 m, z: 0 m}
 occupants:
-  - id: 1L
-    side: leading
-    launch_radius: 103.3 cm
-    slide_friction: [0.504, 0.591]
-    rest_position: 58.784 m
+  - id: 2R
+    side: trailing
+    portal_angle: 23 deg
+    launch_radius: 99.1 cm
+    slide_friction: [0.638, 0.785]
+    rest_position: 28.066 m

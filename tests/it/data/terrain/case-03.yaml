@@ -3,19 +3,24 @@
 title: Terrain oracle case-03.yaml (wide-ditch)
 units: us
 vehicle:
-  roll_distance: 159.74 ft
-  rolls: 2.57
-  drag_factor: [0.326, 0.448]
+  roll_distance: 96.76 ft
+  rolls: 2.44
+  drag_factor: [0.433, 0.553]
 terrain:
-  - {x: -36.62 ft, z: 0 ft}
-  - {x: 65.76 ft, z: 0 ft}
-  - {x: 79.24 ft, z: -5.76 ft}
-  - {x: 97.84 ft, z: -5.76 ft}
-  - {x: 109.01 ft, z: 0 ft}
-  - {x: 361.09 ft, z: 0 ft}
+  - {x: -39.59 ft, z: 0 ft}
+  - {x: 23.66 ft, z: 0 ft}
+  - {x: 32.13 ft, z: -3.31 ft}
+  - {x: 59.08 ft, z: -3.31 ft}
+  - {x: 66.66 ft, z: 0 ft}
+  - {x: 282.33 ft, z: 0 ft}
 occupants:
+  - id: 1L
+    side: leading
+    launch_radius: [42.65 in, 46.34 in]
+    slide_friction: 0.417
+    rest_position: 112.65 ft
   - id: 2R
     side: trailing
-    launch_radius: 53.27 in
-    slide_friction: [0.401, 0.474]
-    rest_position: 172.14 ft
+    launch_radius: 44.54 in
+    slide_friction: [0.507, 0.649]
+    rest_position: 109.52 ft

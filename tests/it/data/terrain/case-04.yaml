@@ -2,20 +2,21 @@
 # expected.json holds the roots computed from this text.
 title: Terrain oracle case-04.yaml (wide-ditch)
 units: si
+gravity: 9.80665 m/s^2
 vehicle:
-  roll_distance: 31.093 m
-  rolls: 3.44
-  drag_factor: [0.433, 0.576]
+  roll_distance: 39.316 m
+  rolls: 3.01
+  drag_factor: [0.424, 0.569]
 terrain:
-  - {x: -4.246 m, z: 0 cm}
-  - {x: 8.51 m, z: 0 cm}
-  - {x: 11.607 m, z: -93.9 cm}
-  - {x: 16.194 m, z: -93.9 cm}
-  - {x: 21.537 m, z: 0 cm}
-  - {x: 88.112 m, z: 0 cm}
+  - {x: -10.836 m, z: 0 cm}
+  - {x: 10.671 m, z: 0 cm}
+  - {x: 19.498 m, z: -239.6 cm}
+  - {x: 24.506 m, z: -239.6 cm}
+  - {x: 32.915 m, z: 0 cm}
+  - {x: 86.411 m, z: 0 cm}
 occupants:
   - id: 1L
     side: leading
-    launch_radius: [113.3 cm, 128.2 cm]
-    slide_friction: 0.603
-    rest_position: 34.866 m
+    launch_radius: [126.2 cm, 138.1 cm]
+    slide_friction: 0.565
+    rest_position: 43.455 m

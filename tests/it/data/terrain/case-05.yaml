@@ -3,17 +3,21 @@
 title: Terrain oracle case-05.yaml (down)
 units: us
 vehicle:
-  roll_distance: 135.74 ft
-  rolls: 3.42
-  drag_factor: [0.468, 0.569]
+  roll_distance: 121.24 ft
+  rolls: 2.79
+  drag_factor: [0.368, 0.477]
 terrain:
-  - {x: 77.7 ft, z: 0 ft}
-  - {x: 87.53 ft, z: -5.14 ft}
-  - {x: 122.53 ft, z: -7.31 ft}
+  - {x: 79.59 ft, z: 0 ft}
+  - {x: 97.19 ft, z: -9.52 ft}
+  - {x: 155.34 ft, z: -12.43 ft}
 occupants:
   - id: 1L
     side: leading
-    portal_angle: 115.4 deg
-    launch_radius: [48.23 in, 51.37 in]
-    slide_friction: 0.678
-    rest_position: 147.05 ft
+    launch_radius: [50.04 in, 54.66 in]
+    slide_friction: 0.507
+    rest_position: 158.35 ft
+  - id: 2R
+    side: trailing
+    launch_radius: [42.8 in, 48.5 in]
+    slide_friction: [0.505, 0.627]
+    rest_position: 133.44 ft

@@ -2,18 +2,17 @@
 # expected.json holds the roots computed from this text.
 title: Terrain oracle case-06.yaml (slope-down)
 units: si
-gravity: 9.80665 m/s^2
 vehicle:
-  roll_distance: 41.258 m
-  roll_angle: 889.2 deg
-  drag_factor: [0.354, 0.452]
+  roll_distance: 36.204 m
+  rolls: 2.39
+  drag_factor: 0.414
 terrain:
-  - {x: -5.182 m, z: 3.737 m}
-  - {x: 32.961 m, z: 0 m}
-  - {x: 48.911 m, z: -0.6 m}
+  - {x: -8.659 m, z: 4.13 m}
+  - {x: 24.21 m, z: 0 m}
+  - {x: 47.442 m, z: 0.091 m}
 occupants:
-  - id: 1L
-    side: leading
-    launch_radius: [96.7 cm, 110.1 cm]
-    slide_friction: [0.42, 0.546]
-    rest_position: 32.452 m
+  - id: 2R
+    side: trailing
+    launch_radius: [117.6 cm, 126.1 cm]
+    slide_friction: [0.562, 0.654]
+    rest_position: 37.576 m

@@ -3,22 +3,21 @@
 title: Terrain oracle case-07.yaml (up)
 units: us
 vehicle:
-  roll_distance: 134.13 ft
-  rolls: 2.19
-  drag_factor: [0.484, 0.585]
+  roll_distance: 103.3 ft
+  rolls: 2.3
+  drag_factor: [0.423, 0.497]
 terrain:
-  - {x: 106.6 ft, z: 0 in}
-  - {x: 150.84 ft, z: 118.8 in}
-  - {x: 173.52 ft, z: 134.9 in}
+  - {x: 44.39 ft, z: 0 in}
+  - {x: 58.58 ft, z: 70.3 in}
+  - {x: 75.51 ft, z: 87.1 in}
 occupants:
   - id: 1L
     side: leading
-    portal_angle: 140 deg
-    launch_radius: [43.28 in, 49.13 in]
-    slide_friction: [0.457, 0.584]
-    rest_position: 145.57 ft
+    launch_radius: 42.07 in
+    slide_friction: [0.606, 0.678]
+    rest_position: 120.87 ft
   - id: 2R
     side: trailing
-    launch_radius: [45.92 in, 51.16 in]
-    slide_friction: [0.436, 0.545]
-    rest_position: 146.75 ft
+    launch_radius: [53.91 in, 58.83 in]
+    slide_friction: [0.403, 0.53]
+    rest_position: 119.28 ft

@@ -3,17 +3,16 @@
 title: Terrain oracle case-08.yaml (slope-up)
 units: us
 vehicle:
-  roll_distance: 148.45 ft
-  rolls: 4.73
-  drag_factor: [0.323, 0.426]
+  roll_distance: 154.14 ft
+  rolls: 3.92
+  drag_factor: [0.499, 0.565]
 terrain:
-  - {x: -26.48 ft, z: -27.33 ft}
-  - {x: 82.5 ft, z: 0 ft}
-  - {x: 141.2 ft, z: -0.2 ft}
+  - {x: -28.05 ft, z: -10.11 ft}
+  - {x: 79.94 ft, z: 0 ft}
+  - {x: 137.95 ft, z: -1.91 ft}
 occupants:
   - id: 1L
     side: leading
-    portal_angle: 136.7 deg
-    launch_radius: [46.73 in, 51.99 in]
-    slide_friction: 0.427
-    rest_position: 64.18 ft
+    launch_radius: [51.16 in, 56.52 in]
+    slide_friction: 0.471
+    rest_position: 150.33 ft

@@ -3,23 +3,23 @@
 title: Terrain oracle case-09.yaml (berm)
 units: us
 vehicle:
-  roll_distance: 154.28 ft
-  rolls: 2.16
-  drag_factor: [0.457, 0.563]
+  roll_distance: 109.03 ft
+  rolls: 3.13
+  drag_factor: 0.307
 terrain:
-  - {x: -19.9 ft, z: 0 ft}
-  - {x: 103.09 ft, z: 0 ft}
-  - {x: 111.26 ft, z: 3.66 ft}
-  - {x: 122.68 ft, z: 3.66 ft}
-  - {x: 129.54 ft, z: 0 ft}
+  - {x: -25.09 ft, z: 0 ft}
+  - {x: 75.38 ft, z: 0 ft}
+  - {x: 84.11 ft, z: 4.05 ft}
+  - {x: 89.07 ft, z: 4.05 ft}
+  - {x: 104.6 ft, z: 0 ft}
 occupants:
   - id: 1L
     side: leading
-    launch_radius: [40.09 in, 45.1 in]
-    slide_friction: [0.546, 0.658]
-    rest_position: 168 ft
+    launch_radius: [36.97 in, 42.16 in]
+    slide_friction: 0.462
+    rest_position: 127.19 ft
   - id: 2R
     side: trailing
-    launch_radius: 45.09 in
-    slide_friction: [0.479, 0.543]
-    rest_position: 198.07 ft
+    launch_radius: 45.28 in
+    slide_friction: [0.494, 0.603]
+    rest_position: 128.3 ft

@@ -3,18 +3,18 @@
 title: Terrain oracle case-10.yaml (multi)
 units: us
 vehicle:
-  roll_distance: 156.88 ft
-  rolls: 4.81
-  drag_factor: [0.38, 0.462]
+  roll_distance: 93.79 ft
+  rolls: 2.78
+  drag_factor: [0.415, 0.559]
 terrain:
-  - {x: 27.33 ft, z: -1.22 ft}
-  - {x: 52.6 ft, z: 9.98 ft}
-  - {x: 95.28 ft, z: 28.17 ft}
-  - {x: 139.83 ft, z: 40.27 ft}
-  - {x: 179.56 ft, z: 59.51 ft}
+  - {x: -8.27 ft, z: -0.04 ft}
+  - {x: 9.01 ft, z: -2.03 ft}
+  - {x: 26.05 ft, z: 2.42 ft}
+  - {x: 66.56 ft, z: 6.81 ft}
+  - {x: 89.89 ft, z: 4.85 ft}
 occupants:
-  - id: 1L
-    side: leading
-    launch_radius: [44.84 in, 49.57 in]
-    slide_friction: [0.536, 0.631]
-    rest_position: 170.67 ft
+  - id: 2R
+    side: trailing
+    launch_radius: [36.13 in, 39.57 in]
+    slide_friction: [0.508, 0.642]
+    rest_position: 115.53 ft

@@ -4,24 +4,19 @@ title: Terrain oracle case-11.yaml (multi)
 units: si
 gravity: 9.80665 m/s^2
 vehicle:
-  roll_distance: 30.011 m
-  roll_angle: 860.4 deg
-  drag_factor: [0.478, 0.555]
+  roll_distance: 30.023 m
+  rolls: 3.95
+  drag_factor: [0.329, 0.442]
 terrain:
-  - {x: 1.728 m, z: 0.604 m}
-  - {x: 7.129 m, z: -1.244 m}
-  - {x: 11.244 m, z: 0.244 m}
-  - {x: 18.568 m, z: 2.765 m}
-  - {x: 22.497 m, z: 4.578 m}
-  - {x: 34.948 m, z: 9.967 m}
+  - {x: -5.596 m, z: 0.68 m}
+  - {x: 0.018 m, z: -2.033 m}
+  - {x: 11.183 m, z: 0.954 m}
+  - {x: 20.266 m, z: 3.679 m}
+  - {x: 30.541 m, z: -1.198 m}
+  - {x: 40.858 m, z: 2.96 m}
 occupants:
   - id: 1L
     side: leading
-    launch_radius: [112.9 cm, 125.1 cm]
-    slide_friction: 0.671
-    rest_position: 34.067 m
-  - id: 2R
-    side: trailing
-    launch_radius: [111.1 cm, 120.2 cm]
-    slide_friction: [0.615, 0.741]
-    rest_position: 33.385 m
+    launch_radius: 127.9 cm
+    slide_friction: [0.514, 0.592]
+    rest_position: 33.677 m

@@ -3,24 +3,26 @@
 title: Terrain oracle case-12.yaml (multi-long)
 units: us
 vehicle:
-  roll_distance: 157.37 ft
-  rolls: 2.65
-  drag_factor: [0.422, 0.51]
+  roll_distance: 142.3 ft
+  rolls: 3.59
+  drag_factor: 0.473
 terrain:
-  - {x: 22.16 ft, z: -2.04 ft}
-  - {x: 36.8 ft, z: -7.69 ft}
-  - {x: 60.75 ft, z: 0.9 ft}
-  - {x: 88.21 ft, z: 12.91 ft}
-  - {x: 113.68 ft, z: 0.88 ft}
-  - {x: 305.28 ft, z: 0.17 ft}
+  - {x: -5.55 ft, z: -1.38 ft}
+  - {x: 30.28 ft, z: 8.99 ft}
+  - {x: 74.14 ft, z: 17.29 ft}
+  - {x: 92.31 ft, z: 8.85 ft}
+  - {x: 113.42 ft, z: 19.78 ft}
+  - {x: 133 ft, z: 15.79 ft}
+  - {x: 334.59 ft, z: 20.81 ft}
 occupants:
   - id: 1L
     side: leading
-    launch_radius: [51.43 in, 56.83 in]
-    slide_friction: [0.525, 0.661]
-    rest_position: 179.56 ft
+    portal_angle: 139.8 deg
+    launch_radius: 39.64 in
+    slide_friction: [0.434, 0.518]
+    rest_position: 158.96 ft
   - id: 2R
     side: trailing
-    launch_radius: [37.04 in, 42.37 in]
-    slide_friction: 0.463
-    rest_position: 173.52 ft
+    launch_radius: [50.61 in, 54.37 in]
+    slide_friction: [0.632, 0.766]
+    rest_position: 161.49 ft

@@ -1,34 +1,27 @@
 //! The ground's elevation along the path: z_g(x), linear between the
 //! case's points and constant beyond the first and last (flat at z = 0 when
-//! the case gives none), and what a flight and a slide do on it.
+//! the case gives none), and what the vehicle, a flight and a slide do on
+//! it.
 //!
 //! The paper assumes "the rollover event occurred on a flat surface"; its
 //! conclusion names the extension this module serves. Pure geometry in SI
-//! (m): the occupant model ([`crate::occupant`]) uses it for the launch
-//! height and vertical velocity, the landing and the slide.
+//! (m): the occupant model ([`crate::occupant`]) uses it for the CG's
+//! height and vertical velocity ([`offset`]), the landing, the flight's
+//! heights and the slide ([`slide`]).
 
 use crate::math;
+
+pub mod offset;
+pub mod slide;
+
+pub use offset::{CgFeature, CgHeight};
+pub use slide::SlideEnd;
 
 /// The ground profile: points (x, z), x strictly increasing.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Terrain {
     xs: Vec<f64>,
     zs: Vec<f64>,
-}
-
-/// Where a slide along the ground ends.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SlideEnd {
-    /// Horizontal rest position, m.
-    pub rest_x: f64,
-    /// How many pieces of the ground (segments, or an extension beyond an
-    /// end point) the slide touched.
-    pub pieces: usize,
-    /// True when the occupant gained speed on some piece (a slope steeper
-    /// than friction in the direction of travel).
-    pub sped_up: bool,
-    /// True when it came to rest beyond the first or last terrain point.
-    pub beyond: bool,
 }
 
 impl Terrain {
@@ -69,12 +62,12 @@ impl Terrain {
 
     /// The piece holding x: 0 before the first point, k in (x_{k−1}, x_k]
     /// … n from the last point on; at a vertex, the piece ahead (towards +x).
-    fn piece_ahead(&self, x: f64) -> usize {
+    pub(crate) fn piece_ahead(&self, x: f64) -> usize {
         self.xs.partition_point(|&v| v <= x)
     }
 
     /// The line of piece k: (a point on it, its slope).
-    fn line(&self, k: usize) -> (f64, f64, f64) {
+    pub(crate) fn line(&self, k: usize) -> (f64, f64, f64) {
         let n = self.xs.len();
         if n == 0 {
             return (0.0, 0.0, 0.0);
@@ -90,7 +83,7 @@ impl Terrain {
     }
 
     /// The x interval of piece k (infinite for the extensions).
-    fn span(&self, k: usize) -> (f64, f64) {
+    pub(crate) fn span(&self, k: usize) -> (f64, f64) {
         let n = self.xs.len();
         if n == 0 {
             return (f64::NEG_INFINITY, f64::INFINITY);
@@ -129,11 +122,75 @@ impl Terrain {
     /// The slope under a point the occupant moves over with horizontal
     /// velocity `vx`: at a vertex, that of the piece it moves onto.
     pub fn slope_towards(&self, x: f64, vx: f64) -> f64 {
-        if vx < 0.0 && self.xs.binary_search_by(|v| v.total_cmp(&x)).is_ok() {
-            let k = self.piece_ahead(x);
-            return self.line(k.saturating_sub(1)).2;
+        self.line(self.piece_towards(x, vx)).2
+    }
+
+    /// The number of pieces: the segments between points and the two
+    /// extensions (one piece when there are no points).
+    pub fn piece_count(&self) -> usize {
+        self.xs.len() + 1
+    }
+
+    /// The piece an occupant at x moving in the direction of `direction`
+    /// (its sign) is on: the piece holding x, and at a vertex the piece it
+    /// moves onto (ahead for direction ≥ 0, behind otherwise).
+    pub fn piece_towards(&self, x: f64, direction: f64) -> usize {
+        let ahead = self.piece_ahead(x);
+        if direction < 0.0 && self.is_vertex(x) {
+            ahead.saturating_sub(1)
+        } else {
+            ahead
         }
-        self.slope_ahead(x)
+    }
+
+    /// True when x is one of the points' x.
+    pub(crate) fn is_vertex(&self, x: f64) -> bool {
+        self.xs.binary_search_by(|v| v.total_cmp(&x)).is_ok()
+    }
+
+    /// The slope of piece k and its secant √(1 + s²) (1/cos of its angle).
+    pub(crate) fn slope_secant(&self, k: usize) -> (f64, f64) {
+        let slope = self.line(k).2;
+        (slope, math::hypot(1.0, slope))
+    }
+
+    /// The flight's greatest height above the ground beneath it over
+    /// 0 ≤ τ ≤ `time_in_air`: max of z(τ) − z_g(x(τ)) for the parabola
+    /// x = x0 + vx τ, z = z0 + vz τ − g τ²/2. On each piece the clearance
+    /// is a concave quadratic in τ, so its maximum lies at an end of the
+    /// flight, at a vertex crossing, or at a piece's stationary point
+    /// τ = (vz − s vx)/g lying on that piece.
+    pub fn highest_above(
+        &self,
+        (x0, z0): (f64, f64),
+        (vx, vz): (f64, f64),
+        gravity: f64,
+        time_in_air: f64,
+    ) -> f64 {
+        let clearance = |tau: f64| {
+            let x = x0 + vx * tau;
+            z0 + vz * tau - 0.5 * gravity * tau * tau - self.height(x)
+        };
+        let mut highest = clearance(0.0).max(clearance(time_in_air));
+        let within = |tau: f64| tau > 0.0 && tau < time_in_air;
+        for k in 0..self.piece_count() {
+            let slope = self.line(k).2;
+            let tau = (vz - slope * vx) / gravity;
+            let (lo, hi) = self.span(k);
+            let x = x0 + vx * tau;
+            if within(tau) && x >= lo && x <= hi {
+                highest = highest.max(clearance(tau));
+            }
+        }
+        if vx != 0.0 {
+            for &x in &self.xs {
+                let tau = (x - x0) / vx;
+                if within(tau) {
+                    highest = highest.max(clearance(tau));
+                }
+            }
+        }
+        highest
     }
 
     /// The first τ > 0 at which the flight x = x0 + vx τ, z = z0 + vz τ −
@@ -169,72 +226,6 @@ impl Terrain {
             }
         }
         best
-    }
-
-    /// Slides from `x0` in the direction `sign` (±1) at `speed` (m/s) with
-    /// friction `mu` under gravity `g`, piece by piece: on a piece of slope
-    /// angle β in the direction of travel (positive uphill) the deceleration
-    /// along the ground is g (μ cos β + sin β); the kinetic energy per unit
-    /// mass E = v²/2 falls by that times the distance along the ground, the
-    /// speed carries over where the slope changes, and the occupant stops
-    /// where E is used up.
-    pub fn slide(&self, x0: f64, sign: f64, speed: f64, mu: f64, gravity: f64) -> SlideEnd {
-        let mut energy = 0.5 * speed * speed;
-        let mut x = x0;
-        let mut pieces = 0;
-        let mut sped_up = false;
-        let n = self.xs.len();
-        // The piece the slide starts on, in the direction of travel.
-        let mut k = if sign < 0.0 && self.xs.binary_search_by(|v| v.total_cmp(&x0)).is_ok() {
-            self.piece_ahead(x0).saturating_sub(1)
-        } else {
-            self.piece_ahead(x0)
-        };
-        loop {
-            pieces += 1;
-            let (_, _, slope) = self.line(k);
-            let beta = math::atan(sign * slope);
-            let (lo, hi) = self.span(k);
-            let end = if sign > 0.0 { hi } else { lo };
-            let horizontal = (end - x).abs();
-            let decel = gravity * (mu * math::cos(beta) + math::sin(beta));
-            if energy <= 0.0 {
-                break;
-            }
-            if decel > 0.0 {
-                let along = energy / decel;
-                let reach = along * math::cos(beta);
-                if reach <= horizontal {
-                    x += sign * reach;
-                    break;
-                }
-            } else {
-                sped_up = true;
-            }
-            if !horizontal.is_finite() {
-                // An extension is flat and μ > 0: it always stops there.
-                break;
-            }
-            energy -= decel * horizontal / math::cos(beta);
-            x = end;
-            if sign > 0.0 {
-                k += 1;
-            } else if k == 0 {
-                break;
-            } else {
-                k -= 1;
-            }
-            if k > n {
-                break;
-            }
-        }
-        let beyond = n > 0 && (x < self.xs[0] || x > self.xs[n - 1]);
-        SlideEnd {
-            rest_x: x,
-            pieces,
-            sped_up,
-            beyond,
-        }
     }
 }
 
@@ -282,25 +273,5 @@ mod tests {
         let x = 5.0 * down;
         let z = z0 + vz * down - 0.5 * G * down * down;
         assert!((z - t.height(x)).abs() < 1e-9, "{z} vs {}", t.height(x));
-    }
-
-    #[test]
-    fn a_slide_crosses_pieces_and_speeds_up_down_a_steep_slope() {
-        // 10 m/s on flat ground with μ = 0.5: v²/(2 μ g) = 10.19 m.
-        let flat = Terrain::flat();
-        let end = flat.slide(0.0, 1.0, 10.0, 0.5, G);
-        assert!((end.rest_x - 100.0 / (2.0 * 0.5 * G)).abs() < 1e-12);
-        // Down a 1:1 slope (45 deg, steeper than μ = 0.5) it gains speed,
-        // then stops on the flat: E at the foot = 50 + g (1 − 0.5) · 5 m.
-        let steep = Terrain::new(&[(0.0, 5.0), (5.0, 0.0)]).unwrap();
-        let end = steep.slide(0.0, 1.0, 10.0, 0.5, G);
-        assert!(end.sped_up && end.beyond && end.pieces == 2);
-        let energy = 50.0 - G * (0.5 * 0.5f64.sqrt() - 0.5f64.sqrt()) * 5.0 * 2f64.sqrt();
-        let expected = 5.0 + energy / (0.5 * G);
-        assert!(
-            (end.rest_x - expected).abs() < 1e-9,
-            "{} vs {expected}",
-            end.rest_x
-        );
     }
 }
