@@ -113,11 +113,43 @@ pub fn check_target(target: &Path) -> Result<(), BuildError> {
         return refuse("is a file, not a folder");
     }
     match manifest::read(target) {
-        Ok(m) if m.tool.name == crate::tool::NAME => Ok(()),
+        Ok(m) if m.tool.name == crate::tool::NAME => match unlisted_file(target, &m) {
+            Some(file) => refuse(&format!(
+                "holds `{file}`, which its manifest does not list: a rebuild replaces the whole \
+                 folder and would delete it; move it out first"
+            )),
+            None => Ok(()),
+        },
         Ok(m) => refuse(&format!("has a manifest written by {}", m.tool.name)),
         Err(manifest::ManifestError::Missing(_)) => refuse("exists and has no manifest.json"),
         Err(e) => refuse(&format!("has no manifest ejreport can read ({e})")),
     }
+}
+
+/// The first file of the build folder `target` (by path) that its
+/// manifest does not list: something the user put there.
+fn unlisted_file(target: &Path, m: &manifest::Manifest) -> Option<String> {
+    let listed: std::collections::BTreeSet<&str> = std::iter::once(&m.input)
+        .chain(&m.templates)
+        .chain(&m.attachments)
+        .chain(&m.outputs)
+        .map(|f| f.path.as_str())
+        .chain([crate::tool::files::MANIFEST])
+        .collect();
+    walkdir::WalkDir::new(target)
+        .sort_by_file_name()
+        .into_iter()
+        .filter_map(Result::ok)
+        .filter(|e| !e.file_type().is_dir())
+        .filter_map(|e| {
+            let relative = e.path().strip_prefix(target).ok()?;
+            let parts: Vec<String> = relative
+                .components()
+                .map(|c| c.as_os_str().to_string_lossy().into_owned())
+                .collect();
+            Some(parts.join("/"))
+        })
+        .find(|path| !listed.contains(path.as_str()))
 }
 
 fn io(path: &Path) -> impl FnOnce(std::io::Error) -> BuildError + '_ {

@@ -102,18 +102,19 @@ impl EngineRecord {
 }
 
 /// The command line as a manifest records it: the program by its name and
-/// every absolute path by its last component, so that a package sent to the
-/// other side carries no folder name of the machine that built it (relative
+/// every absolute path, and every relative one that climbs out through
+/// `..`, by its last component, so that a package sent to the other side
+/// carries no folder name of the machine that built it (other relative
 /// paths, and every other argument, stay as given).
 pub fn portable_command(command: &[String]) -> Vec<String> {
     command
         .iter()
         .enumerate()
         .map(|(i, arg)| {
-            if i == 0 || Path::new(arg).is_absolute() {
+            if i == 0 || names_the_machine(arg) {
                 last_component(arg)
             } else if let Some((flag, value)) = arg.split_once('=')
-                && Path::new(value).is_absolute()
+                && names_the_machine(value)
             {
                 // `--out=/home/alice/out`
                 format!("{flag}={}", last_component(value))
@@ -122,6 +123,18 @@ pub fn portable_command(command: &[String]) -> Vec<String> {
             }
         })
         .collect()
+}
+
+/// True for a path that names folders of the building machine: an absolute
+/// one, or a relative one that climbs out of the working folder through
+/// `..` (`../../../reports/out3`).
+fn names_the_machine(arg: &str) -> bool {
+    let path = Path::new(arg);
+    path.is_absolute()
+        || (path.components().count() > 1
+            && path
+                .components()
+                .any(|c| c == std::path::Component::ParentDir))
 }
 
 /// The last component of a path (the whole text when it has none).
@@ -581,6 +594,35 @@ mod tests {
                 3,
                 "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad".to_string()
             )
+        );
+    }
+
+    #[test]
+    fn a_command_line_names_no_folder_of_the_machine() {
+        let command: Vec<String> = [
+            "/usr/local/bin/ejreport",
+            "build",
+            "../../../reports/cases/smith.yaml",
+            "-o",
+            "../../../reports/out3",
+            "--templates=../tpl/house",
+            "cases/smith.yaml",
+            "..",
+        ]
+        .map(String::from)
+        .to_vec();
+        assert_eq!(
+            portable_command(&command),
+            [
+                "ejreport",
+                "build",
+                "smith.yaml",
+                "-o",
+                "out3",
+                "--templates=house",
+                "cases/smith.yaml",
+                "..",
+            ]
         );
     }
 

@@ -91,10 +91,28 @@ fn an_earlier_build_folder_is_replaced() {
     let work = work();
     let (code, stderr) = build(work.path(), &["cases/smith.yaml"]);
     assert_eq!(code, Some(0), "{stderr}");
-    fs::write(work.path().join("out/smith/stale.txt"), b"old").unwrap();
+    let manifest = fs::read(work.path().join("out/smith/manifest.json")).unwrap();
+    // A file the user put there is not the build's to delete: refused,
+    // named, and the folder left as it was.
+    fs::write(work.path().join("out/smith/notes.txt"), b"mine").unwrap();
+    let (code, stderr) = build(work.path(), &["cases/smith.yaml"]);
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(
+        stderr.contains("holds `notes.txt`, which its manifest does not list"),
+        "{stderr}"
+    );
+    assert_eq!(
+        fs::read(work.path().join("out/smith/notes.txt")).unwrap(),
+        b"mine"
+    );
+    assert_eq!(
+        fs::read(work.path().join("out/smith/manifest.json")).unwrap(),
+        manifest
+    );
+    // Moved out, the earlier build folder is replaced.
+    fs::remove_file(work.path().join("out/smith/notes.txt")).unwrap();
     let (code, stderr) = build(work.path(), &["cases/smith.yaml"]);
     assert_eq!(code, Some(0), "{stderr}");
-    assert!(!work.path().join("out/smith/stale.txt").exists());
     assert!(work.path().join("out/smith/manifest.json").is_file());
 }
 
