@@ -1,6 +1,7 @@
 //! What an interrupted process removes: the staging folders and lock files
 //! of the builds still running ([`crate::folder::staging`]) and the scratch
-//! folder of an external Typst run ([`crate::typeset`]). Each is registered
+//! folder of an external Typst run ([`crate::typeset`]) and of a `verify`
+//! ([`crate::folder::verify`]). Each is registered
 //! while it exists; the handler [`remove_on_signal`] installs removes them
 //! on SIGINT, SIGTERM or SIGHUP, when no destructor will run.
 
@@ -22,6 +23,24 @@ pub fn register(path: &Path) {
 pub fn release(path: &Path) {
     if let Ok(mut active) = ACTIVE.lock() {
         active.retain(|p| p != path);
+    }
+}
+
+/// A folder or file registered while this value lives ([`register`] when
+/// made, [`release`] when dropped): declared after the folder it guards, it
+/// is dropped first, and the folder's own destructor then removes it.
+pub struct Registration(PathBuf);
+
+impl Registration {
+    pub fn new(path: &Path) -> Registration {
+        register(path);
+        Registration(path.to_path_buf())
+    }
+}
+
+impl Drop for Registration {
+    fn drop(&mut self) {
+        release(&self.0);
     }
 }
 

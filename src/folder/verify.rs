@@ -247,6 +247,8 @@ pub fn verify_with(
         .prefix("ejreport-verify-")
         .tempdir()
         .map_err(io(&std::env::temp_dir()))?;
+    // An interrupted verify removes it too (the attachments it unpacked).
+    let _registered = crate::interrupt::Registration::new(scratch.path());
     let (dir, outside) = if input.is_dir() {
         (input.to_path_buf(), Vec::new())
     } else {
@@ -594,6 +596,8 @@ pub fn verify_pdf(pdf: &Path, how: &Rebuild) -> Result<PdfVerification, PdfVerif
         .prefix("ejreport-verify-")
         .tempdir()
         .map_err(io(&std::env::temp_dir()))?;
+    // An interrupted verify removes it too (the attachments it unpacked).
+    let _registered = crate::interrupt::Registration::new(scratch.path());
     let unpacked = scratch.path().join("attached");
     for file in &files {
         let path = unpacked.join(&file.name);

@@ -830,3 +830,59 @@ fn no_output_names_a_folder_of_the_building_machine() {
         ])
     );
 }
+
+#[cfg(unix)]
+#[test]
+fn an_interrupted_verify_removes_its_scratch_folder() {
+    // The validation case: its Monte Carlo keeps the rebuild busy long
+    // enough (seconds) to be caught.
+    let work = tempfile::tempdir().unwrap();
+    fs::copy(
+        repo("cases/expedition-dolly.yaml"),
+        work.path().join("dolly.yaml"),
+    )
+    .unwrap();
+    let (code, stderr) = build(work.path(), &["dolly.yaml"]);
+    assert_eq!(code, Some(0), "{stderr}");
+    let tmp = work.path().join("tmp");
+    fs::create_dir_all(&tmp).unwrap();
+    let scratch = || {
+        fs::read_dir(&tmp)
+            .map(|entries| {
+                entries.flatten().any(|e| {
+                    e.file_name()
+                        .to_string_lossy()
+                        .starts_with("ejreport-verify-")
+                })
+            })
+            .unwrap_or(false)
+    };
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_ejreport"))
+        .args(["verify", "out/dolly"])
+        .current_dir(work.path())
+        .env("TMPDIR", &tmp)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
+    while !scratch() && std::time::Instant::now() < deadline {
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "verify ended before it was caught"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    assert!(scratch(), "the scratch folder was made");
+    // Let it get into the rebuild (unpacking is quick), then interrupt it.
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    let running = child.try_wait().unwrap().is_none();
+    assert!(running, "verify ended before it was interrupted");
+    let killed = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    assert_eq!(child.wait().unwrap().code(), Some(130));
+    assert!(!scratch(), "{:?}", names(&tmp));
+}
