@@ -474,15 +474,12 @@ fn an_interrupted_build_removes_its_staging_and_scratch_folders() {
     // A freshly written script can be "busy" for a moment (another test
     // thread forking); try a few times.
     for _ in 0..20 {
-        let mut started = std::process::Command::new(env!("CARGO_BIN_EXE_ejreport"))
-            .args(["build", "cases/smith.yaml", "--typst"])
-            .arg(&slow)
-            .current_dir(work.path())
-            .env("TMPDIR", &tmp)
-            .stdout(std::process::Stdio::null())
-            .stderr(std::process::Stdio::null())
-            .spawn()
-            .unwrap();
+        let slow = slow.to_string_lossy();
+        let mut started = spawn_quiet(
+            work.path(),
+            &tmp,
+            &["build", "cases/smith.yaml", "--typst", &slow],
+        );
         let deadline = std::time::Instant::now() + std::time::Duration::from_secs(20);
         while !staging() && std::time::Instant::now() < deadline {
             if started.try_wait().unwrap().is_some() {
@@ -831,6 +828,20 @@ fn no_output_names_a_folder_of_the_building_machine() {
     );
 }
 
+/// Starts `ejreport args` in `dir` with `tmp` as its temp dir and its
+/// output discarded, to be interrupted.
+#[cfg(unix)]
+fn spawn_quiet(dir: &Path, tmp: &Path, args: &[&str]) -> std::process::Child {
+    std::process::Command::new(env!("CARGO_BIN_EXE_ejreport"))
+        .args(args)
+        .current_dir(dir)
+        .env("TMPDIR", tmp)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap()
+}
+
 #[cfg(unix)]
 #[test]
 fn an_interrupted_verify_removes_its_scratch_folder() {
@@ -857,14 +868,7 @@ fn an_interrupted_verify_removes_its_scratch_folder() {
             })
             .unwrap_or(false)
     };
-    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_ejreport"))
-        .args(["verify", "out/dolly"])
-        .current_dir(work.path())
-        .env("TMPDIR", &tmp)
-        .stdout(std::process::Stdio::null())
-        .stderr(std::process::Stdio::null())
-        .spawn()
-        .unwrap();
+    let mut child = spawn_quiet(work.path(), &tmp, &["verify", "out/dolly"]);
     let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
     while !scratch() && std::time::Instant::now() < deadline {
         assert!(
