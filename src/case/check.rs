@@ -317,6 +317,15 @@ impl<'a> Checker<'a> {
                 let sd = self.value(&format!("{at}[1]"), &values[1], kind, Sign::Positive);
                 let (mean, sd) = (mean?, sd?);
                 let half = distribution::NORMAL_CORNER_Z * sd;
+                // A sd so small that mean ± 1.96 sd is the mean itself (a
+                // subnormal 5e-324, say) is a fixed value written as a normal.
+                if !sd.is_normal() || mean - half == mean + half {
+                    self.error(
+                        &format!("{at}[1]"),
+                        "the sd is too small to spread the mean at all: write one value for a fixed parameter",
+                    );
+                    return None;
+                }
                 Some(Bracket {
                     low: mean - half,
                     high: mean + half,

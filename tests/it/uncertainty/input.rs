@@ -185,6 +185,15 @@ fn bad_distributions_are_named_with_their_line_and_column() {
         36,
         "greater than zero",
     );
+    for tiny in ["5e-324", "1e-20"] {
+        assert_error(
+            &at(&format!("slide_friction: {{normal: [0.6, {tiny}]}}")),
+            "occupants[0].slide_friction.normal[1]",
+            13,
+            36,
+            "too small to spread the mean",
+        );
+    }
     assert_error(
         &at("slide_friction: {triangular: [0.5, 0.8, 0.7]}"),
         "occupants[0].slide_friction.triangular",
