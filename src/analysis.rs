@@ -79,11 +79,14 @@ pub fn analyse(case: &Case) -> Analysis {
     }
 }
 
-/// The finding when the documented rest position lies on ground steeper
-/// than the slide friction of some corners: static friction cannot hold an
-/// occupant there ([`crate::terrain::Terrain::holds_at_rest`]), so those
-/// corners have no candidate at all.
-fn steep_rest_note(
+/// The finding when the ground at the documented rest position is not
+/// where a slide simply stops: a vertex that stops every slide reaching it
+/// ([`crate::terrain::Terrain::arrests_at`]: whole intervals of time rest
+/// there), or ground steeper than the slide friction of some corners
+/// (static friction cannot hold an occupant there,
+/// [`crate::terrain::Terrain::holds_at_rest`], so those corners have no
+/// candidate at all).
+fn rest_ground_note(
     case: &Case,
     occupant: &Occupant,
     corners: &[Corner],
@@ -152,7 +155,7 @@ fn analyse_occupant(case: &Case, occupant: &Occupant) -> OccupantAnalysis {
             format.length(case.vehicle.roll_distance())
         ));
     }
-    if let Some(note) = steep_rest_note(case, occupant, &corners, &format) {
+    if let Some(note) = rest_ground_note(case, occupant, &corners, &format) {
         notes.push(note);
     }
     let validation = occupant

@@ -251,8 +251,10 @@ impl Launch {
         let release = ReleaseDirection::of(state.roll_angle + occupant.portal_angle);
         let cg = terrain.cg_height(state.position, r);
         let (vx, tangential_vz) = launch_velocity(state.speed, state.roll_rate, r, release);
+        // Eq. 9 as on flat ground; eq. 10's height from the CG, not the ground.
+        let (x, _) = launch_position(state.position, r, release);
         Launch {
-            x: state.position - r * release.cos,
+            x,
             z: cg.z + r * release.sin,
             vx,
             vz: tangential_vz + state.speed * cg.slope,

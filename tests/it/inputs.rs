@@ -25,6 +25,22 @@ fn run(dir: &Path, args: &[&str]) -> (Option<i32>, String) {
     (out.status.code(), text(&out.stderr))
 }
 
+/// Writes `name`, the history case with its history at `history`, and
+/// checks that `check` refuses it (exit 2) saying `says`.
+#[cfg(unix)]
+fn refused_with_history(dir: &Path, name: &str, history: &str, says: &str) {
+    let case = fs::read_to_string(dir.join("history.yaml")).unwrap();
+    assert!(case.contains("histories/expedition-video.csv"));
+    fs::write(
+        dir.join(name),
+        case.replace("histories/expedition-video.csv", history),
+    )
+    .unwrap();
+    let (code, stderr) = run(dir, &["check", name]);
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(stderr.contains(says), "{stderr}");
+}
+
 #[cfg(unix)]
 #[test]
 fn a_history_through_a_linked_folder_is_refused() {
@@ -36,18 +52,11 @@ fn a_history_through_a_linked_folder_is_refused() {
     )
     .unwrap();
     std::os::unix::fs::symlink(outside.path(), work.path().join("linkdir")).unwrap();
-    let case = fs::read_to_string(work.path().join("history.yaml")).unwrap();
-    assert!(case.contains("histories/expedition-video.csv"));
-    fs::write(
-        work.path().join("linked.yaml"),
-        case.replace("histories/expedition-video.csv", "linkdir/secret.csv"),
-    )
-    .unwrap();
-    let (code, stderr) = run(work.path(), &["check", "linked.yaml"]);
-    assert_eq!(code, Some(2), "{stderr}");
-    assert!(
-        stderr.contains("goes through the symbolic link `linkdir`"),
-        "{stderr}"
+    refused_with_history(
+        work.path(),
+        "linked.yaml",
+        "linkdir/secret.csv",
+        "goes through the symbolic link `linkdir`",
     );
     let (code, _) = run(work.path(), &["build", "--no-pdf", "linked.yaml"]);
     assert_eq!(code, Some(2));
@@ -61,16 +70,11 @@ fn a_history_through_a_linked_folder_is_refused() {
         work.path().join("histories/linked.csv"),
     )
     .unwrap();
-    fs::write(
-        work.path().join("file-link.yaml"),
-        case.replace("histories/expedition-video.csv", "histories/linked.csv"),
-    )
-    .unwrap();
-    let (code, stderr) = run(work.path(), &["check", "file-link.yaml"]);
-    assert_eq!(code, Some(2), "{stderr}");
-    assert!(
-        stderr.contains("symbolic link `histories/linked.csv`"),
-        "{stderr}"
+    refused_with_history(
+        work.path(),
+        "file-link.yaml",
+        "histories/linked.csv",
+        "symbolic link `histories/linked.csv`",
     );
 }
 

@@ -83,9 +83,7 @@ fn a_rest_on_a_backslope_steeper_than_friction_has_no_candidate_and_says_so() {
     let o = &on_slope.occupants[0];
     assert!(o.candidates.is_empty(), "{:?}", o.candidates.len());
     assert!(
-        o.notes
-            .iter()
-            .any(|n| n.contains("steeper than the slide friction of 4 of the 4 corners")),
+        noted(o, "steeper than the slide friction of 4 of the 4 corners"),
         "{:?}",
         o.notes
     );
@@ -106,6 +104,11 @@ fn a_rest_on_a_backslope_steeper_than_friction_has_no_candidate_and_says_so() {
         .filter(|a| a.candidate.ejection.ground.slide_reversals > 0)
         .count();
     assert!(back > 0, "none slid back");
+}
+
+/// True when one of the occupant's notes says `text`.
+fn noted(o: &ejreport::analysis::OccupantAnalysis, text: &str) -> bool {
+    o.notes.iter().any(|n| n.contains(text))
 }
 
 /// The column of `header` named `key` followed by a unit suffix (or not).
@@ -361,9 +364,7 @@ fn a_rest_at_the_bottom_of_a_steep_v_ditch_is_an_interval_of_times_and_says_so()
     let analysis = analyse(&one_occupant(0.5, 109.0, terrain));
     let o = &analysis.occupants[0];
     assert!(
-        o.notes
-            .iter()
-            .any(|n| n.contains("is a vertex of the ground where slides stop")),
+        noted(o, "is a vertex of the ground where slides stop"),
         "{:?}",
         o.notes
     );
